@@ -1,0 +1,34 @@
+"""Board parameters, readable and settable over MAVLink's parameter protocol (PARAM_*)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+
+
+@dataclass
+class BoardParams:
+    cmd_timeout_s: float = 0.5  # MANUAL_CONTROL older than this in COMPANION -> failsafe
+    hb_timeout_s: float = 1.5  # companion HEARTBEAT older than this -> failsafe (SPEC: >= 1 Hz)
+    rc_timeout_s: float = 0.5  # remote silent this long in MANUAL -> brake
+    rc_override_timeout_s: float = 1.0  # RC_CHANNELS_OVERRIDE holds this long
+    override_deadband_us: float = 150.0  # remote stick beyond this takes over from the companion
+    proximity_stop_m: float = 1.0  # brake for an obstacle this close along the path
+    proximity_margin_m: float = 0.15  # corridor half-width beyond the vehicle's own
+    obstacle_timeout_s: float = 0.5  # OBSTACLE_DISTANCE older than this is ignored
+    cruise_speed_mps: float = 2.0  # speed at full throttle
+
+
+# MAVLink parameter ids (at most 16 characters) of the fields above.
+PARAM_IDS = {
+    "cmd_timeout_s": "FS_CMD_TIMEOUT",
+    "hb_timeout_s": "FS_HB_TIMEOUT",
+    "rc_timeout_s": "FS_RC_TIMEOUT",
+    "rc_override_timeout_s": "RC_OVR_TIMEOUT",
+    "override_deadband_us": "RC_OVR_DEADBAND",
+    "proximity_stop_m": "PRX_STOP_DIST",
+    "proximity_margin_m": "PRX_MARGIN",
+    "obstacle_timeout_s": "PRX_TIMEOUT",
+    "cruise_speed_mps": "CRUISE_SPEED",
+}
+assert set(PARAM_IDS) == {f.name for f in fields(BoardParams)}
+FIELD_BY_ID = {v: k for k, v in PARAM_IDS.items()}

@@ -1,0 +1,259 @@
+"""Runs a Simulation against real links: the `offroad sim` process.
+
+Clock modes:
+- lockstep: simulated time runs as fast as the CPU allows. At every control step boundary the
+  board waits (up to the failsafe timeout, in wall time) for the next MANUAL_CONTROL of an
+  active companion, and reads its links only there, so a run is deterministic for a seed and
+  the same companion inputs.
+- realtime: simulated time is paced by the wall clock (times `speedup`); links are read every
+  tick.
+
+Everything the board sends goes to every link; the tlog records each message once, with the
+simulated clock as its timestamp (a fixed origin in lockstep, so two runs give identical bytes).
+"""
+
+from __future__ import annotations
+
+import json
+import signal
+import sys
+import time
+from collections import Counter
+from dataclasses import dataclass, field
+
+from firmware_sim.board.firmware import TICK_HZ
+from firmware_sim.simulation import Simulation
+from protocol.endpoint import MavEndpoint
+from protocol.links import Link, wait_readable
+from protocol.peripheral import CameraFrame, LidarScan, encode_camera, encode_lidar
+from protocol.tlog import TlogWriter
+
+# Lockstep runs stamp their tlog from this origin (2026-01-01T00:00:00Z) plus simulated time.
+LOCKSTEP_EPOCH_UNIX_US = 1767225600 * 1_000_000
+
+
+@dataclass
+class RunnerConfig:
+    lockstep: bool = False
+    speedup: float = 1.0
+    duration_s: float | None = None
+    status_period_s: float = 5.0  # console status line, in simulated seconds (0: none)
+    lockstep_timeout_s: float | None = None  # default: the board's command timeout
+
+
+@dataclass
+class RunStats:
+    ticks: int = 0
+    wall_s: float = 0.0
+    lockstep_waits: int = 0
+    lockstep_timeouts: int = 0
+    messages_out: int = 0
+    messages_in: Counter = field(default_factory=Counter)
+
+
+class SimRunner:
+    def __init__(
+        self,
+        sim: Simulation,
+        endpoints: list[MavEndpoint],
+        config: RunnerConfig,
+        tlog: TlogWriter | None = None,
+        peripherals: Link | None = None,
+        out=sys.stdout,
+    ):
+        self.sim = sim
+        self.endpoints = endpoints
+        self.cfg = config
+        self.tlog = tlog
+        self.peripherals = peripherals
+        self.out = out
+        self.stats = RunStats()
+        self._stop = False
+        self._wall0 = time.monotonic()
+        self._utc0_us = LOCKSTEP_EPOCH_UNIX_US if config.lockstep else time.time_ns() // 1000
+        for ep in endpoints:
+            ep.clock_utc_us = self.utc_us
+        self._mc_seen_in_barrier = False
+
+    # --- clock --------------------------------------------------------------------------
+    def utc_us(self) -> int:
+        return self._utc0_us + self.sim.time_us
+
+    def stop(self, *_args) -> None:
+        self._stop = True
+
+    # --- I/O ----------------------------------------------------------------------------
+    def _flush_outbox(self) -> None:
+        outbox = self.sim.take_outbox()
+        if not outbox:
+            return
+        eps = self.endpoints
+        tlog = self.tlog
+        ts = self.utc_us()
+        for item in outbox:
+            first = None
+            if item.link is None:
+                for ep in eps:
+                    b = ep.send(item.msg)
+                    if first is None:
+                        first = b
+            elif 0 <= item.link < len(eps):
+                first = eps[item.link].send(item.msg)
+            if tlog is not None:
+                if first is None and eps:
+                    continue  # addressed to a link that is not ours (the internal RTK link)
+                tlog.write(ts, first if first is not None else _pack_unsent(item.msg))
+        self.stats.messages_out += len(outbox)
+
+    def _flush_peripherals(self) -> None:
+        records = self.sim.take_peripherals()
+        if self.peripherals is None:
+            return
+        for r in records:
+            if isinstance(r, LidarScan):
+                self.peripherals.send(encode_lidar(r))
+            elif isinstance(r, CameraFrame):
+                self.peripherals.send(encode_camera(r))
+        # Lidar scans cost ray casting: only produce them while someone listens.
+        self.peripherals.recv()  # accepts new clients, reads (and ignores) anything they send
+        self.sim.lidar_enabled = self.sim.config.lidar and bool(getattr(self.peripherals, "clients", True))
+
+    def _read_links(self) -> None:
+        board = self.sim.board
+        ts = self.utc_us()
+        for idx, ep in enumerate(self.endpoints):
+            for r in ep.receive():
+                if self.tlog is not None:
+                    self.tlog.write(ts, r.frame)
+                t = r.msg.get_type()
+                self.stats.messages_in[t] += 1
+                if t == "MANUAL_CONTROL":
+                    self._mc_seen_in_barrier = True
+                board.handle(r.msg, idx)
+
+    def _update_link_health(self) -> None:
+        lh = self.sim.board.link_health
+        dropped = received = 0
+        uns = bad = rep = 0
+        for ep in self.endpoints:
+            d = ep.dropped()
+            uns += d.get("unsigned_rejected", 0)
+            bad += d.get("bad_signature", 0)
+            rep += d.get("replayed", 0)
+            dropped += sum(v for k, v in d.items() if k != "garbage_bytes")
+            received += ep.rx_messages
+        lh.dropped, lh.received, lh.signing_rejected = dropped, received, (uns, bad, rep)
+
+    def _companion_active(self) -> bool:
+        """A companion is commanding: its MANUAL_CONTROL is recent (in simulated time)."""
+        board = self.sim.board
+        timeout_us = board.params.cmd_timeout_s * 1e6
+        return any(board.now_us - p.last_command_us <= timeout_us for p in board.peers.values())
+
+    def _lockstep_barrier(self) -> None:
+        self._mc_seen_in_barrier = False
+        self._read_links()
+        if self._mc_seen_in_barrier or not self._companion_active():
+            return
+        self.stats.lockstep_waits += 1
+        timeout = self.cfg.lockstep_timeout_s or self.sim.board.params.cmd_timeout_s
+        deadline = time.monotonic() + timeout
+        links = [ep.link for ep in self.endpoints]
+        while not self._mc_seen_in_barrier and not self._stop:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                self.stats.lockstep_timeouts += 1
+                return
+            wait_readable(links, min(left, 0.05))
+            self._read_links()
+
+    # --- main loop ----------------------------------------------------------------------
+    def run(self) -> RunStats:
+        sim, cfg = self.sim, self.cfg
+        end_tick = None if cfg.duration_s is None else int(round(cfg.duration_s * TICK_HZ))
+        status_every = int(cfg.status_period_s * TICK_HZ) if cfg.status_period_s > 0 else 0
+        links = [ep.link for ep in self.endpoints]
+        self._wall0 = time.monotonic()
+        t0_tick = sim.tick_count
+        while not self._stop and (end_tick is None or sim.tick_count < end_tick):
+            k = sim.tick_count
+            at_step = k % sim.ticks_per_step == 0
+            if cfg.lockstep:
+                if at_step:
+                    self._lockstep_barrier()
+            else:
+                self._read_links()
+            if k % TICK_HZ == 0:
+                self._update_link_health()
+            sim.tick()
+            self._flush_outbox()
+            if sim.peripheral_out or at_step:
+                self._flush_peripherals()
+            if status_every and k % status_every == 0:
+                self._status_line()
+            if not cfg.lockstep:
+                # Pace against the wall clock; sleep in select() so input wakes us early.
+                due = self._wall0 + (sim.tick_count - t0_tick) / (TICK_HZ * cfg.speedup)
+                left = due - time.monotonic()
+                if left > 0:
+                    wait_readable(links, left)
+        self.stats.ticks = sim.tick_count - t0_tick
+        self.stats.wall_s = time.monotonic() - self._wall0
+        if self.tlog is not None:
+            self.tlog.flush()
+        return self.stats
+
+    def _status_line(self) -> None:
+        if self.out is None:
+            return
+        sim = self.sim
+        st, v, gps = sim.board.state, sim.vehicle.s, sim.gps
+        print(
+            f"[sim {sim.time_s:8.1f} s] mode {st.mode.name:<9} {'armed' if st.armed else 'disarmed':<8} "
+            f"pos {v.north_m:7.2f} {v.east_m:7.2f} yaw {v.yaw_rad * 57.2958:6.1f} speed {v.speed_mps:4.2f} "
+            f"fix {gps.mode} class {sim.true_class()} collisions {sim.collisions}"
+            + (f" FAILSAFE({st.failsafe})" if st.failsafe else ""),
+            file=self.out,
+            flush=True,
+        )
+
+    def report(self) -> dict:
+        sim, s = self.sim, self.stats
+        return {
+            "world": sim.world.name,
+            "seed": sim.config.seed,
+            "mode": "lockstep" if self.cfg.lockstep else f"realtime x{self.cfg.speedup:g}",
+            "sim_time_s": round(sim.time_s, 3),
+            "wall_time_s": round(s.wall_s, 3),
+            "speed_x": round(s.ticks / TICK_HZ / s.wall_s, 2) if s.wall_s > 0 else None,
+            "messages_out": s.messages_out,
+            "messages_in": dict(s.messages_in),
+            "lockstep_waits": s.lockstep_waits,
+            "lockstep_timeouts": s.lockstep_timeouts,
+            "collisions": sim.collisions,
+            "resets": sim.reset_count,
+            "distance_m": round(sim.vehicle.s.odometer_m, 2),
+            "drive": dict(sim.board.drive_stats),
+            "links": [ep.report() for ep in self.endpoints],
+            "events": [{"time_s": t / 1e6, "text": text} for t, _sev, text in sim.board.events[-200:]],
+        }
+
+
+def _pack_unsent(msg) -> bytes:
+    from protocol.dialect import mavlink
+    from protocol.ids import BOARD_COMPONENT_ID, VEHICLE_SYSTEM_ID
+
+    m = _pack_unsent.__dict__.setdefault("mav", mavlink.MAVLink(None, VEHICLE_SYSTEM_ID, BOARD_COMPONENT_ID))
+    b = msg.pack(m)
+    m.seq = (m.seq + 1) & 0xFF
+    return b
+
+
+def install_signal_handlers(runner: SimRunner) -> None:
+    signal.signal(signal.SIGINT, runner.stop)
+    signal.signal(signal.SIGTERM, runner.stop)
+
+
+def write_report(path: str, report: dict) -> None:
+    with open(path, "w") as f:
+        json.dump(report, f, indent=2)

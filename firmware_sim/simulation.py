@@ -1,0 +1,249 @@
+"""One emulated vehicle in one world: the physics, the sensors, the RTK base station and the
+board's firmware, advanced together in 240 Hz ticks of simulated time.
+
+The simulation has no I/O of its own. `offroad sim` (firmware_sim/runner.py) moves the board's
+MAVLink to real links; in-process users (collection, evaluation, tests) call `tick`/`step`
+and exchange messages with `board.handle` and `outbox`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from firmware_sim.base_station import BaseStation
+from firmware_sim.board.ekf import EkfParams
+from firmware_sim.board.firmware import SCHEDULE, TICK_HZ, Board, Outgoing
+from firmware_sim.board.params import BoardParams
+from firmware_sim.explore import ExploreDriver, ExploreParams, neutral_channels
+from firmware_sim.faults import Fault, Faults
+from firmware_sim.noise import NormalStream, UniformStream, spawn
+from firmware_sim.sensors.gps import GpsParams, GpsReceiver
+from firmware_sim.sensors.imu import Imu, ImuParams, specific_force_body
+from firmware_sim.sensors.lidar import Lidar, LidarParams
+from firmware_sim.sensors.magnetometer import Magnetometer, MagParams
+from firmware_sim.suspension import Suspension, SuspensionParams
+from firmware_sim.vehicle import Vehicle, VehicleParams
+from firmware_sim.world import World, load_world
+from protocol import ids
+from protocol.dialect import mavlink as mav
+from protocol.endpoint import MavEndpoint
+from protocol.links import MemoryLink
+from protocol.peripheral import FLAG_SYNTHETIC, LidarScan
+
+DT_S = 1.0 / TICK_HZ
+
+
+@dataclass
+class SimConfig:
+    world: str = "train"
+    seed: int = 0
+    control_rate_hz: float = 6.0
+    drive: str = "none"  # "explore": the exploration driver holds the remote; "none": idle remote
+    on_collision: str = "stop"  # "stop": stay against the obstacle; "reset": new free pose after 1 s
+    base_station: bool = True
+    truth: bool = True  # send OFFROAD_TRUTH (the emulator's ground truth)
+    lidar: bool = True
+    faults: tuple[Fault, ...] = ()
+    start_pose: tuple[float, float, float] | None = None  # north, east, yaw; None: random free pose
+    vehicle: VehicleParams = field(default_factory=VehicleParams)
+    board: BoardParams = field(default_factory=BoardParams)
+    imu: ImuParams = field(default_factory=ImuParams)
+    mag: MagParams = field(default_factory=MagParams)
+    gps: GpsParams = field(default_factory=GpsParams)
+    lidar_params: LidarParams = field(default_factory=LidarParams)
+    suspension: SuspensionParams = field(default_factory=SuspensionParams)
+    explore: ExploreParams = field(default_factory=ExploreParams)
+
+    def __post_init__(self) -> None:
+        if self.drive not in ("explore", "none"):
+            raise ValueError(f"drive must be 'explore' or 'none', not {self.drive!r}")
+        if self.on_collision not in ("stop", "reset"):
+            raise ValueError(f"on_collision must be 'stop' or 'reset', not {self.on_collision!r}")
+        ratio = TICK_HZ / self.control_rate_hz
+        if ratio < 1 or abs(ratio - round(ratio)) > 1e-9:
+            raise ValueError(f"the control rate must divide the {TICK_HZ} Hz tick rate")
+
+
+class Simulation:
+    def __init__(self, config: SimConfig, world: World | None = None):
+        self.config = c = config
+        self.world = world if world is not None else load_world(c.world)
+        self.ticks_per_step = int(round(TICK_HZ / c.control_rate_hz))
+        self.faults = Faults(tuple(c.faults))
+        seed = c.seed
+        self.vehicle = Vehicle(self.world, c.vehicle)
+        self._pose_rng = spawn(seed, "pose")
+        n0, e0, y0 = c.start_pose if c.start_pose is not None else self.world.sample_free_pose(self._pose_rng)
+        self.vehicle.reset(n0, e0, y0)
+        board_params = c.board
+        board_params.cruise_speed_mps = c.vehicle.cruise_speed_mps
+        ekf = EkfParams(declination_rad=math.radians(self.world.mag_declination_deg))
+        self.board = Board(self.world.home, c.vehicle, board_params, ekf)
+        self.suspension = Suspension(c.suspension, DT_S, NormalStream(spawn(seed, "road")), UniformStream(spawn(seed, "bumps")))
+        self.imu = Imu(c.imu, DT_S, NormalStream(spawn(seed, "imu")))
+        self.mag = Magnetometer(self.world, c.mag, NormalStream(spawn(seed, "mag")))
+        self.gps = GpsReceiver(self.world.home, c.gps, NormalStream(spawn(seed, "gps")), self.faults)
+        self.lidar = Lidar(self.world, c.lidar_params, spawn(seed, "lidar"), c.vehicle.lidar_forward_m)
+        self._wheel_noise = NormalStream(spawn(seed, "wheel"))
+        self._wheel_scale = 1.0 + 0.01 * self._wheel_noise()
+        self.explorer = ExploreDriver(spawn(seed, "explore"), c.explore) if c.drive == "explore" else None
+        # The base station talks to the board over an in-memory MAVLink link: real bytes.
+        self.base = BaseStation(spawn(seed, "base")) if c.base_station else None
+        a, b = MemoryLink.pair("rtk")
+        self._base_tx = MavEndpoint(a, ids.BASE_STATION_SYSTEM_ID, ids.BASE_STATION_COMPONENT_ID, clock_utc_us=lambda: 0)
+        self._base_rx = MavEndpoint(b, ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, clock_utc_us=lambda: 0)
+        self._gps_queue: list[tuple[int, object]] = []  # (deliver at tick, fix)
+        self.tick_count = 0
+        self.reset_count = 0
+        self.collisions = 0
+        self._collided_at_tick: int | None = None
+        self._lidar_every = max(1, int(round(TICK_HZ / c.lidar_params.rate_hz)))
+        self._gps_every = max(1, int(round(TICK_HZ / c.gps.rate_hz)))
+        self._gps_lag_ticks = int(round(c.gps.lag_s * TICK_HZ))
+        self.lidar_seq = 0
+        self.peripheral_out: list = []  # LidarScan (and camera frames) produced this tick
+        self.sim_events: list[tuple[int, str]] = []
+        self.lidar_enabled = c.lidar
+        self._idle_remote = neutral_channels()
+        # While the companion drives, the person with the remote lets go of the sticks but
+        # leaves the arm switch up.
+        self._released_remote = neutral_channels()
+        self._released_remote[ids.RC_ARM - 1] = ids.RC_MAX_US
+
+    # --- time ---------------------------------------------------------------------------
+    @property
+    def time_s(self) -> float:
+        return self.tick_count * DT_S
+
+    @property
+    def time_us(self) -> int:
+        return (self.tick_count * 1_000_000) // TICK_HZ
+
+    def at_control_step(self) -> bool:
+        return self.tick_count % self.ticks_per_step == 0
+
+    # --- truth --------------------------------------------------------------------------
+    def truth_message(self):
+        v = self.vehicle.s
+        cn, ce = self.vehicle.centre()
+        w = self.world
+        flags = 0
+        if v.collided:
+            flags |= mav.OFFROAD_TRUTH_COLLIDED
+        if w.in_grass(cn, ce):
+            flags |= mav.OFFROAD_TRUTH_IN_TALL_GRASS
+        if w.under_canopy(cn, ce):
+            flags |= mav.OFFROAD_TRUTH_UNDER_CANOPY
+        if v.braking:
+            flags |= mav.OFFROAD_TRUTH_BRAKING
+        cls = w.terrain_at(cn, ce)
+        if v.collided:
+            cls = 3
+        return mav.MAVLink_offroad_truth_message(
+            self.time_us, v.north_m, v.east_m, v.yaw_rad, v.speed_mps, v.steer_rad, w.roughness_at(cn, ce),
+            self.reset_count & 0xFFFF, cls, flags,
+        )
+
+    def true_class(self) -> int:
+        if self.vehicle.s.collided:
+            return 3
+        return self.world.terrain_at(*self.vehicle.centre())
+
+    # --- the tick -----------------------------------------------------------------------
+    def tick(self) -> None:
+        """Advance one 1/240 s tick. The board's outgoing messages collect in board.outbox."""
+        k = self.tick_count
+        t_s = k * DT_S
+        t_us = self.time_us
+        veh, board, w = self.vehicle, self.board, self.world
+        s = veh.s
+
+        # Physics, driven by what the board commanded on the previous tick.
+        was_collided = s.collided
+        veh.step(DT_S, board.actuation)
+        if s.collided and not was_collided:
+            self.collisions += 1
+            self._collided_at_tick = k
+            what = "the world's edge" if s.collided_with == -2 else w.obstacles[s.collided_with].kind
+            self._sim_event(f"SIM: collision with {what} at {s.north_m:.1f},{s.east_m:.1f}")
+            if self.config.truth:
+                board.outbox.append(Outgoing(self.truth_message()))
+        if s.collided and self.config.on_collision == "reset" and self._collided_at_tick is not None and k - self._collided_at_tick >= TICK_HZ:
+            self.reset_pose()
+            s = veh.s  # reset replaced the state object
+
+        # Sensors. The ground under the vehicle's centre drives the suspension.
+        cn, ce = veh.centre()
+        i, j = w.cell(cn, ce)
+        cls = int(w.terrain[i, j]) if w.contains(cn, ce) else 3
+        acc_up = self.suspension.step(s.speed_mps, float(w.roughness[i, j]), cls)
+        sus = self.suspension
+        f = specific_force_body(s.accel_mps2, s.speed_mps * s.yaw_rate_rad_s, acc_up, sus.roll, sus.pitch)
+        board.on_imu(self.imu.sample(f, (sus.roll_rate, sus.pitch_rate, s.yaw_rate_rad_s)))
+        if k % 4 == 0:
+            board.on_mag(self.mag.sample(s.north_m, s.east_m, s.yaw_rad, sus.pitch, sus.roll))
+        board.on_wheel_speed(max(0.0, s.speed_mps * self._wheel_scale + 0.02 * self._wheel_noise()) if s.speed_mps > 0 else 0.0)
+        if k % self._gps_every == 0:
+            vn = s.speed_mps * math.cos(s.yaw_rad)
+            ve = s.speed_mps * math.sin(s.yaw_rad)
+            fix = self.gps.epoch(t_s, t_us, s.north_m, s.east_m, vn, ve, w.under_canopy(s.north_m, s.east_m))
+            self._gps_queue.append((k + self._gps_lag_ticks, fix))
+        while self._gps_queue and self._gps_queue[0][0] <= k:
+            board.on_gps(self._gps_queue.pop(0)[1])
+        if k % 4 == 0:  # the remote's receiver outputs a frame at 60 Hz
+            if self.explorer is not None and board.state.mode == ids.CustomMode.MANUAL:
+                board.on_rc_radio(self.explorer.channels(t_s))
+            else:
+                board.on_rc_radio(self._idle_remote if self.explorer is None else self._released_remote)
+        if self.base is not None and k % TICK_HZ == 0 and not self.faults.rtcm_lost(t_s):
+            for m in self.base.epoch_messages():
+                self._base_tx.send(m)
+            for r in self._base_rx.receive():
+                board.handle(r.msg, link=-1)
+        if board.rtcm_for_gps:
+            self.gps.feed_corrections(t_s, sum(board.rtcm_for_gps))
+            board.rtcm_for_gps.clear()
+        if self.lidar_enabled and k % self._lidar_every == 0:
+            ranges = self.lidar.scan(s.north_m, s.east_m, s.yaw_rad)
+            lp = self.lidar
+            self.peripheral_out.append(
+                LidarScan(0, self.lidar_seq, t_us, lp.angle_min, lp.angle_inc, lp.p.range_min_m, lp.p.range_max_m, ranges, FLAG_SYNTHETIC)
+            )
+            self.lidar_seq += 1
+
+        board.tick(k, t_us)
+        if self.config.truth and (k - SCHEDULE["nav"][1]) % SCHEDULE["nav"][0] == 0:
+            board.outbox.append(Outgoing(self.truth_message()))
+        self.tick_count = k + 1
+
+    def step(self) -> None:
+        """Advance one control step (1/6 s by default)."""
+        for _ in range(self.ticks_per_step):
+            self.tick()
+
+    def reset_pose(self, pose: tuple[float, float, float] | None = None) -> None:
+        """Carry the vehicle to a new pose (a random free one by default), as after a collision."""
+        n, e, y = pose if pose is not None else self.world.sample_free_pose(self._pose_rng)
+        self.vehicle.reset(n, e, y)
+        self._gps_queue.clear()  # fixes in flight were measured where the vehicle was
+        self.board.reset_estimator()
+        self.reset_count += 1
+        self._collided_at_tick = None
+        self._sim_event(f"SIM: vehicle moved to {n:.1f},{e:.1f} (reset {self.reset_count})")
+        if self.config.truth:
+            self.board.outbox.append(Outgoing(self.truth_message()))
+
+    def _sim_event(self, text: str) -> None:
+        self.sim_events.append((self.time_us, text))
+        self.board.outbox.append(Outgoing(mav.MAVLink_statustext_message(mav.MAV_SEVERITY_NOTICE, text[:50].encode(), 0, 0)))
+
+    def take_outbox(self) -> list[Outgoing]:
+        out = self.board.outbox
+        self.board.outbox = []
+        return out
+
+    def take_peripherals(self) -> list:
+        out = self.peripheral_out
+        self.peripheral_out = []
+        return out

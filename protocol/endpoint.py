@@ -1,0 +1,126 @@
+"""One MAVLink peer over one link: packing (and signing) what we send, and framing, signing
+checks and decoding of what we receive, with every drop counted by its reason."""
+
+from __future__ import annotations
+
+import time
+from collections import Counter
+from collections.abc import Callable, Hashable
+from dataclasses import dataclass
+
+from protocol.dialect import mavlink
+from protocol.framing import FrameParser, FrameStats
+from protocol.links import Link
+from protocol.signing import SignatureGate, SigningConfig, utc_us_to_signing_timestamp
+
+MAX_STREAM_PARSERS = 64
+
+
+def wall_utc_us() -> int:
+    return time.time_ns() // 1000
+
+
+@dataclass
+class Received:
+    msg: object  # a pymavlink MAVLink_message of the offroad dialect
+    frame: bytes  # the frame exactly as it came off the wire
+    source: Hashable  # the transport address it came from
+
+
+class MavEndpoint:
+    def __init__(
+        self,
+        link: Link,
+        system_id: int,
+        component_id: int,
+        signing: SigningConfig | None = None,
+        clock_utc_us: Callable[[], int] = wall_utc_us,
+        name: str = "",
+    ):
+        self.link = link
+        self.name = name or link.url
+        self.clock_utc_us = clock_utc_us
+        self.mav = mavlink.MAVLink(None, system_id, component_id)
+        if signing is not None:
+            self.mav.signing.secret_key = signing.key
+            self.mav.signing.link_id = signing.link_id
+            self.mav.signing.sign_outgoing = True
+        # Decoding uses a key-less instance: signatures were already judged by the gate.
+        self._decoder = mavlink.MAVLink(None, 0, 0)
+        self.gate = SignatureGate(signing, clock_utc_us)
+        self.frame_stats = FrameStats()
+        self._parsers: dict[Hashable, FrameParser] = {}
+        self.decode_errors = 0
+        self.tx_messages = 0
+        self.rx_messages = 0
+        self.rx_by_type: Counter = Counter()
+
+    def pack(self, msg) -> bytes:
+        mav = self.mav
+        if mav.signing.sign_outgoing:
+            mav.signing.timestamp = max(mav.signing.timestamp, utc_us_to_signing_timestamp(self.clock_utc_us()))
+        buf = msg.pack(mav)
+        mav.seq = (mav.seq + 1) & 0xFF
+        return buf
+
+    def send(self, msg) -> bytes:
+        buf = self.pack(msg)
+        self.link.send(buf)
+        self.tx_messages += 1
+        return buf
+
+    def _parser(self, source: Hashable) -> FrameParser:
+        if self.link.datagram:
+            source = None  # one parser, reset after each datagram
+        p = self._parsers.get(source)
+        if p is None:
+            if len(self._parsers) >= MAX_STREAM_PARSERS:
+                self._parsers.pop(next(iter(self._parsers)))
+            p = self._parsers[source] = FrameParser(self.frame_stats)
+        return p
+
+    def receive(self) -> list[Received]:
+        out: list[Received] = []
+        datagram = self.link.datagram
+        for source, data in self.link.recv():
+            parser = self._parser(source)
+            frames = parser.feed(data)
+            if datagram:
+                parser.end_datagram()
+            for frame in frames:
+                if not self.gate.check(frame).accepted:
+                    continue
+                try:
+                    msg = self._decoder.decode(bytearray(frame))
+                except (mavlink.MAVError, ValueError, IndexError, UnicodeDecodeError):
+                    self.decode_errors += 1
+                    continue
+                self.rx_messages += 1
+                self.rx_by_type[msg.get_type()] += 1
+                out.append(Received(msg, frame, source))
+        return out
+
+    def dropped(self) -> Counter:
+        """Every incoming frame or byte run that did not become a message, by reason."""
+        c = Counter(self.frame_stats.dropped)
+        for k in ("unsigned_rejected", "bad_signature", "replayed"):
+            if self.gate.counts[k]:
+                c[k] = self.gate.counts[k]
+        if self.decode_errors:
+            c["decode_error"] = self.decode_errors
+        return c
+
+    def report(self) -> dict:
+        return {
+            "link": self.link.url,
+            "tx_messages": self.tx_messages,
+            "rx_messages": self.rx_messages,
+            "rx_bytes": self.link.counters.rx_bytes,
+            "tx_bytes": self.link.counters.tx_bytes,
+            "tx_errors": self.link.counters.tx_errors,
+            "signed_accepted": self.gate.counts["signed"],
+            "dropped": dict(sorted(self.dropped().items())),
+        }
+
+    def close(self) -> None:
+        self.link.close()

@@ -1,0 +1,156 @@
+"""Split a byte stream (or one datagram) into whole, CRC-checked MAVLink frames.
+
+pymavlink's own parser keeps partial frames across calls and gives no reason for what it drops.
+The board must survive hostile input and count every drop by its reason, so framing is done
+here and pymavlink is used only to unpack payloads of frames that passed.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass, field
+
+from protocol.dialect import mavlink
+
+STX_V1 = 0xFE
+STX_V2 = 0xFD
+HEADER_V1 = 6
+HEADER_V2 = 10
+SIGNATURE_LEN = 13
+IFLAG_SIGNED = 0x01
+
+# Drop reasons (keys of FrameStats.dropped).
+BAD_CRC = "bad_crc"
+BAD_LENGTH = "bad_length"
+UNKNOWN_ID = "unknown_id"
+TRUNCATED = "truncated"
+BAD_FLAGS = "bad_incompat_flags"
+GARBAGE = "garbage_bytes"  # counted in runs of bytes skipped between frames
+
+_CRC_EXTRA = {msgid: cls.crc_extra for msgid, cls in mavlink.mavlink_map.items()}
+_MAX_LEN = {msgid: cls.unpacker.size for msgid, cls in mavlink.mavlink_map.items()}
+_crc = mavlink.x25crc
+
+
+def frame_crc(frame: bytes | bytearray, header_len: int, payload_len: int, crc_extra: int) -> int:
+    c = _crc(frame[1 : header_len + payload_len])
+    c.accumulate(bytes((crc_extra,)))
+    return c.crc
+
+
+@dataclass
+class FrameStats:
+    frames: int = 0
+    bytes: int = 0
+    dropped: Counter = field(default_factory=Counter)
+
+    def total_dropped(self) -> int:
+        return sum(v for k, v in self.dropped.items() if k != GARBAGE)
+
+
+class FrameParser:
+    """Incremental MAVLink v1/v2 framer. `feed` returns complete frames that pass length and CRC."""
+
+    def __init__(self, stats: FrameStats | None = None):
+        self.stats = stats if stats is not None else FrameStats()
+        self._buf = bytearray()
+
+    def feed(self, data: bytes | bytearray) -> list[bytes]:
+        self.stats.bytes += len(data)
+        buf = self._buf
+        buf += data
+        frames: list[bytes] = []
+        pos = 0
+        n = len(buf)
+        stats = self.stats
+        while pos < n:
+            b = buf[pos]
+            if b != STX_V2 and b != STX_V1:
+                nxt = _next_stx(buf, pos)
+                stats.dropped[GARBAGE] += nxt - pos
+                pos = nxt
+                continue
+            if b == STX_V2:
+                if n - pos < HEADER_V2:
+                    break
+                plen = buf[pos + 1]
+                iflags = buf[pos + 2]
+                msgid = buf[pos + 7] | (buf[pos + 8] << 8) | (buf[pos + 9] << 16)
+                hlen = HEADER_V2
+                if iflags & ~IFLAG_SIGNED:
+                    stats.dropped[BAD_FLAGS] += 1
+                    pos += 1
+                    continue
+                flen = hlen + plen + 2 + (SIGNATURE_LEN if iflags & IFLAG_SIGNED else 0)
+            else:
+                if n - pos < HEADER_V1:
+                    break
+                plen = buf[pos + 1]
+                msgid = buf[pos + 5]
+                hlen = HEADER_V1
+                flen = hlen + plen + 2
+            extra = _CRC_EXTRA.get(msgid)
+            if extra is None:
+                if n - pos < flen:
+                    break
+                # A well-formed frame from a dialect we do not know: skip it whole.
+                stats.dropped[UNKNOWN_ID] += 1
+                pos += flen
+                continue
+            max_len = _MAX_LEN[msgid]
+            if plen > max_len or (b == STX_V2 and plen == 0):
+                stats.dropped[BAD_LENGTH] += 1
+                pos += 1
+                continue
+            if n - pos < flen:
+                break
+            frame = bytes(buf[pos : pos + flen])
+            crc = frame[hlen + plen] | (frame[hlen + plen + 1] << 8)
+            if crc != frame_crc(frame, hlen, plen, extra):
+                stats.dropped[BAD_CRC] += 1
+                pos += 1  # resynchronise inside the bad frame: a good one may start there
+                continue
+            frames.append(frame)
+            stats.frames += 1
+            pos += flen
+        del buf[:pos]
+        return frames
+
+    def end_datagram(self) -> None:
+        """A datagram carries whole frames: whatever is left over was truncated."""
+        if self._buf:
+            self.stats.dropped[TRUNCATED] += 1
+            self._buf.clear()
+
+    def pending(self) -> int:
+        return len(self._buf)
+
+
+def _next_stx(buf: bytearray, pos: int) -> int:
+    a = buf.find(STX_V2, pos)
+    b = buf.find(STX_V1, pos)
+    if a < 0 and b < 0:
+        return len(buf)
+    if a < 0:
+        return b
+    if b < 0:
+        return a
+    return min(a, b)
+
+
+def frame_info(frame: bytes) -> tuple[int, int, int, bool]:
+    """(msgid, src_system, src_component, signed) of a frame that passed FrameParser."""
+    if frame[0] == STX_V2:
+        return frame[7] | (frame[8] << 8) | (frame[9] << 16), frame[5], frame[6], bool(frame[2] & IFLAG_SIGNED)
+    return frame[5], frame[3], frame[4], False
+
+
+def frame_length(header: bytes) -> int | None:
+    """Total length of the frame whose first bytes are `header`, or None if not a frame start."""
+    if not header:
+        return None
+    if header[0] == STX_V2 and len(header) >= 3:
+        return HEADER_V2 + header[1] + 2 + (SIGNATURE_LEN if header[2] & IFLAG_SIGNED else 0)
+    if header[0] == STX_V1 and len(header) >= 2:
+        return HEADER_V1 + header[1] + 2
+    return None

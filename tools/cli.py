@@ -1,0 +1,40 @@
+"""The `offroad` command: one entry point, one subcommand per job.
+
+Subcommands are imported only when run, so the on-board install (no torch) can run
+`offroad onboard` and `offroad sim` without the training stack.
+"""
+
+from __future__ import annotations
+
+import importlib
+import sys
+
+# subcommand -> (module with main(argv), one-line help)
+COMMANDS = {
+    "sim": ("firmware_sim.cli", "run the emulated vehicle (board firmware, sensors, world)"),
+    "demo": ("tools.demo", "the main job: the emulated vehicle, end to end"),
+}
+
+
+def usage() -> str:
+    width = max(len(c) for c in COMMANDS)
+    lines = ["usage: offroad COMMAND [options]   (offroad COMMAND --help for its options)", "", "commands:"]
+    lines += [f"  {name:<{width}}  {help_}" for name, (_, help_) in COMMANDS.items()]
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if not argv or argv[0] in ("-h", "--help", "help"):
+        print(usage())
+        return 0
+    name, rest = argv[0], argv[1:]
+    if name not in COMMANDS:
+        print(f"offroad: unknown command {name!r}\n\n{usage()}", file=sys.stderr)
+        return 2
+    module = importlib.import_module(COMMANDS[name][0])
+    return int(module.main(rest) or 0)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
