@@ -44,6 +44,8 @@ class SimConfig:
     base_station: bool = True
     truth: bool = True  # send OFFROAD_TRUTH (the emulator's ground truth)
     lidar: bool = True
+    camera: bool = False  # render the ground camera at every control step boundary
+    camera_size: tuple[int, int] = (72, 128)  # height, width
     faults: tuple[Fault, ...] = ()
     start_pose: tuple[float, float, float] | None = None  # north, east, yaw; None: random free pose
     vehicle: VehicleParams = field(default_factory=VehicleParams)
@@ -105,6 +107,13 @@ class Simulation:
         self.peripheral_out: list = []  # LidarScan (and camera frames) produced this tick
         self.sim_events: list[tuple[int, str]] = []
         self.lidar_enabled = c.lidar
+        self.camera = None
+        self.camera_seq = 0
+        if c.camera:
+            from firmware_sim.sensors.camera import GroundCamera  # the renderer loads textures: only when used
+
+            self.camera = GroundCamera(self.world, spawn(seed, "camera"), height=c.camera_size[0], width=c.camera_size[1])
+        self.camera_enabled = self.camera is not None
         self._idle_remote = neutral_channels()
         # While the companion drives, the person with the remote lets go of the sticks but
         # leaves the arm switch up.
@@ -216,6 +225,14 @@ class Simulation:
         if self.config.truth and (k - SCHEDULE["nav"][1]) % SCHEDULE["nav"][0] == 0:
             board.outbox.append(Outgoing(self.truth_message()))
         self.tick_count = k + 1
+        if self.camera_enabled and self.tick_count % self.ticks_per_step == 0:
+            # The frame of a control step is taken at its boundary, before the companion's
+            # command for that step is awaited (zero latency in lockstep).
+            s = veh.s
+            self.peripheral_out.append(
+                self.camera.capture(self.camera_seq, self.time_us, s.north_m, s.east_m, s.yaw_rad, sus.roll, sus.pitch)
+            )
+            self.camera_seq += 1
 
     def step(self) -> None:
         """Advance one control step (1/6 s by default)."""
