@@ -2,9 +2,9 @@
 
 Clock modes:
 - lockstep: simulated time runs as fast as the CPU allows. At every control step boundary the
-  board waits (up to the failsafe timeout, in wall time) for the next MANUAL_CONTROL of an
-  active companion, and reads its links only there, so a run is deterministic for a seed and
-  the same companion inputs.
+  board sends SYSTEM_TIME (the cue), then waits (up to the failsafe timeout, in wall time) for
+  the next MANUAL_CONTROL of an active companion, and reads its links only there, so a run is
+  deterministic for a seed and the same companion inputs.
 - realtime: simulated time is paced by the wall clock (times `speedup`); links are read every
   tick.
 
@@ -21,7 +21,7 @@ import time
 from collections import Counter
 from dataclasses import dataclass, field
 
-from firmware_sim.board.firmware import TICK_HZ
+from firmware_sim.board.firmware import TICK_HZ, Outgoing
 from firmware_sim.simulation import Simulation
 from protocol.endpoint import MavEndpoint
 from protocol.links import Link, wait_readable
@@ -49,6 +49,8 @@ class RunStats:
     lockstep_timeouts: int = 0
     messages_out: int = 0
     messages_in: Counter = field(default_factory=Counter)
+    handler_errors: int = 0
+    realtime_slips: int = 0
 
 
 class SimRunner:
@@ -114,9 +116,11 @@ class SimRunner:
                 self.peripherals.send(encode_lidar(r))
             elif isinstance(r, CameraFrame):
                 self.peripherals.send(encode_camera(r))
-        # Lidar scans cost ray casting: only produce them while someone listens.
+        # Scans and frames cost ray casting and rendering: produce them only while someone listens.
         self.peripherals.recv()  # accepts new clients, reads (and ignores) anything they send
-        self.sim.lidar_enabled = self.sim.config.lidar and bool(getattr(self.peripherals, "clients", True))
+        listening = bool(getattr(self.peripherals, "clients", True))
+        self.sim.lidar_enabled = self.sim.config.lidar and listening
+        self.sim.camera_enabled = self.sim.camera is not None and listening
 
     def _read_links(self) -> None:
         board = self.sim.board
@@ -129,7 +133,12 @@ class SimRunner:
                 self.stats.messages_in[t] += 1
                 if t == "MANUAL_CONTROL":
                     self._mc_seen_in_barrier = True
-                board.handle(r.msg, idx)
+                try:
+                    board.handle(r.msg, idx)
+                except Exception as e:  # a message the firmware chokes on must not stop the vehicle
+                    self.stats.handler_errors += 1
+                    if self.stats.handler_errors <= 5:
+                        print(f"offroad sim: {t} from {r.source} not handled: {e!r}", file=sys.stderr)
 
     def _update_link_health(self) -> None:
         lh = self.sim.board.link_health
@@ -185,7 +194,10 @@ class SimRunner:
                 self._read_links()
             if k % TICK_HZ == 0:
                 self._update_link_health()
+            sim.board.utc_us = self.utc_us()
             sim.tick()
+            if cfg.lockstep and sim.tick_count % sim.ticks_per_step == 0:
+                sim.board.outbox.append(Outgoing(sim.board.system_time()))  # the step cue
             self._flush_outbox()
             if sim.peripheral_out or at_step:
                 self._flush_peripherals()
@@ -195,8 +207,16 @@ class SimRunner:
                 # Pace against the wall clock; sleep in select() so input wakes us early.
                 due = self._wall0 + (sim.tick_count - t0_tick) / (TICK_HZ * cfg.speedup)
                 left = due - time.monotonic()
-                if left > 0:
+                while left > 0:  # input wakes the wait early: handle it, then wait on
                     wait_readable(links, left)
+                    left = due - time.monotonic()
+                    if left > 0:
+                        self._read_links()
+                if left < -0.1:
+                    # The CPU fell behind: let simulated time slip rather than race to catch up,
+                    # which would burst every stream at many times its rate.
+                    self._wall0 -= left
+                    self.stats.realtime_slips += 1
         self.stats.ticks = sim.tick_count - t0_tick
         self.stats.wall_s = time.monotonic() - self._wall0
         if self.tlog is not None:
@@ -230,6 +250,8 @@ class SimRunner:
             "messages_in": dict(s.messages_in),
             "lockstep_waits": s.lockstep_waits,
             "lockstep_timeouts": s.lockstep_timeouts,
+            "handler_errors": s.handler_errors,
+            "realtime_slips": s.realtime_slips,
             "collisions": sim.collisions,
             "resets": sim.reset_count,
             "distance_m": round(sim.vehicle.s.odometer_m, 2),

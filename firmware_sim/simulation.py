@@ -107,6 +107,7 @@ class Simulation:
         self.peripheral_out: list = []  # LidarScan (and camera frames) produced this tick
         self.sim_events: list[tuple[int, str]] = []
         self.lidar_enabled = c.lidar
+        self._truth_braking = True
         self.camera = None
         self.camera_seq = 0
         if c.camera:
@@ -137,20 +138,19 @@ class Simulation:
         v = self.vehicle.s
         cn, ce = self.vehicle.centre()
         w = self.world
+        i, j = w.cell(cn, ce)
         flags = 0
         if v.collided:
             flags |= mav.OFFROAD_TRUTH_COLLIDED
-        if w.in_grass(cn, ce):
+        if w.grass[i, j]:
             flags |= mav.OFFROAD_TRUTH_IN_TALL_GRASS
-        if w.under_canopy(cn, ce):
+        if w.canopy[i, j]:
             flags |= mav.OFFROAD_TRUTH_UNDER_CANOPY
-        if v.braking:
+        if self.board.actuation.brake:
             flags |= mav.OFFROAD_TRUTH_BRAKING
-        cls = w.terrain_at(cn, ce)
-        if v.collided:
-            cls = 3
+        cls = 3 if v.collided or not w.contains(cn, ce) else int(w.terrain[i, j])
         return mav.MAVLink_offroad_truth_message(
-            self.time_us, v.north_m, v.east_m, v.yaw_rad, v.speed_mps, v.steer_rad, w.roughness_at(cn, ce),
+            self.time_us, v.north_m, v.east_m, v.yaw_rad, v.speed_mps, v.steer_rad, float(w.roughness[i, j]),
             self.reset_count & 0xFFFF, cls, flags,
         )
 
@@ -161,23 +161,14 @@ class Simulation:
 
     # --- the tick -----------------------------------------------------------------------
     def tick(self) -> None:
-        """Advance one 1/240 s tick. The board's outgoing messages collect in board.outbox."""
+        """Advance one 1/240 s tick: sample the sensors at t_k, run the board's firmware, then
+        integrate the physics to t_k+1 with what the board commanded. The board's outgoing
+        messages collect in board.outbox."""
         k = self.tick_count
         t_s = k * DT_S
         t_us = self.time_us
         veh, board, w = self.vehicle, self.board, self.world
         s = veh.s
-
-        # Physics, driven by what the board commanded on the previous tick.
-        was_collided = s.collided
-        veh.step(DT_S, board.actuation)
-        if s.collided and not was_collided:
-            self.collisions += 1
-            self._collided_at_tick = k
-            what = "the world's edge" if s.collided_with == -2 else w.obstacles[s.collided_with].kind
-            self._sim_event(f"SIM: collision with {what} at {s.north_m:.1f},{s.east_m:.1f}")
-            if self.config.truth:
-                board.outbox.append(Outgoing(self.truth_message()))
         if s.collided and self.config.on_collision == "reset" and self._collided_at_tick is not None and k - self._collided_at_tick >= TICK_HZ:
             self.reset_pose()
             s = veh.s  # reset replaced the state object
@@ -221,14 +212,27 @@ class Simulation:
             )
             self.lidar_seq += 1
 
+        # Firmware, then the truth of this instant (also the moment the brake engages or lets go).
         board.tick(k, t_us)
-        if self.config.truth and (k - SCHEDULE["nav"][1]) % SCHEDULE["nav"][0] == 0:
+        braking = board.actuation.brake
+        if self.config.truth and ((k - SCHEDULE["nav"][1]) % SCHEDULE["nav"][0] == 0 or braking != self._truth_braking):
             board.outbox.append(Outgoing(self.truth_message()))
+        self._truth_braking = braking
+
+        # Physics over [t_k, t_k+1].
+        was_collided = s.collided
+        veh.step(DT_S, board.actuation)
         self.tick_count = k + 1
+        if s.collided and not was_collided:
+            self.collisions += 1
+            self._collided_at_tick = k
+            what = "the world's edge" if s.collided_with == -2 else w.obstacles[s.collided_with].kind
+            self._sim_event(f"SIM: collision with {what} at {s.north_m:.1f},{s.east_m:.1f}")
+            if self.config.truth:
+                board.outbox.append(Outgoing(self.truth_message()))
         if self.camera_enabled and self.tick_count % self.ticks_per_step == 0:
             # The frame of a control step is taken at its boundary, before the companion's
             # command for that step is awaited (zero latency in lockstep).
-            s = veh.s
             self.peripheral_out.append(
                 self.camera.capture(self.camera_seq, self.time_us, s.north_m, s.east_m, s.yaw_rad, sus.roll, sus.pitch)
             )

@@ -123,14 +123,13 @@ class Vehicle:
                 for fy in (-p.half_width_m, p.half_width_m):
                     if not w.contains(north_m + fx * c - fy * sn, east_m + fx * sn + fy * c):
                         return -2
-        for idx in w.obstacles_near(north_m, east_m):
-            dn = w.obs_n[idx] - north_m
-            de = w.obs_e[idx] - east_m
+        for idx, on, oe, r in w.obstacles_near(north_m, east_m):
+            dn = on - north_m
+            de = oe - east_m
             x = dn * c + de * sn  # obstacle centre in the body frame
             y = -dn * sn + de * c
             cx = -p.rear_overhang_m if x < -p.rear_overhang_m else (p.front_reach_m if x > p.front_reach_m else x)
             cy = -p.half_width_m if y < -p.half_width_m else (p.half_width_m if y > p.half_width_m else y)
-            r = w.obs_r[idx]
             if (x - cx) ** 2 + (y - cy) ** 2 < r * r:
-                return int(idx)
+                return idx
         return None

@@ -92,7 +92,12 @@ class World:
             for bi in range(int(math.floor((o.north_m - r) / _BUCKET_M)), int(math.floor((o.north_m + r) / _BUCKET_M)) + 1):
                 for bj in range(int(math.floor((o.east_m - r) / _BUCKET_M)), int(math.floor((o.east_m + r) / _BUCKET_M)) + 1):
                     self._buckets.setdefault((bi, bj), []).append(idx)
-        self._buckets = {k: tuple(v) for k, v in self._buckets.items()}
+        # Buckets hold (index, north, east, radius) as plain floats: the collision check runs
+        # every tick and numpy scalar access would dominate it.
+        self._buckets = {
+            k: tuple((i, self.obstacles[i].north_m, self.obstacles[i].east_m, self.obstacles[i].radius_m) for i in v)
+            for k, v in self._buckets.items()
+        }
 
     # --- extent -------------------------------------------------------------------------
     @property
@@ -138,8 +143,8 @@ class World:
         i, j = self.cell(north_m, east_m)
         return bool(self.canopy[i, j])
 
-    def obstacles_near(self, north_m: float, east_m: float) -> tuple[int, ...]:
-        """Indices of obstacles that may touch a vehicle whose reference point is here."""
+    def obstacles_near(self, north_m: float, east_m: float) -> tuple[tuple[int, float, float, float], ...]:
+        """(index, north, east, radius) of obstacles that may touch a vehicle whose reference point is here."""
         return self._buckets.get((int(math.floor(north_m / _BUCKET_M)), int(math.floor(east_m / _BUCKET_M))), ())
 
     def mag_disturbance(self, north_m: float, east_m: float) -> tuple[float, float, float]:
@@ -244,24 +249,34 @@ def _noise_field(rng: np.random.Generator, shape: tuple[int, int], res_m: float,
 
 
 def _blob(rng, shape, res_m, n0, e0, north_min, east_min, radius_m, wobble=0.35):
-    """Mask of an irregular blob: a disc whose edge is perturbed by noise."""
+    """Mask of an irregular blob: a slightly elongated disc whose edge is moved in and out by
+    smooth 2D noise at two scales, so it has bays and lobes rather than a regular star."""
     rows, cols = shape
     r_cells = radius_m / res_m
     ci = (n0 - north_min) / res_m
     cj = (e0 - east_min) / res_m
-    pad = int(r_cells * (1 + wobble) + 3)
+    pad = int(r_cells * (1 + 1.6 * wobble) + 3)
     i0, i1 = max(0, int(ci) - pad), min(rows, int(ci) + pad)
     j0, j1 = max(0, int(cj) - pad), min(cols, int(cj) + pad)
     mask = np.zeros(shape, dtype=bool)
-    if i0 >= i1 or j0 >= j1:
-        return mask
-    ii, jj = np.mgrid[i0:i1, j0:j1]
-    ang = np.arctan2(ii - ci, jj - cj)
+    # The layout stream draws the same numbers as before whatever the blob's shape, so the
+    # rest of the world (obstacles, landmarks) does not move when the shape model changes.
     k = rng.integers(3, 6)
     phase = rng.uniform(0, 2 * np.pi, size=3)
-    amp = rng.uniform(0.3, 1.0, size=3) * wobble / 2
-    edge = 1.0 + sum(amp[m] * np.sin((k + m) * ang + phase[m]) for m in range(3))
-    d = np.hypot(ii - ci, jj - cj) / r_cells
+    amp = rng.uniform(0.3, 1.0, size=3)
+    if i0 >= i1 or j0 >= j1:
+        return mask
+    local = np.random.default_rng([int(k), *(int(p * 1e6) for p in phase)])
+    h, w = i1 - i0, j1 - j0
+    coarse = _noise_field(local, (h, w), res_m, radius_m * 1.2)
+    fine = _noise_field(local, (h, w), res_m, radius_m * 0.35)
+    ii, jj = np.mgrid[i0:i1, j0:j1].astype(np.float32)
+    # Elongation along a random axis (amp[0] sets the aspect, phase[0] the axis).
+    ca, sa = math.cos(phase[0]), math.sin(phase[0])
+    u = ((ii - ci) * ca + (jj - cj) * sa) / (1.0 + 0.25 * amp[0])
+    v = (-(ii - ci) * sa + (jj - cj) * ca) * (1.0 + 0.25 * amp[0])
+    d = np.hypot(u, v) / r_cells
+    edge = 1.0 + wobble * (0.8 * amp[1] * coarse + 0.35 * amp[2] * fine)
     mask[i0:i1, j0:j1] = d < edge
     return mask
 

@@ -108,6 +108,8 @@ class MavEndpoint:
                 c[k] = self.gate.counts[k]
         if self.decode_errors:
             c["decode_error"] = self.decode_errors
+        if self.link.counters.kernel_dropped:
+            c["kernel_dropped"] = self.link.counters.kernel_dropped
         return c
 
     def report(self) -> dict:

@@ -31,6 +31,7 @@ class LinkCounters:
     tx_bytes: int = 0
     rx_bytes: int = 0
     tx_errors: int = 0
+    kernel_dropped: int = 0  # datagrams the OS dropped because we read too slowly
 
 
 class Link:
@@ -65,6 +66,13 @@ def _split_host_port(rest: str, url: str) -> tuple[str, int]:
     return host or "0.0.0.0", int(port)
 
 
+# Datagrams read per recv() call: a flood must not stall the loop that reads them (the rest
+# waits in the socket buffer, and what overflows it is lost there, as on a saturated radio).
+MAX_DATAGRAMS_PER_RECV = 256
+# Linux tells, with each datagram, how many the kernel dropped on this socket so far.
+_SO_RXQ_OVFL = 40
+
+
 class UdpInLink(Link):
     """Listens on a port; sends to every peer heard from in the last UDP_PEER_TIMEOUT_S."""
 
@@ -80,6 +88,12 @@ class UdpInLink(Link):
         except OSError as e:
             self.sock.close()
             raise LinkError(f"{self.url}: cannot bind: {e.strerror}") from e
+        self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4 << 20)
+        try:
+            self.sock.setsockopt(socket.SOL_SOCKET, _SO_RXQ_OVFL, 1)
+            self._ovfl = True
+        except OSError:
+            self._ovfl = False
         self.sock.setblocking(False)
         self.peers: dict[tuple, float] = {}
 
@@ -101,9 +115,15 @@ class UdpInLink(Link):
 
     def recv(self) -> list[tuple[Hashable, bytes]]:
         out = []
-        while True:
+        for _ in range(MAX_DATAGRAMS_PER_RECV):
             try:
-                data, addr = self.sock.recvfrom(_RECV_SIZE)
+                if self._ovfl:
+                    data, anc, _flags, addr = self.sock.recvmsg(_RECV_SIZE, 64)
+                    for level, kind, payload in anc:
+                        if level == socket.SOL_SOCKET and kind == _SO_RXQ_OVFL and len(payload) >= 4:
+                            self.counters.kernel_dropped = int.from_bytes(payload[:4], "little")
+                else:
+                    data, addr = self.sock.recvfrom(_RECV_SIZE)
             except (BlockingIOError, InterruptedError):
                 break
             except OSError:
@@ -145,7 +165,7 @@ class UdpOutLink(Link):
 
     def recv(self) -> list[tuple[Hashable, bytes]]:
         out = []
-        while True:
+        for _ in range(MAX_DATAGRAMS_PER_RECV):
             try:
                 data, addr = self.sock.recvfrom(_RECV_SIZE)
             except (BlockingIOError, InterruptedError):

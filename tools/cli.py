@@ -13,6 +13,7 @@ import sys
 COMMANDS = {
     "sim": ("firmware_sim.cli", "run the emulated vehicle (board firmware, sensors, world)"),
     "demo": ("tools.demo", "the main job: the emulated vehicle, end to end"),
+    "log": ("tools.log.cli", "inspect a drive log or an emulator tlog"),
 }
 
 

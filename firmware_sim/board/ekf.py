@@ -2,7 +2,7 @@
 
 A five-state EKF for a ground vehicle whose velocity lies along its heading:
     x = [north_m, east_m, yaw_rad, speed_mps, gyro_z_bias_rad_s]
-predicted at 60 Hz from the gyro, corrected by RTK GPS position and velocity (10 Hz, delayed by
+predicted at 30 Hz from the integrated gyro, corrected by RTK GPS position and velocity (10 Hz, delayed by
 the receiver's lag: innovations are formed against the state history at the fix's epoch), by
 the motor's wheel speed, and by the tilt-compensated magnetometer heading. Every correction is
 gated on its innovation; GPS position that keeps failing the gate for `gps_reset_s` is taken as
@@ -82,7 +82,8 @@ class BoardEkf:
         n, e, yaw, v, bg = x
         w = gyro[2] - bg
         self.yaw_rate = w
-        c, s = math.cos(yaw), math.sin(yaw)
+        # Mid-point heading over the interval: the buggy yaws up to 2 rad/s.
+        c, s = math.cos(yaw + 0.5 * w * dt), math.sin(yaw + 0.5 * w * dt)
         x[0] = n + v * c * dt
         x[1] = e + v * s * dt
         x[2] = wrap_pi(yaw + w * dt)

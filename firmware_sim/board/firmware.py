@@ -26,15 +26,18 @@ from protocol.geo import Home
 from protocol.ids import CustomMode
 
 TICK_HZ = 240
+PREDICT_EVERY = 8
 # Telemetry periods in ticks (SPEC rates) and phase offsets that spread them over ticks.
 SCHEDULE = {
     "imu": (4, 0),  # HIGHRES_IMU 60 Hz
+    "predict": (8, 0),  # EKF prediction 30 Hz, from the integrated gyro
     "nav": (8, 1),  # ATTITUDE, LOCAL_POSITION_NED, GLOBAL_POSITION_INT 30 Hz
     "rc": (48, 2),  # RC_CHANNELS 5 Hz
     "est": (48, 26),  # ESTIMATOR_STATUS 5 Hz
     "sys": (240, 3),  # HEARTBEAT, SYS_STATUS 1 Hz
     "wheel": (8, 5),  # wheel-speed fusion 30 Hz
     "mag": (24, 7),  # compass heading fusion 10 Hz
+    "home": (2400, 4),  # HOME_POSITION every 10 s (and on request)
 }
 SENSORS = (
     mav.MAV_SYS_STATUS_SENSOR_3D_GYRO
@@ -99,6 +102,7 @@ class Board:
         self.state = BoardState()
         self.tick_count = 0
         self.now_us = 0
+        self.utc_us = 0  # set by whoever runs the board (its GPS would give it on the vehicle)
         self.outbox: list[Outgoing] = []
         self.peers: dict[tuple[int, int], Peer] = {}
         self.link_health = LinkHealth()
@@ -106,6 +110,8 @@ class Board:
         # Sensor accumulators between HIGHRES_IMU samples.
         self._acc_sum = [0.0] * 6
         self._acc_n = 0
+        self._pred_sum = [0.0] * 6
+        self._pred_n = 0
         self._imu_last = (0.0, 0.0, -9.8, 0.0, 0.0, 0.0)
         self._mag = (0.2, 0.0, 0.5)
         self._wheel_speed = 0.0
@@ -218,7 +224,7 @@ class Board:
             self.outbox.append(Outgoing(mav.MAVLink_mission_count_message(src[0], src[1], 0, msg.mission_type), link))
         elif t == "TIMESYNC":
             if msg.tc1 == 0:
-                self.outbox.append(Outgoing(mav.MAVLink_timesync_message(self.now_us * 1000, msg.ts1, src[0], src[1]), link))
+                self.outbox.append(Outgoing(mav.MAVLink_timesync_message(tc1=self.now_us * 1000, ts1=msg.ts1), link))
 
     def _param_value(self, name: str, index: int):
         return mav.MAVLink_param_value_message(
@@ -248,8 +254,9 @@ class Board:
                 self._ack(c, mav.MAV_RESULT_DENIED, peer, link)
                 return
             self._set_mode(int(msg.param2), peer, link, ack_command=c)
-        elif c in (mav.MAV_CMD_REQUEST_MESSAGE, mav.MAV_CMD_SET_MESSAGE_INTERVAL, mav.MAV_CMD_REQUEST_AUTOPILOT_CAPABILITIES):
-            self._ack(c, mav.MAV_RESULT_UNSUPPORTED, peer, link)
+        elif c == mav.MAV_CMD_REQUEST_MESSAGE and int(msg.param1) == mav.MAVLINK_MSG_ID_HOME_POSITION:
+            self._ack(c, mav.MAV_RESULT_ACCEPTED, peer, link)
+            self.outbox.append(Outgoing(self._home_position(), link))
         else:
             self._ack(c, mav.MAV_RESULT_UNSUPPORTED, peer, link)
 
@@ -314,13 +321,21 @@ class Board:
                 ekf.fuse_gps(now_us, fix.time_usec, n, e, fix.vel_n_mps, fix.vel_e_mps, fix.h_acc_m, fix.vel_acc_mps, d)
             self.outbox.append(Outgoing(self._gps_raw(fix)))
         self._gps_pending.clear()
-        if (k - SCHEDULE["imu"][1]) % SCHEDULE["imu"][0] == 0 and self._acc_n:
+        if k % 4 == 0 and self._acc_n:  # HIGHRES_IMU: the mean of the 240 Hz samples (anti-aliasing)
             n = self._acc_n
             avg = [v / n for v in self._acc_sum]
-            ekf.predict(now_us, n * dt, (avg[3], avg[4], avg[5]), (avg[0], avg[1], avg[2]))
             self.outbox.append(Outgoing(self._highres_imu(avg)))
+            ps = self._pred_sum
+            for i in range(6):
+                ps[i] += self._acc_sum[i]
+            self._pred_n += n
             self._acc_sum = [0.0] * 6
             self._acc_n = 0
+            if k % PREDICT_EVERY == 0:
+                n = self._pred_n
+                ekf.predict(now_us, n * dt, (ps[3] / n, ps[4] / n, ps[5] / n), (ps[0] / n, ps[1] / n, ps[2] / n))
+                self._pred_sum = [0.0] * 6
+                self._pred_n = 0
         if (k - SCHEDULE["wheel"][1]) % SCHEDULE["wheel"][0] == 0:
             ekf.fuse_wheel_speed(self._wheel_speed)
         if (k - SCHEDULE["mag"][1]) % SCHEDULE["mag"][0] == 0:
@@ -333,7 +348,7 @@ class Board:
         self.battery_used_mah += (0.2 + 8.0 * self.actuation.throttle * (not self.actuation.brake)) * dt / 3.6
 
         if (k - SCHEDULE["nav"][1]) % SCHEDULE["nav"][0] == 0:
-            self.outbox.extend(Outgoing(m) for m in self._nav_messages())
+            self.outbox.extend(self._nav_messages())
         if (k - SCHEDULE["rc"][1]) % SCHEDULE["rc"][0] == 0:
             self.outbox.append(Outgoing(self._rc_channels()))
         if (k - SCHEDULE["est"][1]) % SCHEDULE["est"][0] == 0:
@@ -341,6 +356,9 @@ class Board:
         if (k - SCHEDULE["sys"][1]) % SCHEDULE["sys"][0] == 0:
             self.outbox.append(Outgoing(self._heartbeat()))
             self.outbox.append(Outgoing(self._sys_status()))
+            self.outbox.append(Outgoing(self.system_time()))
+        if (k - SCHEDULE["home"][1]) % SCHEDULE["home"][0] == 0:
+            self.outbox.append(Outgoing(self._home_position()))
 
     # --- who drives ---------------------------------------------------------------------
     def _remote_channels(self) -> list[int] | None:
@@ -381,9 +399,10 @@ class Board:
         peer = self.peers.get(self.state.controller) if self.state.controller else None
         if peer is None:
             return True
-        return (self.now_us - peer.last_command_us) * 1e-6 > self.params.cmd_timeout_s or (
+        # ">=": the brake engages no later than the timeout after the newest command.
+        return (self.now_us - peer.last_command_us) * 1e-6 >= self.params.cmd_timeout_s or (
             self.now_us - peer.last_heartbeat_us
-        ) * 1e-6 > self.params.hb_timeout_s
+        ) * 1e-6 >= self.params.hb_timeout_s
 
     def _arbitrate(self) -> None:
         st, p = self.state, self.params
@@ -407,8 +426,8 @@ class Board:
                 st.override_active = True
                 self.drive_stats["overrides"] += 1
                 self._event(mav.MAV_SEVERITY_WARNING, "REMOTE OVERRIDE: remote took control, mode MANUAL")
-            elif cmd_age > p.cmd_timeout_s or hb_age > p.hb_timeout_s:
-                what = f"MANUAL_CONTROL {cmd_age:.2f} s old" if cmd_age > p.cmd_timeout_s else f"HEARTBEAT {hb_age:.2f} s old"
+            elif cmd_age >= p.cmd_timeout_s or hb_age >= p.hb_timeout_s:
+                what = f"MANUAL_CONTROL {cmd_age:.2f} s old" if cmd_age >= p.cmd_timeout_s else f"HEARTBEAT {hb_age:.2f} s old"
                 st.failsafe = f"companion stale: {what}"
                 st.mode = CustomMode.HOLD
                 self.drive_stats["failsafes"] += 1
@@ -497,6 +516,18 @@ class Board:
             status = mav.MAV_STATE_ACTIVE if st.armed else mav.MAV_STATE_STANDBY
         return mav.MAVLink_heartbeat_message(mav.MAV_TYPE_GROUND_ROVER, mav.MAV_AUTOPILOT_GENERIC, base, int(st.mode), status, 3)
 
+    def system_time(self, utc_us: int = 0):
+        """SYSTEM_TIME; in lockstep the emulator also sends it at every control step boundary,
+        as the cue that the board is waiting for that step's command."""
+        return mav.MAVLink_system_time_message(utc_us or self.utc_us, self.now_us // 1000)
+
+    def _home_position(self):
+        h = self.home
+        return mav.MAVLink_home_position_message(
+            int(round(h.lat_deg * 1e7)), int(round(h.lon_deg * 1e7)), int(round(h.alt_m * 1000)), 0.0, 0.0, 0.0,
+            [1.0, 0.0, 0.0, 0.0], 0.0, 0.0, 0.0, self.now_us,
+        )
+
     def _sys_status(self):
         ekf = self.ekf
         health = SENSORS
@@ -512,8 +543,11 @@ class Board:
         remaining = int(max(0, 100 - self.battery_used_mah / 50))
         u16 = lambda v: int(min(v, 0xFFFF))  # noqa: E731 (counters saturate in the message)
         return mav.MAVLink_sys_status_message(
-            SENSORS, SENSORS, health, 250, voltage_mv, 1500, drop_rate, u16(lh.dropped),
-            u16(lh.signing_rejected[0]), u16(lh.signing_rejected[1]), u16(lh.signing_rejected[2]), 0, remaining,
+            onboard_control_sensors_present=SENSORS, onboard_control_sensors_enabled=SENSORS,
+            onboard_control_sensors_health=health, load=250, voltage_battery=voltage_mv, current_battery=1500,
+            battery_remaining=remaining, drop_rate_comm=drop_rate, errors_comm=u16(lh.dropped),
+            errors_count1=u16(lh.signing_rejected[0]), errors_count2=u16(lh.signing_rejected[1]),
+            errors_count3=u16(lh.signing_rejected[2]), errors_count4=0,
         )
 
     def _highres_imu(self, avg: list[float]):
@@ -523,21 +557,24 @@ class Board:
             self.now_us, avg[0], avg[1], avg[2], avg[3], avg[4], avg[5], m[0], m[1], m[2], 1013.25, 0.0, 0.0, 30.0, fields, 0
         )
 
-    def _nav_messages(self):
+    def _nav_messages(self) -> list[Outgoing]:
         ekf = self.ekf
         ms = self.now_us // 1000
+        att = Outgoing(mav.MAVLink_attitude_message(ms, ekf.roll, ekf.pitch, ekf.x[2], self._imu_last[3], self._imu_last[4], ekf.yaw_rate))
+        if not ekf.initialized:
+            return [att]  # no position before the estimator has an origin fix
         n, e, yaw, v, _ = ekf.x
         vn, ve = v * math.cos(yaw), v * math.sin(yaw)
         lat, lon, alt = self.home.ned_to_lla(n, e, ekf.z_m)
         hdg = int(math.degrees(yaw) % 360.0 * 100) % 36000
-        return (
-            mav.MAVLink_attitude_message(ms, ekf.roll, ekf.pitch, yaw, self._imu_last[3], self._imu_last[4], ekf.yaw_rate),
-            mav.MAVLink_local_position_ned_message(ms, n, e, ekf.z_m, vn, ve, 0.0),
-            mav.MAVLink_global_position_int_message(
+        return [
+            att,
+            Outgoing(mav.MAVLink_local_position_ned_message(ms, n, e, ekf.z_m, vn, ve, 0.0)),
+            Outgoing(mav.MAVLink_global_position_int_message(
                 ms, int(round(lat * 1e7)), int(round(lon * 1e7)), int(round(alt * 1000)), int(round(-ekf.z_m * 1000)),
                 int(round(vn * 100)), int(round(ve * 100)), 0, hdg,
-            ),
-        )
+            )),
+        ]
 
     def _gps_raw(self, f: GpsFix):
         speed = math.hypot(f.vel_n_mps, f.vel_e_mps)

@@ -6560,7 +6560,8 @@ MAVLINK_MSG_ID_HEARTBEAT = 0
 class MAVLink_offroad_truth_message(MAVLink_message):
     """
     Emulator ground truth of the vehicle, at the board's telemetry
-    rate and on every collision and reset. Sent only by the emulator.
+    rate (30 Hz), when the brake engages or releases, and on every
+    collision and reset. Sent only by the emulator.
     """
 
     id = MAVLINK_MSG_ID_OFFROAD_TRUTH
@@ -17288,7 +17289,8 @@ class MAVLink(object):
     def offroad_truth_encode(self, time_usec: int, x: float, y: float, yaw: float, speed: float, steer: float, roughness: float, reset_count: int, terrain_class: int, flags: int) -> MAVLink_offroad_truth_message:
         """
         Emulator ground truth of the vehicle, at the board's telemetry rate
-        and on every collision and reset. Sent only by the emulator.
+        (30 Hz), when the brake engages or releases, and on every
+        collision and reset. Sent only by the emulator.
 
         time_usec                 : Board boot time of this state. [us] (type:uint64_t)
         x                         : True north position in the local NED frame. [m] (type:float)
@@ -17307,7 +17309,8 @@ class MAVLink(object):
     def offroad_truth_send(self, time_usec: int, x: float, y: float, yaw: float, speed: float, steer: float, roughness: float, reset_count: int, terrain_class: int, flags: int, force_mavlink1: bool = False) -> None:
         """
         Emulator ground truth of the vehicle, at the board's telemetry rate
-        and on every collision and reset. Sent only by the emulator.
+        (30 Hz), when the brake engages or releases, and on every
+        collision and reset. Sent only by the emulator.
 
         time_usec                 : Board boot time of this state. [us] (type:uint64_t)
         x                         : True north position in the local NED frame. [m] (type:float)

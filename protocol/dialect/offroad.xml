@@ -31,7 +31,7 @@
   </enums>
   <messages>
     <message id="52500" name="OFFROAD_TRUTH">
-      <description>Emulator ground truth of the vehicle, at the board's telemetry rate and on every collision and reset. Sent only by the emulator.</description>
+      <description>Emulator ground truth of the vehicle, at the board's telemetry rate (30 Hz), when the brake engages or releases, and on every collision and reset. Sent only by the emulator.</description>
       <field type="uint64_t" name="time_usec" units="us">Board boot time of this state.</field>
       <field type="float" name="x" units="m">True north position in the local NED frame.</field>
       <field type="float" name="y" units="m">True east position in the local NED frame.</field>

@@ -1,0 +1,34 @@
+import os
+import socket
+import sys
+from pathlib import Path
+
+import pytest
+
+# pymavlink parses MAVLink 2 only when this is set before it is imported.
+os.environ.setdefault("MAVLINK20", "1")
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def free_port(kind: int = socket.SOCK_DGRAM) -> int:
+    s = socket.socket(socket.AF_INET, kind)
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+@pytest.fixture
+def udp_port() -> int:
+    return free_port(socket.SOCK_DGRAM)
+
+
+@pytest.fixture
+def tcp_port() -> int:
+    return free_port(socket.SOCK_STREAM)
+
+
+def offroad_cmd(*args: str) -> list[str]:
+    """Command line running the installed `offroad` entry point with this interpreter."""
+    return [sys.executable, "-m", "tools.cli", *args]

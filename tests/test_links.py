@@ -1,0 +1,99 @@
+import os
+import time
+
+import pytest
+
+from protocol.dialect import mavlink
+from protocol.endpoint import MavEndpoint
+from protocol.links import LinkError, MemoryLink, SerialLink, open_link
+
+
+def frames(n=5):
+    m = mavlink.MAVLink(None, 1, 1)
+    out = []
+    for i in range(n):
+        m.seq = i
+        out.append(mavlink.MAVLink_heartbeat_message(10, 0, 0, i, 3, 3).pack(m))
+    return out
+
+
+def drain(link, want, timeout=2.0):
+    got = b""
+    end = time.monotonic() + timeout
+    while len(got) < want and time.monotonic() < end:
+        for _src, data in link.recv():
+            got += data
+        time.sleep(0.005)
+    return got
+
+
+def test_udp_in_out_carry_the_same_bytes(udp_port):
+    server = open_link(f"udpin:127.0.0.1:{udp_port}")
+    client = open_link(f"udpout:127.0.0.1:{udp_port}")
+    try:
+        data = frames()
+        for f in data:
+            client.send(f)
+        assert drain(server, sum(map(len, data))) == b"".join(data)
+        for f in data:  # the server answers every peer it heard
+            server.send(f)
+        assert drain(client, sum(map(len, data))) == b"".join(data)
+    finally:
+        server.close()
+        client.close()
+
+
+def test_tcp_in_and_client(tcp_port):
+    server = open_link(f"tcpin:127.0.0.1:{tcp_port}")
+    client = open_link(f"tcp:127.0.0.1:{tcp_port}")
+    try:
+        data = b"".join(frames())
+        client.send(data)
+        assert drain(server, len(data)) == data
+        server.send(data)
+        assert drain(client, len(data)) == data
+    finally:
+        client.close()
+        server.close()
+
+
+def test_serial_over_a_pty_pair():
+    master, slave = os.openpty()
+    link = SerialLink(os.ttyname(slave), 921600)
+    try:
+        data = b"".join(frames())
+        link.send(data)
+        got = b""
+        end = time.monotonic() + 2
+        while len(got) < len(data) and time.monotonic() < end:
+            got += os.read(master, 4096)
+        assert got == data
+        os.write(master, data)
+        assert drain(link, len(data)) == data
+        # The endpoint on top decodes the same frames from the UART byte stream.
+        os.write(master, data[:7])
+        os.write(master, data[7:])
+        ep = MavEndpoint(link, 1, 191)
+        time.sleep(0.05)
+        msgs = ep.receive()
+        assert [r.msg.custom_mode for r in msgs] == list(range(5))
+    finally:
+        link.close()
+        os.close(master)
+        os.close(slave)
+
+
+def test_memory_pair_and_endpoint_counts_drops():
+    a, b = MemoryLink.pair()
+    tx, rx = MavEndpoint(a, 1, 1), MavEndpoint(b, 2, 1)
+    tx.send(mavlink.MAVLink_heartbeat_message(10, 0, 0, 0, 3, 3))
+    a.send(b"\xfd\x09\x00\x00\x00")  # a truncated datagram
+    msgs = rx.receive()
+    assert [r.msg.get_type() for r in msgs] == ["HEARTBEAT"]
+    assert rx.dropped()["truncated"] == 1
+
+
+def test_bad_connection_strings():
+    for url in ("bogus", "udpin:127.0.0.1", "udpout:host:notaport", "/dev/does-not-exist-offroad"):
+        with pytest.raises(LinkError):
+            open_link(url)

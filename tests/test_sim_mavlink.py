@@ -1,0 +1,328 @@
+"""`offroad sim` as a separate process, driven by a plain pymavlink client (tests/mavclient.py):
+the board's telemetry and rates, steering sign, remote override, failsafe, signing and hostile
+input (the emulated vehicle issue's points 1-5)."""
+
+from __future__ import annotations
+
+import json
+import math
+import random
+import socket
+import time
+
+import numpy as np
+import pytest
+from mavclient import Client, SimProcess
+
+from firmware_sim.world import load_world
+
+SPEEDUP = 2.0
+
+
+def open_start(world="train", clearance=8.0) -> str:
+    """An open spot (no canopy overhead, room around) for tests that turn in circles."""
+    w = load_world(world)
+    rng = np.random.default_rng(4)
+    for _ in range(5000):
+        n, e, _ = w.sample_free_pose(rng, clearance_m=clearance, edge_margin_m=15)
+        i, j = w.cell(n, e)
+        r = int(6 / w.resolution_m)
+        if not w.canopy[max(0, i - r) : i + r, max(0, j - r) : j + r].any() and not w.grass[i, j]:
+            return f"{n:.2f},{e:.2f},0"
+    raise RuntimeError("no open start")
+
+
+START = open_start()
+
+
+@pytest.fixture
+def sim(tmp_path, udp_port):
+    procs = []
+
+    def start(*extra: str) -> tuple[SimProcess, str]:
+        p = SimProcess(["--world", "train", "--seed", "3", "--link", f"udpin:127.0.0.1:{udp_port}", "--no-gcs", "--no-peripherals",
+                        f"--start={START}", "--status-period", "0", "--report", str(tmp_path / "report.json"), *extra],
+                       tmp_path / f"sim{len(procs)}.log")
+        procs.append(p)
+        return p, f"udpout:127.0.0.1:{udp_port}"
+
+    yield start
+    for p in procs:
+        p.stop()
+
+
+def report(tmp_path) -> dict:
+    return json.loads((tmp_path / "report.json").read_text())
+
+
+def yaw_of(msgs):
+    return [(m.time_boot_ms, m.yaw) for m in msgs if m.get_type() == "ATTITUDE"]
+
+
+def turned(msgs) -> float:
+    """Total yaw change (rad, + clockwise) over the ATTITUDE samples."""
+    ys = [y for _, y in yaw_of(msgs)]
+    return sum(((b - a + math.pi) % (2 * math.pi)) - math.pi for a, b in zip(ys, ys[1:]))
+
+
+def test_telemetry_rates_rover_type_and_rtk_fixed(sim):
+    proc, url = sim("--speedup", str(SPEEDUP))
+    c = Client(url, sysid=255, compid=190, mav_type=6)  # a ground station
+    c.heartbeat()
+    c.pump(4.0)  # let the GPS converge to RTK fixed
+    msgs = c.pump(10.0)
+    c.close()
+    by = {}
+    for m in msgs:
+        by.setdefault(m.get_type(), []).append(m)
+    stamp = {"HIGHRES_IMU": lambda m: m.time_usec / 1e6, "ATTITUDE": lambda m: m.time_boot_ms / 1e3,
+             "LOCAL_POSITION_NED": lambda m: m.time_boot_ms / 1e3, "GLOBAL_POSITION_INT": lambda m: m.time_boot_ms / 1e3,
+             "GPS_RAW_INT": lambda m: m.time_usec / 1e6, "RC_CHANNELS": lambda m: m.time_boot_ms / 1e3,
+             "ESTIMATOR_STATUS": lambda m: m.time_usec / 1e6,
+             "HEARTBEAT": lambda m: m._arrival * SPEEDUP, "SYS_STATUS": lambda m: m._arrival * SPEEDUP}
+    expected = {"HIGHRES_IMU": 60, "ATTITUDE": 30, "LOCAL_POSITION_NED": 30, "GLOBAL_POSITION_INT": 30, "GPS_RAW_INT": 10,
+                "RC_CHANNELS": 5, "ESTIMATOR_STATUS": 5, "HEARTBEAT": 1, "SYS_STATUS": 1}
+    rates = {}
+    for name, hz in expected.items():
+        ts = sorted(stamp[name](m) for m in by.get(name, []))
+        assert len(ts) >= 10, f"{name}: only {len(ts)} messages"
+        rates[name] = (len(ts) - 1) / (ts[-1] - ts[0])
+        assert abs(rates[name] - hz) <= 0.1 * hz, f"{name} at {rates[name]:.2f} Hz, SPEC says {hz}"
+    hb = by["HEARTBEAT"][-1]
+    assert hb.type == 10 and hb.get_srcSystem() == 1  # MAV_TYPE_GROUND_ROVER
+    assert by["GPS_RAW_INT"][-1].fix_type == 6  # RTK fixed in the open
+    print("rates", json.dumps({k: round(v, 3) for k, v in rates.items()}))
+
+
+def engage(c: Client) -> None:
+    c.drive(1.0, 0, 0)  # fresh heartbeats and commands first (the board requires them)
+    c.arm()
+    c.drive(0.5, 0, 0)
+    c.engage()
+    c.drive(0.5, 0, 0)
+    assert c.last("HEARTBEAT").custom_mode == 15, c.texts()
+
+
+def test_manual_control_steers_with_spec_sign_and_remote_overrides(sim):
+    proc, url = sim("--speedup", str(SPEEDUP))
+    c = Client(url)
+    c.pump(3.0)
+    engage(c)
+    right = c.drive(3.0, steer=+700)
+    left = c.drive(3.0, steer=-700)
+    assert turned(right[10:]) > 1.0 and turned(left[10:]) < -1.0  # + is right: yaw grows clockwise
+    speeds = [m.vx for m in right if m.get_type() == "GLOBAL_POSITION_INT"]
+    assert max(math.hypot(m.vx, m.vy) for m in right if m.get_type() == "GLOBAL_POSITION_INT") > 150  # cm/s
+    # The hand-held remote (RC override from a ground station) takes over at once.
+    gcs = Client(url, sysid=255, compid=190, mav_type=6)
+    gcs.heartbeat()
+    got = []
+    end = time.monotonic() + 3.0
+    while time.monotonic() < end:
+        gcs.rc_override(1000, 1800)  # full left, forward
+        got += c.drive(0.1, steer=+1000)  # the companion keeps asking for full right
+    assert any("REMOTE OVERRIDE" in t for t in c.texts())
+    assert c.last("HEARTBEAT").custom_mode == 0  # MANUAL
+    assert turned(got[15:]) < -1.0
+    gcs.close()
+    c.close()
+    assert speeds
+
+
+def test_failsafe_brakes_within_half_a_second_and_needs_reengage(sim, tmp_path):
+    tlog = tmp_path / "fs.tlog"
+    proc, url = sim("--speedup", "1", "--tlog", str(tlog))
+    c = Client(url)
+    c.pump(3.0)
+    engage(c)
+    c.drive(2.0, steer=200)
+    c.pump(2.0)  # the companion stops
+    assert any("FAILSAFE" in t for t in c.texts())
+    # Fresh commands alone do not move it...
+    c.drive(2.0, steer=0)
+    assert c.last("HEARTBEAT").custom_mode == 4
+    # ...a re-engage does.
+    c.engage()
+    c.drive(2.0, steer=0)
+    assert c.last("HEARTBEAT").custom_mode == 15
+    c.close()
+    proc.stop()
+    # Measure on the emulator's own clock: the last command before the gap, and braking.
+    from protocol.tlog import read_tlog
+
+    recs = [r for r in read_tlog(tlog) if r.msg is not None]
+    mc = [r.unix_us for r in recs if r.msg.get_type() == "MANUAL_CONTROL"]
+    gap = max(range(1, len(mc)), key=lambda i: mc[i] - mc[i - 1])
+    last_cmd = mc[gap - 1]
+    truth = [(r.unix_us, r.msg) for r in recs if r.msg.get_type() == "OFFROAD_TRUTH" and last_cmd <= r.unix_us < mc[gap]]
+    brake_at = next(t for t, m in truth if m.flags & 8)
+    stopped_at = next(t for t, m in truth if m.speed == 0.0)
+    reengaged = [(r.unix_us, r.msg) for r in recs if r.msg.get_type() == "OFFROAD_TRUTH" and r.unix_us > mc[gap] + 2_500_000]
+    assert (brake_at - last_cmd) / 1e6 <= 0.5  # truth is also sent the instant the brake engages
+    assert (stopped_at - brake_at) / 1e6 < 1.0
+    assert max(m.speed for _, m in reengaged) > 1.0
+    print(f"braking {(brake_at - last_cmd) / 1e6:.3f} s after the last command, stopped {(stopped_at - brake_at) / 1e6:.3f} s later")
+
+
+def test_required_signing_drops_unsigned_wrong_key_and_replays(sim, tmp_path):
+    key = bytes(range(32))
+    (tmp_path / "key").write_text(key.hex())
+    proc, url = sim("--speedup", "2", "--signing-key", str(tmp_path / "key"), "--require-signing")
+    good = Client(url, key=key)
+    good.pump(3.0)
+    good.arm()
+    good.drive(1.0, 0, 0)
+    arm_frames = [f for f in good.sent_frames if f[7] == 76]  # COMMAND_LONG, signed
+    good.disarm()
+    good.drive(1.0, 0, 0)
+    assert good.last("HEARTBEAT").base_mode & 128 == 0  # disarmed again
+    bad = Client(url, sysid=1, compid=192)  # unsigned
+    bad.drive(1.0, 0, 0)
+    bad.arm()
+    wrong = Client(url, sysid=1, compid=193, key=bytes(32))
+    wrong.drive(1.0, 0, 0)
+    wrong.arm()
+    raw = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    host, port = url.split(":")[1], int(url.split(":")[2])
+    for f in arm_frames:  # replay the good client's signed ARM
+        raw.sendto(f, (host, port))
+    good.drive(2.0, 0, 0)
+    assert good.last("HEARTBEAT").base_mode & 128 == 0, good.texts()  # nothing armed it
+    st = good.last("SYS_STATUS")
+    assert st.errors_count1 > 0 and st.errors_count2 > 0 and st.errors_count3 > 0  # unsigned, bad signature, replayed
+    # Correctly signed commands work.
+    good.arm()
+    good.drive(1.0, 0, 0)
+    assert good.last("HEARTBEAT").base_mode & 128
+    for cl in (good, bad, wrong):
+        cl.close()
+    raw.close()
+    proc.stop()
+    counts = report(tmp_path)["links"][0]["dropped"]
+    assert counts["unsigned_rejected"] > 0 and counts["bad_signature"] > 0 and counts["replayed"] >= len(arm_frames)
+
+
+def mutated_datagrams(n: int, seed: int = 0):
+    """Random and mutated MAVLink: truncated, bad CRC, bad length, unknown ids, garbage."""
+    from pymavlink.dialects.v20 import common as m
+
+    mav = m.MAVLink(None, 7, 7)
+    seeds = [
+        m.MAVLink_heartbeat_message(6, 8, 0, 0, 0, 3).pack(mav),
+        m.MAVLink_manual_control_message(1, 0, 900, 1000, 0, 0).pack(mav),
+        m.MAVLink_command_long_message(1, 1, 400, 0, 1, 0, 0, 0, 0, 0, 0).pack(mav),
+        m.MAVLink_command_long_message(1, 1, 176, 0, 1, 15, 0, 0, 0, 0, 0).pack(mav),
+        m.MAVLink_rc_channels_override_message(1, 1, 2000, 0, 2000, 0, 0, 0, 0, 0).pack(mav),
+    ]
+    rng = random.Random(seed)
+    for i in range(n):
+        f = bytearray(rng.choice(seeds))
+        kind = i % 6
+        if kind == 0:
+            f = f[: rng.randint(1, len(f) - 1)]  # truncated
+        elif kind == 1:
+            f[rng.randint(10, len(f) - 1)] ^= 1 << rng.randint(0, 7)  # payload or CRC bit flip
+        elif kind == 2:
+            f[1] = rng.choice([v for v in (0, 255, rng.randint(1, 254)) if v != f[1]])  # bad length
+        elif kind == 3:
+            f[7], f[8], f[9] = rng.randint(0, 255), rng.randint(100, 255), rng.randint(0, 255)  # unknown id
+        elif kind == 4:
+            f = bytearray(rng.randbytes(rng.randint(1, 300)))  # garbage
+        else:
+            f[rng.randint(1, len(f) - 1)] ^= 0xFF  # a broken frame...
+            f = f + bytearray(rng.randbytes(rng.randint(1, 20)))  # ...with junk after it
+        yield bytes(f)
+
+
+FLOOD = """
+import random, socket, sys
+sys.path.insert(0, sys.argv[3])
+from test_sim_mavlink import mutated_datagrams
+raw = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+n = 0
+for d in mutated_datagrams(int(sys.argv[2])):
+    raw.sendto(d, ("127.0.0.1", int(sys.argv[1])))
+    n += 1
+print(n)
+"""
+
+
+class KernelStampedMonitor:
+    """A ground station whose receive times are the kernel's (SO_TIMESTAMP), so a busy test
+    machine cannot make the emulator's heartbeats look late or bunched."""
+
+    SO_TIMESTAMP = getattr(socket, "SO_TIMESTAMP", 29)  # Linux; the ancillary data is a timeval
+
+    def __init__(self, port: int):
+        from pymavlink.dialects.v20 import common
+
+        self.mavlink = common
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.sock.setsockopt(socket.SOL_SOCKET, self.SO_TIMESTAMP, 1)
+        self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 8 << 20)
+        self.sock.setblocking(False)
+        self.dest = ("127.0.0.1", port)
+        self.mav = common.MAVLink(None, 255, 190)
+        self.parser = common.MAVLink(None, 0, 0)
+        self.received = []  # (kernel time s, msg)
+
+    def heartbeat(self) -> None:
+        self.sock.sendto(self.mav.heartbeat_encode(6, 8, 0, 0, 0).pack(self.mav), self.dest)
+
+    def pump(self, seconds: float) -> None:
+        import select
+        import struct
+
+        end = time.monotonic() + seconds
+        next_hb = 0.0
+        while time.monotonic() < end:
+            if time.monotonic() >= next_hb:
+                self.heartbeat()
+                next_hb = time.monotonic() + 1.0
+            select.select([self.sock], [], [], 0.05)
+            while True:
+                try:
+                    data, anc, _flags, _addr = self.sock.recvmsg(65536, 1024)
+                except BlockingIOError:
+                    break
+                sec, usec = next(struct.unpack("qq", d[:16]) for _lvl, typ, d in anc if typ == self.SO_TIMESTAMP)
+                for m in self.parser.parse_buffer(data) or []:
+                    self.received.append((sec + usec * 1e-6, m))
+
+    def of_type(self, t: str) -> list:
+        return [(ts, m) for ts, m in self.received if m.get_type() == t]
+
+
+def test_hostile_datagrams_do_not_crash_or_delay_heartbeats(sim, tmp_path):
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    proc, url = sim("--speedup", "1")
+    port = int(url.split(":")[2])
+    mon = KernelStampedMonitor(port)
+    mon.pump(3.0)
+    flood = subprocess.Popen([sys.executable, "-c", FLOOD, str(port), "100000", str(Path(__file__).parent)], stdout=subprocess.PIPE, text=True)
+    t_flood = time.monotonic()
+    while flood.poll() is None:
+        mon.pump(0.2)
+    flood_s = time.monotonic() - t_flood
+    mon.pump(3.0)
+    sent = int(flood.stdout.read())
+    hbs = [ts for ts, _ in mon.of_type("HEARTBEAT")]
+    gaps = np.diff(hbs)
+    assert proc.p.poll() is None, "the emulator died"
+    assert sent == 100_000 and len(hbs) >= 6
+    assert gaps.max() < 1.1 and gaps.min() > 0.9, gaps  # on time (1 Hz) throughout the flood
+    st = mon.of_type("SYS_STATUS")[-1][1]
+    assert st.errors_comm > 1000  # counted, and reported
+    assert mon.of_type("HEARTBEAT")[-1][1].base_mode & 128 == 0  # nothing armed it
+    mon.sock.close()
+    proc.stop()
+    rep = report(tmp_path)
+    dropped = rep["links"][0]["dropped"]
+    for reason in ("bad_crc", "truncated", "unknown_id", "bad_length"):
+        assert dropped.get(reason, 0) > 0, dropped
+    assert rep["handler_errors"] == 0
+    print(f"flood of {sent} datagrams in {flood_s:.1f} s; dropped {dropped}; heartbeat gaps {gaps.min():.3f}..{gaps.max():.3f} s;"
+          f" realtime slips {rep['realtime_slips']}")

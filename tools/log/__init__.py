@@ -1,0 +1,1 @@
+"""`offroad log`: inspect what a drive or an emulator run recorded."""
