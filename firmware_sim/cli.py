@@ -41,6 +41,8 @@ def build_parser() -> argparse.ArgumentParser:
     clock = ap.add_mutually_exclusive_group()
     clock.add_argument("--lockstep", action="store_true", help="simulated time, as fast as the CPU allows; deterministic")
     clock.add_argument("--speedup", type=float, default=1.0, metavar="N", help="realtime, N times the wall clock [1]")
+    ap.add_argument("--wait-companion", type=float, default=0.0, metavar="S",
+                    help="lockstep: hold simulated time at zero until an on-board computer heartbeats (up to S wall seconds)")
     ap.add_argument("--duration", type=float, default=None, metavar="S", help="stop after S simulated seconds")
     ap.add_argument("--signing-key", metavar="FILE", help="MAVLink 2 signing key (64 hex digits, 32 bytes, or a passphrase)")
     ap.add_argument("--require-signing", action="store_true", help="drop every unsigned or badly signed message")
@@ -105,7 +107,10 @@ def main(argv: list[str] | None = None) -> int:
     sim = Simulation(config, world=world)
     tlog = TlogWriter(args.tlog) if args.tlog else None
     runner = SimRunner(
-        sim, endpoints, RunnerConfig(lockstep=args.lockstep, speedup=args.speedup, duration_s=args.duration, status_period_s=args.status_period),
+        sim, endpoints, RunnerConfig(
+            lockstep=args.lockstep, speedup=args.speedup, duration_s=args.duration, status_period_s=args.status_period,
+            wait_companion_s=args.wait_companion,
+        ),
         tlog=tlog, peripherals=peripherals,
     )
     install_signal_handlers(runner)

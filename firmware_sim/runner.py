@@ -28,6 +28,7 @@ from protocol.links import Link, wait_readable
 from protocol.peripheral import CameraFrame, LidarScan, encode_camera, encode_lidar
 from protocol.tlog import TlogWriter
 
+ONBOARD_CONTROLLER = 18  # MAV_TYPE_ONBOARD_CONTROLLER
 # Lockstep runs stamp their tlog from this origin (2026-01-01T00:00:00Z) plus simulated time.
 LOCKSTEP_EPOCH_UNIX_US = 1767225600 * 1_000_000
 
@@ -39,6 +40,7 @@ class RunnerConfig:
     duration_s: float | None = None
     status_period_s: float = 5.0  # console status line, in simulated seconds (0: none)
     lockstep_timeout_s: float | None = None  # default: the board's command timeout
+    wait_companion_s: float = 0.0  # lockstep: hold at t=0 until a companion heartbeats (0: do not)
 
 
 @dataclass
@@ -154,10 +156,27 @@ class SimRunner:
         lh.dropped, lh.received, lh.signing_rejected = dropped, received, (uns, bad, rep)
 
     def _companion_active(self) -> bool:
-        """A companion is commanding: its MANUAL_CONTROL is recent (in simulated time)."""
+        """A companion is attached: an on-board computer's HEARTBEAT, or anyone's MANUAL_CONTROL,
+        is recent (in simulated time)."""
         board = self.sim.board
-        timeout_us = board.params.cmd_timeout_s * 1e6
-        return any(board.now_us - p.last_command_us <= timeout_us for p in board.peers.values())
+        cmd_us = board.params.cmd_timeout_s * 1e6
+        hb_us = board.params.hb_timeout_s * 1e6
+        return any(
+            board.now_us - p.last_command_us <= cmd_us
+            or (p.mav_type == ONBOARD_CONTROLLER and board.now_us - p.last_heartbeat_us <= hb_us)
+            for p in board.peers.values()
+        )
+
+    def _wait_for_companion(self) -> bool:
+        """Lockstep start: hold simulated time at zero until an on-board computer heartbeats."""
+        deadline = time.monotonic() + self.cfg.wait_companion_s
+        links = [ep.link for ep in self.endpoints]
+        while not self._stop and time.monotonic() < deadline:
+            self._read_links()
+            if any(p.mav_type == ONBOARD_CONTROLLER for p in self.sim.board.peers.values()):
+                return True
+            wait_readable(links, 0.05)
+        return False
 
     def _lockstep_barrier(self) -> None:
         self._mc_seen_in_barrier = False
@@ -182,6 +201,9 @@ class SimRunner:
         end_tick = None if cfg.duration_s is None else int(round(cfg.duration_s * TICK_HZ))
         status_every = int(cfg.status_period_s * TICK_HZ) if cfg.status_period_s > 0 else 0
         links = [ep.link for ep in self.endpoints]
+        if cfg.lockstep and cfg.wait_companion_s > 0 and sim.tick_count == 0:
+            if not self._wait_for_companion() and self.out is not None:
+                print(f"offroad sim: no companion heartbeat within {cfg.wait_companion_s:g} s; running without", file=self.out)
         self._wall0 = time.monotonic()
         t0_tick = sim.tick_count
         while not self._stop and (end_tick is None or sim.tick_count < end_tick):
@@ -196,8 +218,8 @@ class SimRunner:
                 self._update_link_health()
             sim.board.utc_us = self.utc_us()
             sim.tick()
-            if cfg.lockstep and sim.tick_count % sim.ticks_per_step == 0:
-                sim.board.outbox.append(Outgoing(sim.board.system_time()))  # the step cue
+            if sim.tick_count % (sim.ticks_per_step if cfg.lockstep else TICK_HZ) == 0:
+                sim.board.outbox.append(Outgoing(sim.board.system_time()))  # in lockstep: the step cue
             self._flush_outbox()
             if sim.peripheral_out or at_step:
                 self._flush_peripherals()

@@ -356,7 +356,6 @@ class Board:
         if (k - SCHEDULE["sys"][1]) % SCHEDULE["sys"][0] == 0:
             self.outbox.append(Outgoing(self._heartbeat()))
             self.outbox.append(Outgoing(self._sys_status()))
-            self.outbox.append(Outgoing(self.system_time()))
         if (k - SCHEDULE["home"][1]) % SCHEDULE["home"][0] == 0:
             self.outbox.append(Outgoing(self._home_position()))
 
@@ -517,8 +516,8 @@ class Board:
         return mav.MAVLink_heartbeat_message(mav.MAV_TYPE_GROUND_ROVER, mav.MAV_AUTOPILOT_GENERIC, base, int(st.mode), status, 3)
 
     def system_time(self, utc_us: int = 0):
-        """SYSTEM_TIME; in lockstep the emulator also sends it at every control step boundary,
-        as the cue that the board is waiting for that step's command."""
+        """SYSTEM_TIME: the emulator sends it at 1 Hz in realtime, and in lockstep at every control
+        step boundary, as the cue that the board is waiting for that step's command."""
         return mav.MAVLink_system_time_message(utc_us or self.utc_us, self.now_us // 1000)
 
     def _home_position(self):

@@ -26,7 +26,6 @@ class Series:
     pos_err_m: list = field(default_factory=list)
     yaw_err_deg: list = field(default_factory=list)
     fix: list = field(default_factory=list)
-    gps_err_m: list = field(default_factory=list)  # estimate vs the GPS fix itself (where one is fresh)
 
 
 def analyse(path: str, windows: list[tuple[float, float]] = (), settle_s: float = 3.0) -> dict:
@@ -80,16 +79,23 @@ def analyse(path: str, windows: list[tuple[float, float]] = (), settle_s: float 
         s.pos_err_m.append(math.hypot(lp.x - tr.x, lp.y - tr.y))
         s.yaw_err_deg.append(math.degrees(wrap_pi(att[ms] - tr.yaw)))
         s.fix.append(fix)
-        if i >= 0 and fix >= 3 and ms - gps_fix[i][0] < 250 and home is not None:
-            gn, ge, _ = home.lla_to_ned(gps_fix[i][2], gps_fix[i][3])
-            s.gps_err_m.append(math.hypot(lp.x - gn, lp.y - ge))
-        else:
-            s.gps_err_m.append(float("nan"))
     t = np.array(s.t_s)
     pe = np.array(s.pos_err_m)
     ye = np.array(s.yaw_err_deg)
     fx = np.array(s.fix)
-    ge = np.array(s.gps_err_m)
+    # The estimate against the receiver itself, at each fix's epoch: what "following the GPS" means
+    # when the GPS is offset from the truth.
+    lt = np.array(sorted(local))
+    lx = np.array([local[k].x for k in lt])
+    ly = np.array([local[k].y for k in lt])
+    g_t, g_err = [], []
+    if home is not None and len(lt) > 1:
+        for ms, fix, lat, lon in gps_fix:
+            if fix >= 3 and lt[0] <= ms <= lt[-1]:
+                gn, ge_, _ = home.lla_to_ned(lat, lon)
+                g_t.append(ms / 1000)
+                g_err.append(math.hypot(np.interp(ms, lt, lx) - gn, np.interp(ms, lt, ly) - ge_))
+    g_t, g_err = np.array(g_t), np.array(g_err)
 
     def stats(mask) -> dict:
         if not mask.any():
@@ -115,9 +121,8 @@ def analyse(path: str, windows: list[tuple[float, float]] = (), settle_s: float 
     for a, b in windows:
         m = (t >= a) & (t < b)
         w = {"start_s": a, "end_s": b, **stats(m)}
-        g = ge[m]
-        g = g[np.isfinite(g)]
+        g = g_err[(g_t >= a) & (g_t < b)] if len(g_t) else g_t
         if len(g):
-            w["vs_gps_last_s_mean_m"] = round(float(np.mean(g[-30:])), 4)
+            w["vs_gps_last_s_median_m"] = round(float(np.median(g[-10:])), 4)  # the window's last second
         out["windows"].append(w)
     return out

@@ -1,0 +1,34 @@
+"""A deterministic lockstep companion written against pymavlink alone: on every SYSTEM_TIME
+cue (the board waiting at a control step) it answers with that step's commands.
+
+    python lockstep_companion.py udpout:127.0.0.1:PORT STEPS
+"""
+
+import math
+import os
+import sys
+
+os.environ.setdefault("MAVLINK20", "1")
+from pymavlink import mavutil  # noqa: E402
+
+url, steps = sys.argv[1], int(sys.argv[2])
+m = mavutil.mavlink_connection(url, source_system=1, source_component=191, dialect="common")
+mav = mavutil.mavlink
+# Announce ourselves until the board answers (it may not be listening yet).
+while m.recv_match(blocking=True, timeout=0.5) is None:
+    m.mav.heartbeat_send(mav.MAV_TYPE_ONBOARD_CONTROLLER, mav.MAV_AUTOPILOT_INVALID, 0, 0, 0)
+answered = 0
+while answered < steps:
+    msg = m.recv_match(type="SYSTEM_TIME", blocking=True, timeout=10)
+    if msg is None:
+        break
+    step = round(msg.time_boot_ms * 6 / 1000)
+    if step % 3 == 0:
+        m.mav.heartbeat_send(mav.MAV_TYPE_ONBOARD_CONTROLLER, mav.MAV_AUTOPILOT_INVALID, 0, 0, 0)
+    if step == 30:
+        m.mav.command_long_send(1, 1, mav.MAV_CMD_COMPONENT_ARM_DISARM, 0, 1, 0, 0, 0, 0, 0, 0)
+    if step == 36:
+        m.mav.command_long_send(1, 1, mav.MAV_CMD_DO_SET_MODE, 0, mav.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, 15, 0, 0, 0, 0, 0)
+    m.mav.manual_control_send(1, 0, int(900 * math.sin(step / 15)), 1000 if step > 36 else 0, 0, 0)
+    answered += 1
+print(answered)
