@@ -35,7 +35,7 @@ from protocol.links import MemoryLink  # noqa: E402
 
 
 def run_in_process(seconds: float, seed: int, telemetry: bool) -> float:
-    sim = Simulation(SimConfig(world="train", seed=seed, drive="explore", on_collision="reset", lidar=False))
+    sim = Simulation(SimConfig(world="train", seed=seed, drive="explore", on_collision="reset", lidar=False, camera=False))
     a, b = MemoryLink.pair()
     ep = MavEndpoint(a, ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID)
     ticks = int(seconds * 240)

@@ -80,6 +80,7 @@ class Simulation:
         self.vehicle.reset(n0, e0, y0)
         board_params = c.board
         board_params.cruise_speed_mps = c.vehicle.cruise_speed_mps
+        board_params.mag_declination_deg = self.world.mag_declination_deg
         ekf = EkfParams(declination_rad=math.radians(self.world.mag_declination_deg))
         self.board = Board(self.world.home, c.vehicle, board_params, ekf)
         self.suspension = Suspension(c.suspension, DT_S, NormalStream(spawn(seed, "road")), UniformStream(spawn(seed, "bumps")))

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 import time
 from pathlib import Path
@@ -49,7 +48,7 @@ def main(argv: list[str] | None = None) -> int:
 
     from tqdm import tqdm
 
-    sim = Simulation(SimConfig(world=args.world, seed=args.seed, drive="explore", on_collision="reset", lidar=False), world=world)
+    sim = Simulation(SimConfig(world=args.world, seed=args.seed, drive="explore", on_collision="reset", lidar=False, camera=False), world=world)
     # What the board says goes out as MAVLink bytes on an in-memory link, and into a tlog.
     a, b = MemoryLink.pair("demo")
     board_ep = MavEndpoint(a, ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID)
@@ -64,8 +63,7 @@ def main(argv: list[str] | None = None) -> int:
             sim.tick()
             for item in sim.take_outbox():
                 tlog.write(1_767_225_600_000_000 + sim.time_us, board_ep.send(item.msg))
-        for r in gcs.receive():
-            pass  # a ground station's view: decoded, as MAVProxy would
+        gcs.receive()  # a ground station's view: decoded, as MAVProxy would
         s = sim.vehicle.s
         track.append((s.north_m, s.east_m, sim.true_class()))
     tlog.close()
@@ -98,7 +96,6 @@ def plot_track(world, track, path: Path) -> None:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-
     from matplotlib.collections import LineCollection
 
     # The map pale, the path in full colour with a dark edge, so the path stands out.

@@ -38,6 +38,7 @@ SCHEDULE = {
     "wheel": (8, 5),  # wheel-speed fusion 30 Hz
     "mag": (24, 7),  # compass heading fusion 10 Hz
     "home": (2400, 4),  # HOME_POSITION every 10 s (and on request)
+    "odom": (24, 9),  # WHEEL_DISTANCE 10 Hz (the motor's hall sensors)
 }
 SENSORS = (
     mav.MAV_SYS_STATUS_SENSOR_3D_GYRO
@@ -115,6 +116,7 @@ class Board:
         self._imu_last = (0.0, 0.0, -9.8, 0.0, 0.0, 0.0)
         self._mag = (0.2, 0.0, 0.5)
         self._wheel_speed = 0.0
+        self.odometer_m = 0.0  # integrated wheel speed, reported in WHEEL_DISTANCE
         self._gps: GpsFix | None = None
         self._gps_pending: list[GpsFix] = []
         # Remote radio: the physical receiver's channels, and a ground station's override.
@@ -150,6 +152,7 @@ class Board:
 
     def on_wheel_speed(self, speed_mps: float) -> None:
         self._wheel_speed = speed_mps
+        self.odometer_m += speed_mps / TICK_HZ
 
     def on_gps(self, fix: GpsFix) -> None:
         self._gps_pending.append(fix)
@@ -358,6 +361,8 @@ class Board:
             self.outbox.append(Outgoing(self._sys_status()))
         if (k - SCHEDULE["home"][1]) % SCHEDULE["home"][0] == 0:
             self.outbox.append(Outgoing(self._home_position()))
+        if (k - SCHEDULE["odom"][1]) % SCHEDULE["odom"][0] == 0:
+            self.outbox.append(Outgoing(mav.MAVLink_wheel_distance_message(now_us, 1, [self.odometer_m] + [0.0] * 15)))
 
     # --- who drives ---------------------------------------------------------------------
     def _remote_channels(self) -> list[int] | None:

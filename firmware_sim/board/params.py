@@ -16,6 +16,7 @@ class BoardParams:
     proximity_margin_m: float = 0.15  # corridor half-width beyond the vehicle's own
     obstacle_timeout_s: float = 0.5  # OBSTACLE_DISTANCE older than this is ignored
     cruise_speed_mps: float = 2.0  # speed at full throttle
+    mag_declination_deg: float = 0.0  # local declination, for the compass heading (set from the world)
 
 
 # MAVLink parameter ids (at most 16 characters) of the fields above.
@@ -29,6 +30,7 @@ PARAM_IDS = {
     "proximity_margin_m": "PRX_MARGIN",
     "obstacle_timeout_s": "PRX_TIMEOUT",
     "cruise_speed_mps": "CRUISE_SPEED",
+    "mag_declination_deg": "MAG_DEC",
 }
 assert set(PARAM_IDS) == {f.name for f in fields(BoardParams)}
 FIELD_BY_ID = {v: k for k, v in PARAM_IDS.items()}

@@ -1,0 +1,42 @@
+"""Typed status events of the on-board daemon: every failure it detects is one of these, sent
+as STATUSTEXT and written to the drive log."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import Enum
+
+# MAVLink severities (MAV_SEVERITY_*)
+EMERGENCY, ALERT, CRITICAL, ERROR, WARNING, NOTICE, INFO = 0, 1, 2, 3, 4, 5, 6
+
+
+class Kind(str, Enum):
+    STARTED = "started"
+    ENGAGED = "engaged"
+    DISENGAGED = "disengaged"
+    STALE_CAMERA = "stale_camera"  # no new frame in time
+    FRAMES_DROPPED = "frames_dropped"
+    STALE_POSE = "stale_pose"  # the estimator has no pose for the frame's time
+    POSE_INVALID = "pose_invalid"  # not initialised, or too uncertain
+    AERIAL_OFF_MAP = "aerial_off_map"
+    MODEL_FAILURE = "model_failure"
+    PLAN_LATE = "plan_late"  # the step missed its deadline
+    OBSTACLE_STOP = "obstacle_stop"  # the Lidar sees an obstacle ahead
+    ESTIMATOR_DISAGREES = "estimator_disagrees"
+    ESTIMATOR = "estimator"  # the filter's own notices (rejections, resets)
+    GPS_LOST = "gps_lost"
+    BOARD_FAILSAFE = "board_failsafe"
+    BOARD_LOST = "board_lost"  # no telemetry from the board
+    RECOVERED = "recovered"
+
+
+@dataclass(frozen=True)
+class StatusEvent:
+    time_us: int
+    kind: Kind
+    severity: int
+    text: str
+    data: dict = field(default_factory=dict)
+
+    def as_record(self) -> dict:
+        return {"event": self.kind.value, "severity": self.severity, "text": self.text, **self.data}

@@ -1,0 +1,84 @@
+"""The on-board filterpy estimator, fed the board's telemetry, against the emulator's truth."""
+
+import math
+
+import numpy as np
+import pytest
+
+from firmware_sim.simulation import SimConfig, Simulation
+from onboard.estimator.estimator import Estimator
+from protocol.dialect import mavlink
+
+
+def run(seconds, seed=1, faults=()):
+    from firmware_sim.faults import parse_fault
+
+    sim = Simulation(SimConfig(world="train", seed=seed, drive="explore", on_collision="reset", lidar=False, camera=False,
+                               faults=tuple(parse_fault(f) for f in faults)))
+
+    def fresh_estimator():
+        e = Estimator()
+        e.handle(mavlink.MAVLink_param_value_message(b"MAG_DEC", sim.board.params.mag_declination_deg, 9, 1, 0))
+        return e
+
+    est = fresh_estimator()
+    checks = []
+    rows = []  # (t_s, pos_err, yaw_err_deg, fix, gps_aiding)
+    resets, settle_until = 0, 3.0
+    for _ in range(int(seconds * 240)):
+        sim.tick()
+        for o in sim.take_outbox():
+            m = o.msg
+            if m.get_type() == "OFFROAD_TRUTH" and m.reset_count != resets:
+                # The emulator carried the vehicle elsewhere: the on-board filter starts over too.
+                checks.append(est.check)
+                resets, est = m.reset_count, fresh_estimator()
+                settle_until = m.time_usec / 1e6 + 3.0
+            est.handle(m)
+            if m.get_type() == "OFFROAD_TRUTH" and not m.flags & 1 and m.time_usec / 1e6 > settle_until:
+                p = est.pose_at(m.time_usec)
+                if p is not None:
+                    rows.append((m.time_usec / 1e6, math.hypot(p.north_m - m.x, p.east_m - m.y),
+                                 math.degrees((p.yaw_rad - m.yaw + math.pi) % (2 * math.pi) - math.pi), sim.gps.mode,
+                                 est.status().gps_aiding))
+    checks.append(est.check)
+    est.all_checks = checks
+    return est, np.array(rows)
+
+
+def rtk_stats(rows):
+    fixed = rows[rows[:, 3] == 6]
+    return np.sqrt(np.mean(fixed[:, 1] ** 2)), np.sqrt(np.mean(fixed[:, 2] ** 2)), len(fixed)
+
+
+def test_accuracy_and_agreement_with_the_board():
+    est, rows = run(240, seed=1)
+    pos, yaw, n = rtk_stats(rows)
+    assert n > 3000 and pos <= 0.05 and yaw <= 1.0, (pos, yaw, n)
+    samples = sum(c.samples for c in est.all_checks)
+    within = sum(c.within for c in est.all_checks)
+    assert samples > 3000 and within / samples >= 0.99 and not any(c.disagreeing for c in est.all_checks)
+
+
+@pytest.mark.slow
+def test_ten_minutes_accuracy():
+    est, rows = run(600, seed=1)
+    pos, yaw, n = rtk_stats(rows)
+    assert pos <= 0.05 and yaw <= 1.0
+
+
+def test_gps_loss_and_stale_imu_are_reported():
+    est, rows = run(70, faults=("gps-loss:at=50,for=10",))
+    during = rows[(rows[:, 0] > 53) & (rows[:, 0] < 60)]
+    assert not during[:, 4].any()  # it knows it is dead reckoning
+    assert during[:, 1].max() < 1.0
+    st = est.status(est.now_us + 500_000)
+    assert not st.fresh and not st.usable
+
+
+def test_bad_numbers_are_refused():
+    est = Estimator()
+    est.ekf.fuse_gps(0, 0, float("nan"), 0.0, 0.0, 0.0, 0.01, 0.02)
+    est.ekf.fuse_speed(float("inf"))
+    est.ekf.propagate(1, 0.016, (float("nan"), 0.0, 0.0), (0.0, 0.0, -9.8))
+    assert est.ekf.rejected_inputs == 3 and not est.ekf.initialized
