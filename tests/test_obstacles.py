@@ -1,0 +1,45 @@
+import math
+
+import numpy as np
+
+from onboard.obstacles import StopConfig, VehicleGeometry, obstacle_ahead, obstacle_distance
+from protocol.dialect import mavlink
+from protocol.peripheral import LidarScan
+
+G, C = VehicleGeometry(), StopConfig()
+
+
+def scan_with(points_body):
+    """A 270-degree scan whose only returns are the given (x, y) points of the vehicle frame."""
+    n = 1081
+    amin, inc = -math.radians(135), math.radians(270) / (n - 1)
+    r = np.full(n, np.inf, np.float32)
+    for x, y in points_body:
+        lx, ly = x - G.lidar_forward_m, y
+        k = int(round((math.atan2(ly, lx) - amin) / inc))
+        r[k] = math.hypot(lx, ly)
+    return LidarScan(0, 0, 0, amin, inc, 0.1, 30.0, r)
+
+
+def test_obstacle_straight_ahead_stops_and_one_beside_does_not():
+    assert obstacle_ahead(scan_with([(G.front_reach_m + 0.8, 0.0)]), 0.0, G, C) is not None
+    assert obstacle_ahead(scan_with([(G.front_reach_m + 2.0, 0.0)]), 0.0, G, C) is None  # beyond stop distance
+    assert obstacle_ahead(scan_with([(G.front_reach_m + 0.5, 1.0)]), 0.0, G, C) is None  # beside the corridor
+
+
+def test_the_path_follows_the_steering():
+    # An obstacle ahead-right is in the way when turning right, not when turning hard left.
+    pt = [(G.front_reach_m + 0.6, 0.45)]
+    assert obstacle_ahead(scan_with(pt), 0.6, G, C) is not None
+    assert obstacle_ahead(scan_with(pt), -1.0, G, C) is None
+
+
+def test_obstacle_distance_message():
+    m = obstacle_distance(scan_with([(3.0, 0.0)]), 123)
+    buf = m.pack(mavlink.MAVLink(None, 1, 191))
+    out = mavlink.MAVLink(None, 0, 0).decode(bytearray(buf))
+    d = list(out.distances)
+    assert len(d) == 72 and out.frame == mavlink.MAV_FRAME_BODY_FRD and abs(out.angle_offset + 135) < 1e-3
+    k = int(np.argmin(d))
+    assert 35 <= k <= 36 and abs(d[k] - (3.0 - G.lidar_forward_m) * 100) < 2
+    assert sorted(set(d))[-1] == out.max_distance + 1  # empty sectors say "no obstacle"
