@@ -59,6 +59,7 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--no-truth", action="store_true", help="do not send the emulator's OFFROAD_TRUTH messages")
     ap.add_argument("--report", metavar="FILE", help="write the end-of-run report (JSON) here")
     ap.add_argument("--status-period", type=float, default=5.0, metavar="S", help="console status line every S simulated seconds (0: off)")
+    ap.add_argument("--write-survey", metavar="DIR", help="write the aerial survey of --world (SURVEY.png, LANDMARKS.csv) to DIR and exit")
     return ap
 
 
@@ -74,8 +75,24 @@ def _parse_start(text: str | None) -> tuple[float, float, float] | None:
     return n, e, math.radians(yaw)
 
 
+def _write_survey(args) -> int:
+    from firmware_sim.survey import write_survey
+
+    try:
+        world = load_world(args.world)
+        paths = write_survey(world, args.write_survey)
+    except (WorldError, OSError) as e:
+        print(f"offroad sim: {e}", file=sys.stderr)
+        return 2
+    h = world.home
+    print(f"offroad sim: wrote {paths['image']} and {paths['landmarks']} (world {world.name}, home {h.lat_deg:.7f},{h.lon_deg:.7f})")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    if args.write_survey:
+        return _write_survey(args)
     endpoints: list[MavEndpoint] = []
     try:
         world = load_world(args.world)
@@ -102,7 +119,7 @@ def main(argv: list[str] | None = None) -> int:
     config = SimConfig(
         world=args.world, seed=args.seed, drive=args.drive, on_collision=on_collision,
         base_station=not args.no_base_station, truth=not args.no_truth, faults=faults, start_pose=start,
-        vehicle=VehicleParams(cruise_speed_mps=args.cruise_speed), lidar=peripherals is not None,
+        vehicle=VehicleParams(cruise_speed_mps=args.cruise_speed), lidar=peripherals is not None, camera=peripherals is not None,
     )
     sim = Simulation(config, world=world)
     tlog = TlogWriter(args.tlog) if args.tlog else None

@@ -23,7 +23,7 @@ from firmware_sim.sensors.imu import Imu, ImuParams, specific_force_body
 from firmware_sim.sensors.lidar import Lidar, LidarParams
 from firmware_sim.sensors.magnetometer import Magnetometer, MagParams
 from firmware_sim.suspension import Suspension, SuspensionParams
-from firmware_sim.vehicle import Vehicle, VehicleParams
+from firmware_sim.vehicle import Vehicle, VehicleParams, path_clearance_m
 from firmware_sim.world import World, load_world
 from protocol import ids
 from protocol.dialect import mavlink as mav
@@ -44,7 +44,7 @@ class SimConfig:
     base_station: bool = True
     truth: bool = True  # send OFFROAD_TRUTH (the emulator's ground truth)
     lidar: bool = True
-    camera: bool = False  # render the ground camera at every control step boundary
+    camera: bool = True  # render the ground camera at every control step boundary
     camera_size: tuple[int, int] = (72, 128)  # height, width
     faults: tuple[Fault, ...] = ()
     start_pose: tuple[float, float, float] | None = None  # north, east, yaw; None: random free pose
@@ -109,12 +109,15 @@ class Simulation:
         self.sim_events: list[tuple[int, str]] = []
         self.lidar_enabled = c.lidar
         self._truth_braking = True
+        self._clearance_tick = -(10**9)
+        self._clearance_m = 99.0
         self.camera = None
         self.camera_seq = 0
         if c.camera:
-            from firmware_sim.sensors.camera import GroundCamera  # the renderer loads textures: only when used
+            from firmware_sim.sensors.camera import CameraParams, GroundCamera  # the renderer loads textures: only when used
 
-            self.camera = GroundCamera(self.world, spawn(seed, "camera"), height=c.camera_size[0], width=c.camera_size[1])
+            self.camera = GroundCamera(self.world, spawn(seed, "camera"), height=c.camera_size[0], width=c.camera_size[1],
+                                       params=CameraParams(forward_m=c.vehicle.lidar_forward_m))
         self.camera_enabled = self.camera is not None
         self._idle_remote = neutral_channels()
         # While the companion drives, the person with the remote lets go of the sticks but
@@ -150,8 +153,12 @@ class Simulation:
         if self.board.actuation.brake:
             flags |= mav.OFFROAD_TRUTH_BRAKING
         cls = 3 if v.collided or not w.contains(cn, ce) else int(w.terrain[i, j])
+        if self.tick_count - self._clearance_tick >= 24:  # 10 Hz is plenty for checking labels, and it costs
+            self._clearance_tick = self.tick_count
+            self._clearance_m = path_clearance_m(w, self.vehicle.p, v.north_m, v.east_m, v.yaw_rad, v.steer_rad)
+        ahead = self._clearance_m
         return mav.MAVLink_offroad_truth_message(
-            self.time_us, v.north_m, v.east_m, v.yaw_rad, v.speed_mps, v.steer_rad, float(w.roughness[i, j]),
+            self.time_us, v.north_m, v.east_m, v.yaw_rad, v.speed_mps, v.steer_rad, float(w.roughness[i, j]), ahead,
             self.reset_count & 0xFFFF, cls, flags,
         )
 

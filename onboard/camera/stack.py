@@ -1,0 +1,62 @@
+"""The frame history the model takes (SPEC: model contract): M = 4 frames, oldest first, as one
+float32 [3M, H, W] tensor in [0, 1] with channels [f0.R, f0.G, f0.B, f1.R, ...]."""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+
+from onboard.camera.source import Frame
+
+
+@dataclass(frozen=True)
+class StackedFrames:
+    tensor: np.ndarray  # float32 [3M, H, W]
+    seqs: tuple[int, ...]  # oldest first
+    times_usec: tuple[int, ...]
+    consecutive: bool  # the sequence numbers follow each other (no frame lost or skipped between)
+
+    @property
+    def time_usec(self) -> int:
+        """Board time of the newest frame, the instant the stack describes."""
+        return self.times_usec[-1]
+
+
+class FrameStacker:
+    def __init__(self, history: int = 4, size: tuple[int, int] = (72, 128)):
+        if history < 1:
+            raise ValueError("history must be at least 1")
+        self.history = history
+        self.size = tuple(size)
+        self._frames: deque[Frame] = deque(maxlen=history)
+        self._buf = np.empty((history, 3, size[0], size[1]), dtype=np.float32)
+
+    def clear(self) -> None:
+        self._frames.clear()
+
+    def push(self, frame: Frame) -> None:
+        if frame.image.shape != (self.size[0], self.size[1], 3) or frame.image.dtype != np.uint8:
+            raise ValueError(f"frame {frame.seq} is {frame.image.shape} {frame.image.dtype}; the stack takes {self.size[0]}x{self.size[1]}x3 uint8")
+        if self._frames and frame.seq <= self._frames[-1].seq:
+            self._frames.clear()  # the source restarted: older frames are another sequence
+        self._frames.append(frame)
+
+    @property
+    def ready(self) -> bool:
+        return len(self._frames) == self.history
+
+    def stack(self) -> StackedFrames | None:
+        """The tensor of the last M frames, or None until M frames have been pushed."""
+        if not self.ready:
+            return None
+        frames = list(self._frames)
+        buf = self._buf
+        for i, f in enumerate(frames):
+            # HxWx3 uint8 -> 3xHxW in [0, 1]
+            np.multiply(np.moveaxis(f.image, 2, 0), np.float32(1.0 / 255.0), out=buf[i], casting="unsafe")
+        seqs = tuple(f.seq for f in frames)
+        consecutive = all(b - a == 1 for a, b in zip(seqs, seqs[1:]))
+        tensor = buf.reshape(3 * self.history, self.size[0], self.size[1]).copy()
+        return StackedFrames(tensor, seqs, tuple(f.time_usec for f in frames), consecutive)
