@@ -216,10 +216,10 @@ class SimRunner:
                 self._read_links()
             if k % TICK_HZ == 0:
                 self._update_link_health()
-            sim.board.utc_us = self.utc_us()
             sim.tick()
             if sim.tick_count % (sim.ticks_per_step if cfg.lockstep else TICK_HZ) == 0:
-                sim.board.outbox.append(Outgoing(sim.board.system_time()))  # in lockstep: the step cue
+                # In lockstep, the step cue: stamped with the boundary it announces, like the frame taken there.
+                sim.board.outbox.append(Outgoing(sim.board.system_time(self.utc_us(), sim.time_us // 1000)))
             self._flush_outbox()
             if sim.peripheral_out or at_step:
                 self._flush_peripherals()

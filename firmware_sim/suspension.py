@@ -25,13 +25,13 @@ N0_CYCLES_PER_M = 0.1
 class SuspensionParams:
     sprung_mass_kg: float = 2.5  # one corner of a ~10 kg buggy
     unsprung_mass_kg: float = 0.35
-    spring_n_per_m: float = 700.0  # body mode near 2.7 Hz
-    damper_n_s_per_m: float = 30.0
+    spring_n_per_m: float = 2500.0  # body mode near 5 Hz: a small buggy's stiff suspension
+    damper_n_s_per_m: float = 45.0
     tyre_n_per_m: float = 5500.0  # wheel hop near 20 Hz
     roughness_unit_m3: float = 4.0e-6  # world roughness 1.0 is this G0
     road_leak_s: float = 2.0
     bump_rate_per_m: tuple[float, float, float, float] = (0.02, 0.15, 0.6, 0.6)  # by class
-    bump_height_m: tuple[float, float, float, float] = (0.002, 0.005, 0.012, 0.012)
+    bump_height_m: tuple[float, float, float, float] = (0.002, 0.004, 0.008, 0.008)
     tilt_gain_rad_s: float = 0.35  # roll/pitch rate per unit sqrt(G0 v) scaled vibration
     tilt_leak_s: float = 0.4
 

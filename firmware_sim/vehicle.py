@@ -10,6 +10,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from firmware_sim.world import World
 
 
@@ -133,3 +135,44 @@ class Vehicle:
             if (x - cx) ** 2 + (y - cy) ** 2 < r * r:
                 return idx
         return None
+
+
+def path_clearance_m(world: World, p: VehicleParams, north_m: float, east_m: float, yaw_rad: float, steer_rad: float,
+                     max_m: float = 10.0) -> float:
+    """True distance from the front bumper, along the arc the current steering describes, to
+    the first obstacle whose solid footprint reaches into the vehicle's corridor (or to the
+    world's fence); `max_m` + 89 (99 m) when there is none within `max_m`. Ground truth for
+    checking the Lidar's obstacle labels."""
+    none = 99.0
+    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+    best = none
+    # The fence, straight ahead of the bumper.
+    fn = north_m + p.front_reach_m * c
+    fe = east_m + p.front_reach_m * s
+    for d, lo, hi in ((c, world.north_min_m - fn, world.north_max_m - fn), (s, world.east_min_m - fe, world.east_max_m - fe)):
+        if d > 1e-6:
+            best = min(best, hi / d)
+        elif d < -1e-6:
+            best = min(best, lo / d)
+    if len(world.obstacles):
+        dn = world.obs_n - north_m
+        de = world.obs_e - east_m
+        near = dn * dn + de * de < (max_m + 2.0) ** 2
+        if near.any():
+            x = dn[near] * c + de[near] * s
+            y = -dn[near] * s + de[near] * c
+            r = world.obs_r[near]
+            kappa = math.tan(steer_rad) / p.wheelbase_m
+            if abs(kappa) < 1e-3:
+                along, lateral = x - p.front_reach_m, np.abs(y)
+            else:
+                radius = 1.0 / kappa
+                rho = np.hypot(x, y - radius)
+                lateral = np.abs(rho - abs(radius))
+                phi = np.arctan2(x, (radius - y) if radius > 0 else (y - radius))
+                phi = np.where(phi < -0.5, phi + 2 * np.pi, phi)
+                along = abs(radius) * phi - p.front_reach_m
+            hit = (lateral - r < p.half_width_m) & (along + r > -0.3)
+            if hit.any():
+                best = min(best, float(np.maximum(along[hit] - r[hit], 0.0).min()))
+    return best if best <= max_m else none

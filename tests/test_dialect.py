@@ -8,7 +8,7 @@ def test_committed_dialect_module_matches_its_xml():
 
 def test_truth_message_round_trip():
     tx = mavlink.MAVLink(None, 1, 1)
-    msg = mavlink.MAVLink_offroad_truth_message(123456, 1.5, -2.25, 0.5, 2.0, 0.1, 6.0, 3, 2, mavlink.OFFROAD_TRUTH_IN_TALL_GRASS)
+    msg = mavlink.MAVLink_offroad_truth_message(123456, 1.5, -2.25, 0.5, 2.0, 0.1, 6.0, 99.0, 3, 2, mavlink.OFFROAD_TRUTH_IN_TALL_GRASS)
     buf = msg.pack(tx)
     out = mavlink.MAVLink(None, 2, 1).decode(bytearray(buf))
     assert out.get_type() == "OFFROAD_TRUTH"

@@ -11,7 +11,7 @@ def write_some(path, n=50):
     with TlogWriter(path) as w:
         for i in range(n):
             msg = mavlink.MAVLink_attitude_message(i * 10, 0.1, 0.2, 0.3, 0, 0, 0) if i % 2 else mavlink.MAVLink_offroad_truth_message(
-                i, 1.0, 2.0, 0.1, 2.0, 0.0, 1.0, 0, 1, 0
+                i, 1.0, 2.0, 0.1, 2.0, 0.0, 1.0, 99.0, 0, 1, 0
             )
             w.write(1_700_000_000_000_000 + i * 1000, msg.pack(m))
             m.seq = (m.seq + 1) & 0xFF

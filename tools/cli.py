@@ -12,7 +12,11 @@ import sys
 # subcommand -> (module with main(argv), one-line help)
 COMMANDS = {
     "sim": ("firmware_sim.cli", "run the emulated vehicle (board firmware, sensors, world)"),
+    "onboard": ("onboard.cli", "the on-board computer's daemon (estimator, model, planner, recorder)"),
     "demo": ("tools.demo", "the main job: the emulated vehicle, end to end"),
+    "collect": ("trainer.collect", "record exploration drives from the emulated vehicle (off-policy data)"),
+    "label": ("trainer.label", "self-supervised terrain labels from the IMU and Lidar of drive logs"),
+    "align": ("tools.align", "georeference an aerial mosaic from surveyed landmarks (writes the aerial map)"),
     "log": ("tools.log.cli", "inspect a drive log or an emulator tlog"),
 }
 

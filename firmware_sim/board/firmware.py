@@ -103,7 +103,6 @@ class Board:
         self.state = BoardState()
         self.tick_count = 0
         self.now_us = 0
-        self.utc_us = 0  # set by whoever runs the board (its GPS would give it on the vehicle)
         self.outbox: list[Outgoing] = []
         self.peers: dict[tuple[int, int], Peer] = {}
         self.link_health = LinkHealth()
@@ -352,6 +351,7 @@ class Board:
 
         if (k - SCHEDULE["nav"][1]) % SCHEDULE["nav"][0] == 0:
             self.outbox.extend(self._nav_messages())
+            self.outbox.append(Outgoing(self._servo_output()))
         if (k - SCHEDULE["rc"][1]) % SCHEDULE["rc"][0] == 0:
             self.outbox.append(Outgoing(self._rc_channels()))
         if (k - SCHEDULE["est"][1]) % SCHEDULE["est"][0] == 0:
@@ -520,10 +520,10 @@ class Board:
             status = mav.MAV_STATE_ACTIVE if st.armed else mav.MAV_STATE_STANDBY
         return mav.MAVLink_heartbeat_message(mav.MAV_TYPE_GROUND_ROVER, mav.MAV_AUTOPILOT_GENERIC, base, int(st.mode), status, 3)
 
-    def system_time(self, utc_us: int = 0):
+    def system_time(self, utc_us: int, boot_ms: int):
         """SYSTEM_TIME: the emulator sends it at 1 Hz in realtime, and in lockstep at every control
         step boundary, as the cue that the board is waiting for that step's command."""
-        return mav.MAVLink_system_time_message(utc_us or self.utc_us, self.now_us // 1000)
+        return mav.MAVLink_system_time_message(utc_us, boot_ms)
 
     def _home_position(self):
         h = self.home
@@ -579,6 +579,15 @@ class Board:
                 int(round(vn * 100)), int(round(ve * 100)), 0, hdg,
             )),
         ]
+
+    def _servo_output(self):
+        """What the board drives, whoever commands it: servo 1 steering, 3 motor, 4 brake (PWM us).
+        Data collection reads the actions from it."""
+        a = self.actuation
+        return mav.MAVLink_servo_output_raw_message(
+            self.now_us & 0xFFFFFFFF, 0, int(round(1500 + 500 * a.steer)), 1500,
+            int(round(1500 + 500 * (0.0 if a.brake else a.throttle))), 2000 if a.brake else 1000, 0, 0, 0, 0,
+        )
 
     def _gps_raw(self, f: GpsFix):
         speed = math.hypot(f.vel_n_mps, f.vel_e_mps)

@@ -44,7 +44,7 @@ class EstimatorStatus:
     fresh: bool
     gps_aiding: bool
     pos_sigma_m: float
-    usable: bool  # fresh, initialised, certain enough to drive on
+    usable: bool  # fresh, initialised, GPS-aided and certain enough to drive on
     disagrees_with_board: bool
 
 
@@ -165,7 +165,8 @@ class Estimator:
         fresh = self._last_imu_us is not None and (now - self._last_imu_us) * 1e-6 <= self.cfg.imu_timeout_s
         ekf = self.ekf
         sigma = ekf.pos_sigma_m()
-        usable = fresh and ekf.initialized and sigma <= self.cfg.max_pos_sigma_m
+        # Without GPS the pose drifts and the aerial patch with it: not fit to drive on.
+        usable = fresh and ekf.initialized and ekf.gps_aiding(now) and sigma <= self.cfg.max_pos_sigma_m
         return EstimatorStatus(now, ekf.initialized, fresh, ekf.gps_aiding(now), sigma, usable, self.check.disagreeing)
 
     def pop_notices(self) -> list[str]:

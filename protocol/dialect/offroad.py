@@ -6566,22 +6566,22 @@ class MAVLink_offroad_truth_message(MAVLink_message):
 
     id = MAVLINK_MSG_ID_OFFROAD_TRUTH
     msgname = "OFFROAD_TRUTH"
-    fieldnames = ["time_usec", "x", "y", "yaw", "speed", "steer", "roughness", "reset_count", "terrain_class", "flags"]
-    ordered_fieldnames = ["time_usec", "x", "y", "yaw", "speed", "steer", "roughness", "reset_count", "terrain_class", "flags"]
-    fieldtypes = ["uint64_t", "float", "float", "float", "float", "float", "float", "uint16_t", "uint8_t", "uint8_t"]
+    fieldnames = ["time_usec", "x", "y", "yaw", "speed", "steer", "roughness", "obstacle_m", "reset_count", "terrain_class", "flags"]
+    ordered_fieldnames = ["time_usec", "x", "y", "yaw", "speed", "steer", "roughness", "obstacle_m", "reset_count", "terrain_class", "flags"]
+    fieldtypes = ["uint64_t", "float", "float", "float", "float", "float", "float", "float", "uint16_t", "uint8_t", "uint8_t"]
     fielddisplays_by_name: Dict[str, str] = {"flags": "bitmask"}
     fieldenums_by_name: Dict[str, str] = {"terrain_class": "OFFROAD_TERRAIN_CLASS", "flags": "OFFROAD_TRUTH_FLAGS"}
-    fieldunits_by_name: Dict[str, str] = {"time_usec": "us", "x": "m", "y": "m", "yaw": "rad", "speed": "m/s", "steer": "rad"}
-    native_format = bytearray(b"<QffffffHBB")
-    orders = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
-    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
-    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
-    crc_extra = 129
-    unpacker = struct.Struct("<QffffffHBB")
+    fieldunits_by_name: Dict[str, str] = {"time_usec": "us", "x": "m", "y": "m", "yaw": "rad", "speed": "m/s", "steer": "rad", "obstacle_m": "m"}
+    native_format = bytearray(b"<QfffffffHBB")
+    orders = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
+    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+    crc_extra = 44
+    unpacker = struct.Struct("<QfffffffHBB")
     instance_field = None
     instance_offset = -1
 
-    def __init__(self, time_usec: int, x: float, y: float, yaw: float, speed: float, steer: float, roughness: float, reset_count: int, terrain_class: int, flags: int):
+    def __init__(self, time_usec: int, x: float, y: float, yaw: float, speed: float, steer: float, roughness: float, obstacle_m: float, reset_count: int, terrain_class: int, flags: int):
         MAVLink_message.__init__(self, MAVLink_offroad_truth_message.id, MAVLink_offroad_truth_message.msgname)
         self._fieldnames = MAVLink_offroad_truth_message.fieldnames
         self._instance_field = MAVLink_offroad_truth_message.instance_field
@@ -6593,12 +6593,13 @@ class MAVLink_offroad_truth_message(MAVLink_message):
         self.speed = speed
         self.steer = steer
         self.roughness = roughness
+        self.obstacle_m = obstacle_m
         self.reset_count = reset_count
         self.terrain_class = terrain_class
         self.flags = flags
 
     def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
-        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_usec, self.x, self.y, self.yaw, self.speed, self.steer, self.roughness, self.reset_count, self.terrain_class, self.flags), force_mavlink1=force_mavlink1)
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.time_usec, self.x, self.y, self.yaw, self.speed, self.steer, self.roughness, self.obstacle_m, self.reset_count, self.terrain_class, self.flags), force_mavlink1=force_mavlink1)
 
 
 # Define name on the class for backwards compatibility (it is now msgname).
@@ -17286,7 +17287,7 @@ class MAVLink(object):
         m._header = MAVLink_header(msgId, incompat_flags, compat_flags, mlen, seq, srcSystem, srcComponent)
         return m
 
-    def offroad_truth_encode(self, time_usec: int, x: float, y: float, yaw: float, speed: float, steer: float, roughness: float, reset_count: int, terrain_class: int, flags: int) -> MAVLink_offroad_truth_message:
+    def offroad_truth_encode(self, time_usec: int, x: float, y: float, yaw: float, speed: float, steer: float, roughness: float, obstacle_m: float, reset_count: int, terrain_class: int, flags: int) -> MAVLink_offroad_truth_message:
         """
         Emulator ground truth of the vehicle, at the board's telemetry rate
         (30 Hz), when the brake engages or releases, and on every
@@ -17299,14 +17300,15 @@ class MAVLink(object):
         speed                     : True forward speed. [m/s] (type:float)
         steer                     : True front wheel angle, positive right. [rad] (type:float)
         roughness                 : Local road roughness coefficient driving the suspension (1e-6 m^3). (type:float)
+        obstacle_m                : True distance from the front of the vehicle to the nearest obstacle along the path its steering describes; 99 when none within 10 m. [m] (type:float)
         reset_count               : Number of pose resets so far; a change marks a discontinuity. (type:uint16_t)
         terrain_class             : True terrain class under the vehicle centre. (type:uint8_t, values:OFFROAD_TERRAIN_CLASS)
         flags                     : Condition flags. (type:uint8_t, values:OFFROAD_TRUTH_FLAGS)
 
         """
-        return MAVLink_offroad_truth_message(time_usec, x, y, yaw, speed, steer, roughness, reset_count, terrain_class, flags)
+        return MAVLink_offroad_truth_message(time_usec, x, y, yaw, speed, steer, roughness, obstacle_m, reset_count, terrain_class, flags)
 
-    def offroad_truth_send(self, time_usec: int, x: float, y: float, yaw: float, speed: float, steer: float, roughness: float, reset_count: int, terrain_class: int, flags: int, force_mavlink1: bool = False) -> None:
+    def offroad_truth_send(self, time_usec: int, x: float, y: float, yaw: float, speed: float, steer: float, roughness: float, obstacle_m: float, reset_count: int, terrain_class: int, flags: int, force_mavlink1: bool = False) -> None:
         """
         Emulator ground truth of the vehicle, at the board's telemetry rate
         (30 Hz), when the brake engages or releases, and on every
@@ -17319,12 +17321,13 @@ class MAVLink(object):
         speed                     : True forward speed. [m/s] (type:float)
         steer                     : True front wheel angle, positive right. [rad] (type:float)
         roughness                 : Local road roughness coefficient driving the suspension (1e-6 m^3). (type:float)
+        obstacle_m                : True distance from the front of the vehicle to the nearest obstacle along the path its steering describes; 99 when none within 10 m. [m] (type:float)
         reset_count               : Number of pose resets so far; a change marks a discontinuity. (type:uint16_t)
         terrain_class             : True terrain class under the vehicle centre. (type:uint8_t, values:OFFROAD_TERRAIN_CLASS)
         flags                     : Condition flags. (type:uint8_t, values:OFFROAD_TRUTH_FLAGS)
 
         """
-        self.send(self.offroad_truth_encode(time_usec, x, y, yaw, speed, steer, roughness, reset_count, terrain_class, flags), force_mavlink1=force_mavlink1)
+        self.send(self.offroad_truth_encode(time_usec, x, y, yaw, speed, steer, roughness, obstacle_m, reset_count, terrain_class, flags), force_mavlink1=force_mavlink1)
 
     def sys_status_encode(self, onboard_control_sensors_present: int, onboard_control_sensors_enabled: int, onboard_control_sensors_health: int, load: int, voltage_battery: int, current_battery: int, battery_remaining: int, drop_rate_comm: int, errors_comm: int, errors_count1: int, errors_count2: int, errors_count3: int, errors_count4: int, onboard_control_sensors_present_extended: int = 0, onboard_control_sensors_enabled_extended: int = 0, onboard_control_sensors_health_extended: int = 0) -> MAVLink_sys_status_message:
         """

@@ -1,0 +1,124 @@
+"""`offroad onboard`: the on-board computer's daemon.
+
+    offroad onboard --model MODEL.onnx --map MAP_DIR [--link udpout:127.0.0.1:14551]
+                    [--peripherals tcp:127.0.0.1:5770 | --camera 0 | --camera 'nvarguscamerasrc ! ...']
+                    [--lockstep] [--log-dir runs/drives] [--k 4096] [--sampler uniform]
+    offroad onboard --record-only ...      # data collection: record, forward Lidar, never drive
+
+docs/onboard.md covers deployment on a Jetson (providers, systemd, the serial link).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+from onboard.daemon import Daemon, DaemonConfig, install_signal_handlers
+from onboard.pilot import PilotConfig
+
+DEFAULT_LINK = "udpout:127.0.0.1:14551"
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="offroad onboard", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--link", default=DEFAULT_LINK, help=f"MAVLink link to the board [{DEFAULT_LINK}]; a UART is /dev/ttyTHS1,921600")
+    ap.add_argument("--peripherals", default="tcp:127.0.0.1:5770", help="the camera and Lidar stream [tcp:127.0.0.1:5770]")
+    ap.add_argument("--camera", default="stream", help="stream (the peripheral stream), an OpenCV device index, or a GStreamer pipeline")
+    ap.add_argument("--model", help="the terrain model (.onnx, SPEC model contract)")
+    ap.add_argument("--map", help="the aligned aerial map folder (offroad align); needed by fusion and air models")
+    ap.add_argument("--record-only", action="store_true", help="never drive: record, and forward Lidar to the board")
+    ap.add_argument("--lockstep", action="store_true", help="the board is `offroad sim --lockstep`: answer every frame's step")
+    ap.add_argument("--duration", type=float, metavar="S", help="stop after S seconds of board time")
+    ap.add_argument("--log-dir", default="runs/drives", help="drive logs go in a new folder here [runs/drives]; 'none' records nothing")
+    ap.add_argument("--k", type=int, default=4096, help="sequences scored per step [4096]")
+    ap.add_argument("--sampler", default="uniform", choices=("uniform", "held", "cem", "mppi"))
+    ap.add_argument("--seed", type=int, default=0, help="the planner's random stream")
+    ap.add_argument("--providers", default="cpu", help="ONNX Runtime providers in order of preference: tensorrt,cuda,cpu [cpu]")
+    ap.add_argument("--threads", type=int, default=2, help="intra-op threads of the model [2]")
+    ap.add_argument("--classes", help="refuse a model whose class list differs (comma-separated)")
+    ap.add_argument("--horizon", type=int, help="refuse a model with another horizon")
+    ap.add_argument("--throttle", type=float, default=1.0, help="fraction of cruise speed while driving [1.0]")
+    ap.add_argument("--no-engage", action="store_true", help="do not arm and engage the board (a person does)")
+    ap.add_argument("--reengage-after-failsafe", action="store_true", help="take COMPANION again after a board failsafe")
+    ap.add_argument("--signing-key", help="MAVLink 2 signing key file")
+    ap.add_argument("--require-signing", action="store_true")
+    ap.add_argument("--report", help="write the end-of-run report (JSON) here")
+    ap.add_argument("--status-period", type=float, default=5.0)
+    return ap
+
+
+def load_model(args):
+    """(planner, model inputs, metadata) or raises a ModelError with a clear reason."""
+    from onboard.infer import InferConfig, ModelExpectation, ModelSession
+    from onboard.plan import Planner, PlannerConfig
+
+    expect = ModelExpectation(
+        class_names=tuple(args.classes.split(",")) if args.classes else None,
+        horizon=args.horizon,
+    )
+    providers = tuple(p.strip() for p in args.providers.split(",") if p.strip())
+    session = ModelSession(InferConfig(args.model, expect=expect, providers=providers, intra_op_threads=args.threads,
+                                       warmup_k=args.k))
+    planner = Planner(session, PlannerConfig(k=args.k, sampler=args.sampler, seed=args.seed))
+    return planner, session.info.image_inputs, session.describe()
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    from onboard.aerial import AerialMapError, load_map
+    from onboard.infer import ModelError
+    from onboard.recorder.drivelog import DriveLogError, DriveLogWriter
+    from protocol.links import LinkError
+    from protocol.signing import KeyFileError, SigningConfig, load_key
+
+    planner, inputs, model_meta, amap = None, ("ground", "aerial"), None, None
+    try:
+        if not args.record_only:
+            if not args.model:
+                raise ValueError("--model is required (or --record-only)")
+            planner, inputs, model_meta = load_model(args)
+            if "aerial" in inputs and not args.map:
+                raise ValueError(f"the {model_meta['variant']} model needs the aerial map: --map MAP_DIR")
+        if args.map:
+            amap = load_map(args.map)
+        signing = None
+        if args.signing_key:
+            signing = SigningConfig(load_key(args.signing_key), require=args.require_signing)
+        elif args.require_signing:
+            raise KeyFileError("--require-signing needs --signing-key")
+        recorder = None
+        if args.log_dir != "none":
+            folder = Path(args.log_dir) / time.strftime("%Y%m%d-%H%M%S")
+            recorder = DriveLogWriter(folder, {"source": "onboard", "lockstep": args.lockstep, "model": model_meta,
+                                               "aerial_map": str(Path(args.map).resolve()) if args.map else None,
+                                               "link": args.link, "camera": args.camera})
+        cfg = DaemonConfig(link=args.link, peripherals=args.peripherals, camera=args.camera, lockstep=args.lockstep,
+                           duration_s=args.duration, signing=signing, status_period_s=args.status_period,
+                           pilot=PilotConfig(throttle=args.throttle, engage=not args.no_engage,
+                                             reengage_after_failsafe=args.reengage_after_failsafe))
+        daemon = Daemon(cfg, planner, amap, recorder, inputs)
+    except (ModelError, AerialMapError, DriveLogError, LinkError, KeyFileError, ValueError, OSError) as e:
+        print(f"offroad onboard: {e}", file=sys.stderr)
+        return 2
+    install_signal_handlers(daemon)
+    print(f"offroad onboard: {'record only' if planner is None else model_meta['variant'] + ' model'}, link {args.link}, "
+          f"camera {args.camera}{', lockstep' if args.lockstep else ''}"
+          + (f", drive log {recorder.folder}" if recorder else ""), flush=True)
+    report = {}
+    try:
+        report = daemon.run()
+    finally:
+        daemon.close()
+        if recorder is not None:
+            recorder.close(summary={k: report.get(k) for k in ("steps", "brake_steps", "skipped_frames", "late_steps")})
+        if args.report:
+            Path(args.report).write_text(json.dumps(report, indent=2, default=str) + "\n")
+    print("offroad onboard: done " + json.dumps({k: report.get(k) for k in ("board_time_s", "steps", "brake_steps", "late_steps")}))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,230 @@
+"""The on-board daemon: one process, one loop. It reads the board's MAVLink and the camera (and
+Lidar), runs the Pilot for every frame, sends heartbeats and commands, watches the deadline,
+and records the drive.
+
+Realtime: a step's command must go out before the next frame is due; a late plan keeps the
+last command for at most one more step, then the daemon brakes (and says so). Lockstep (with
+`offroad sim --lockstep`): a frame is planned once the board's SYSTEM_TIME cue for its step
+has arrived (so all telemetry up to the frame is in), and exactly one command answers it.
+"""
+
+from __future__ import annotations
+
+import signal
+import sys
+import time
+from dataclasses import dataclass, field
+
+from onboard import events as ev
+from onboard.camera.source import Frame
+from onboard.clock import BoardClock
+from onboard.estimator.estimator import Estimator, EstimatorConfig
+from onboard.pilot import Engage, Pilot, PilotConfig
+from onboard.recorder.drivelog import DriveLogWriter
+from protocol import ids
+from protocol.endpoint import MavEndpoint
+from protocol.links import open_link, wait_readable
+from protocol.signing import SigningConfig
+
+LOCKSTEP_EPOCH_UNIX_US = 1767225600 * 1_000_000  # the emulator's lockstep origin (2026-01-01)
+
+
+@dataclass
+class DaemonConfig:
+    link: str = "udpout:127.0.0.1:14551"
+    peripherals: str = "tcp:127.0.0.1:5770"
+    camera: str = "stream"  # "stream": from the peripheral stream; else an OpenCV device index or pipeline
+    lockstep: bool = False
+    duration_s: float | None = None  # of board time, from the first telemetry
+    heartbeat_period_s: float = 0.5
+    control_period_s: float = 1.0 / 6.0
+    camera_stale_s: float = 0.5
+    signing: SigningConfig | None = None
+    status_period_s: float = 5.0
+    pilot: PilotConfig = field(default_factory=PilotConfig)
+    estimator: EstimatorConfig = field(default_factory=EstimatorConfig)
+
+
+class Daemon:
+    def __init__(self, config: DaemonConfig, planner=None, aerial_map=None, recorder: DriveLogWriter | None = None,
+                 model_inputs: tuple[str, ...] = ("ground", "aerial"), out=sys.stdout):
+        self.cfg = config
+        self.out = out
+        self.recorder = recorder
+        self.ep = MavEndpoint(open_link(config.link), ids.VEHICLE_SYSTEM_ID, ids.ONBOARD_COMPONENT_ID, config.signing)
+        self.clock = BoardClock()
+        self.camera = self._open_camera()
+        self.pilot = Pilot(config.pilot, Estimator(config.estimator), planner, aerial_map, recorder, model_inputs)
+        self._stop = False
+        self._queue: list[Frame] = []  # frames not yet planned (realtime keeps only the newest)
+        self._cue_ms = -1
+        self._first_board_us: int | None = None
+        self._last_cmd_host = None
+        self._repeated = False
+        self._last_hb_host = 0.0
+        self._steps_since_hb = 0
+        self._camera_stale_reported = False
+        self._last_status_host = time.monotonic()
+        self._last_scan_seq = -1
+        self.skipped_frames = 0
+        self.late_steps = 0
+
+    def _open_camera(self):
+        if self.cfg.camera == "stream":
+            from onboard.camera.stream import PeripheralStreamSource
+
+            return PeripheralStreamSource(self.cfg.peripherals, stale_after_s=self.cfg.camera_stale_s)
+        from onboard.camera.opencv import OpenCvSource
+
+        device = int(self.cfg.camera) if self.cfg.camera.isdigit() else self.cfg.camera
+        return OpenCvSource(device, self.clock.board_us, stale_after_s=self.cfg.camera_stale_s)
+
+    def stop(self, *_args) -> None:
+        self._stop = True
+
+    # --- clock --------------------------------------------------------------------------
+    def unix_us(self) -> int:
+        if self.cfg.lockstep:
+            return LOCKSTEP_EPOCH_UNIX_US + self.pilot.est.now_us
+        return time.time_ns() // 1000
+
+    # --- I/O ----------------------------------------------------------------------------
+    def _send(self, msg) -> None:
+        buf = self.ep.send(msg)
+        if self.recorder is not None:
+            self.recorder.telemetry(self.unix_us(), buf)
+
+    def _flush(self) -> None:
+        for m in self.pilot.take_outbox():
+            self._send(m)
+
+    def _read_board(self) -> None:
+        for r in self.ep.receive():
+            if self.recorder is not None:
+                self.recorder.telemetry(self.unix_us(), r.frame)
+            t = r.msg.get_type()
+            if t == "SYSTEM_TIME" and r.msg.get_srcComponent() == ids.BOARD_COMPONENT_ID:
+                self._cue_ms = max(self._cue_ms, int(r.msg.time_boot_ms))
+            elif t == "HIGHRES_IMU":
+                self.clock.observe(time.monotonic(), int(r.msg.time_usec))
+            self.pilot.on_message(r.msg)
+        if self._first_board_us is None and self.pilot.est.now_us:
+            self._first_board_us = self.pilot.est.now_us
+
+    def _read_camera(self) -> None:
+        frames = self.camera.poll()
+        if frames:
+            if self.cfg.lockstep:
+                self._queue.extend(frames)  # every frame of a lockstep run is one step: answer each
+            else:
+                if self._queue:
+                    self.skipped_frames += len(self._queue)  # a newer frame replaces one not yet planned
+                self.skipped_frames += len(frames) - 1
+                self._queue = [frames[-1]]
+        scan_fn = getattr(self.camera, "latest_scan", None)
+        scan = scan_fn() if scan_fn else None
+        if scan is not None and scan.seq != self._last_scan_seq:
+            self._last_scan_seq = scan.seq
+            self.pilot.on_scan(scan)
+
+    def _heartbeat(self) -> None:
+        self._send(self.pilot.heartbeat())
+        self._last_hb_host = time.monotonic()
+
+    # --- the loop -----------------------------------------------------------------------
+    def run(self) -> dict:
+        cfg = self.cfg
+        period = cfg.control_period_s
+        links = [self.ep.link]
+        self._heartbeat()
+        while not self._stop:
+            now = time.monotonic()
+            if cfg.duration_s is not None and self._first_board_us is not None and \
+                    (self.pilot.est.now_us - self._first_board_us) * 1e-6 >= cfg.duration_s:
+                break
+            if not cfg.lockstep and now - self._last_hb_host >= cfg.heartbeat_period_s:
+                self._heartbeat()
+            self._read_board()
+            self._read_camera()
+            frame = self._queue[0] if self._queue else None
+            if frame is not None and (not cfg.lockstep or self._cue_ms >= frame.time_usec // 1000):
+                self._queue.pop(0)
+                if cfg.lockstep:
+                    if self._steps_since_hb % 3 == 0:
+                        self._heartbeat()  # heartbeats on the step cue keep lockstep runs deterministic
+                    self._steps_since_hb += 1
+                t0 = time.monotonic()
+                self.pilot.on_frame(frame)
+                self._flush()
+                self._last_cmd_host = time.monotonic()
+                self._repeated = False
+                if not cfg.lockstep and self._last_cmd_host - t0 > period:
+                    self.late_steps += 1
+                self._camera_stale_reported = False
+            elif not cfg.lockstep:
+                self._watchdog(now, period)
+            self._flush()
+            if cfg.status_period_s and now - self._last_status_host >= cfg.status_period_s:
+                self._last_status_host = now
+                self._status_line()
+            if not self._queue or (cfg.lockstep and self._cue_ms < self._queue[0].time_usec // 1000):
+                wait_readable(links + self._camera_links(), 0.02)
+        return self.report()
+
+    def _camera_links(self) -> list:
+        sock = getattr(self.camera, "link", None)
+        return [sock] if sock is not None and hasattr(sock, "filenos") else []
+
+    def _watchdog(self, now: float, period: float) -> None:
+        """No new command for a step: repeat the last once; for two: brake."""
+        p = self.pilot
+        if p.state == Engage.RECORD_ONLY or self._last_cmd_host is None:
+            return
+        idle = now - self._last_cmd_host
+        if idle > 2 * period:
+            p.brake_command()
+            self._last_cmd_host = now - period  # brake again every step while nothing comes
+            self.late_steps += 1
+            stale = bool(getattr(self.camera, "stale", False))
+            if stale and not self._camera_stale_reported:
+                self._camera_stale_reported = True
+                p._event(ev.Kind.STALE_CAMERA, ev.WARNING, "braking: the camera stopped")
+            elif not stale:
+                p._event(ev.Kind.PLAN_LATE, ev.WARNING, "braking: no plan for two steps", once=True)
+        elif idle > period * 1.2 and not self._repeated:
+            p.repeat_command()
+            self._repeated = True
+
+    def _status_line(self) -> None:
+        if self.out is None:
+            return
+        p, st = self.pilot, self.pilot.est.status()
+        print(f"[onboard {p.est.now_us / 1e6:8.1f} s] {p.state.value:<10} steps {p.steps} brakes {p.brakes} "
+              f"pose sigma {st.pos_sigma_m:.3f} m gps {'ok' if st.gps_aiding else 'LOST'} skipped {self.skipped_frames} "
+              f"late {self.late_steps}", file=self.out, flush=True)
+
+    def report(self) -> dict:
+        p = self.pilot
+        cam = self.camera.status() if hasattr(self.camera, "status") else None
+        return {
+            "board_time_s": round(p.est.now_us / 1e6, 3),
+            "state": p.state.value,
+            "steps": p.steps,
+            "brake_steps": p.brakes,
+            "skipped_frames": self.skipped_frames,
+            "late_steps": self.late_steps,
+            "camera": None if cam is None else {"stale": cam.stale, **cam.stats.__dict__},
+            "events": [e.as_record() for e in p.events[-100:]],
+            "link": self.ep.report(),
+            "estimator": {"crosscheck_samples": p.est.check.samples, "crosscheck_within": p.est.check.within,
+                          "rejected_inputs": p.est.ekf.rejected_inputs},
+        }
+
+    def close(self) -> None:
+        self.ep.close()
+        self.camera.close()
+
+
+def install_signal_handlers(daemon: Daemon) -> None:
+    signal.signal(signal.SIGINT, daemon.stop)
+    signal.signal(signal.SIGTERM, daemon.stop)

@@ -1,0 +1,313 @@
+"""The on-board computer's decisions, with no I/O of its own: what the daemon (onboard/daemon.py)
+runs for each message, scan and frame, and what data collection and evaluation run in-process.
+
+For every camera frame (a control step): the pose at the frame's timestamp from the estimator,
+the stack of the last M frames, the aerial patch at that pose, one batched planning call, and
+MANUAL_CONTROL with the first action of the best sequence. Any input that is stale or invalid
+makes the step a brake command and a typed event instead: the vehicle never drives on bad data.
+Lidar scans go to the board as OBSTACLE_DISTANCE and stop the vehicle for an obstacle ahead.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from enum import Enum
+
+import numpy as np
+
+from onboard import events as ev
+from onboard.camera.source import Frame
+from onboard.camera.stack import FrameStacker
+from onboard.estimator.estimator import Estimator
+from onboard.obstacles import StopConfig, VehicleGeometry, obstacle_ahead, obstacle_distance
+from protocol import ids
+from protocol.dialect import mavlink
+
+COMPANION = int(ids.CustomMode.COMPANION)
+
+
+class Engage(str, Enum):
+    WAITING = "waiting"  # for the board, a position estimate, a full frame stack
+    ARMING = "arming"
+    ENGAGING = "engaging"
+    ENGAGED = "engaged"
+    HELD = "held"  # the board left COMPANION (failsafe, override): braking, not re-engaging
+    RECORD_ONLY = "record_only"
+
+
+@dataclass(frozen=True)
+class PilotConfig:
+    throttle: float = 1.0  # fraction of cruise speed while driving (the paper's constant throttle)
+    history: int = 4
+    image_hw: tuple[int, int] = (72, 128)
+    geometry: VehicleGeometry = field(default_factory=VehicleGeometry)
+    stop: StopConfig = field(default_factory=StopConfig)
+    engage: bool = True  # arm the board and take COMPANION mode once everything is ready
+    reengage_after_failsafe: bool = False  # a person decides after a failsafe, unless told otherwise
+    max_frame_age_s: float = 0.3  # a frame this much older than the newest telemetry is stale
+    retry_period_s: float = 1.0  # between arming / engaging attempts
+    record_patches: bool = True
+
+
+@dataclass
+class StepResult:
+    time_usec: int
+    seq: int
+    steer: float
+    throttle: float
+    braking: bool
+    reason: str  # "plan", or why the step brakes
+    plan: dict | None = None
+    timings_ms: dict = field(default_factory=dict)
+
+
+class Pilot:
+    def __init__(self, config: PilotConfig, estimator: Estimator, planner=None, aerial_map=None, recorder=None,
+                 model_inputs: tuple[str, ...] = ("ground", "aerial")):
+        self.cfg = config
+        self.est = estimator
+        self.planner = planner  # onboard.plan.Planner, or None: record only
+        self.aerial_map = aerial_map  # onboard.aerial.AerialMap, or None
+        self.cutter = None  # made once the board's home is known (the map is put in its frame)
+        self.recorder = recorder  # onboard.recorder.DriveLogWriter, or None
+        self.needs_aerial = planner is not None and "aerial" in model_inputs
+        self.needs_ground = planner is not None and "ground" in model_inputs
+        self.stacker = FrameStacker(config.history, config.image_hw)
+        self.aerial_stack: list[np.ndarray] = []
+        self.outbox: list = []  # MAVLink messages for the board
+        self.events: list[ev.StatusEvent] = []
+        self.state = Engage.RECORD_ONLY if planner is None or not config.engage else Engage.WAITING
+        self.board_mode: int | None = None
+        self.board_armed = False
+        self.board_seen = False
+        self.last_scan = None
+        self.last_command: tuple[float, float] | None = None  # steer, throttle
+        self._next_try_us = 0
+        self._active_events: set[ev.Kind] = set()
+        self._events_logged = 0
+        self.steps = 0
+        self.brakes = 0
+        self.counts: dict[str, int] = {}
+
+    # --- events --------------------------------------------------------------------------
+    def _event(self, kind: ev.Kind, severity: int, text: str, once: bool = False, **data) -> None:
+        """Record a typed event (and send it as STATUSTEXT). `once`: until the condition clears."""
+        if once:
+            if kind in self._active_events:
+                return
+            self._active_events.add(kind)
+        e = ev.StatusEvent(self.est.now_us, kind, severity, text, data)
+        self.events.append(e)
+        self.outbox.append(mavlink.MAVLink_statustext_message(severity, ("OBC: " + text)[:50].encode(), 0, 0))
+
+    def _clear(self, kind: ev.Kind, text: str) -> None:
+        if kind in self._active_events:
+            self._active_events.discard(kind)
+            self._event(ev.Kind.RECOVERED, ev.INFO, text)
+
+    # --- inputs --------------------------------------------------------------------------
+    def on_message(self, msg) -> None:
+        """A MAVLink message from the board."""
+        if msg.get_srcComponent() != ids.BOARD_COMPONENT_ID:
+            return
+        self.est.handle(msg)
+        t = msg.get_type()
+        if t == "HEARTBEAT":
+            first = not self.board_seen
+            self.board_seen = True
+            self.board_armed = bool(msg.base_mode & mavlink.MAV_MODE_FLAG_SAFETY_ARMED)
+            prev, self.board_mode = self.board_mode, int(msg.custom_mode)
+            if first:
+                # What the estimator needs from the board: the local origin and the declination.
+                self.outbox.append(mavlink.MAVLink_command_long_message(
+                    ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, mavlink.MAV_CMD_REQUEST_MESSAGE, 0,
+                    mavlink.MAVLINK_MSG_ID_HOME_POSITION, 0, 0, 0, 0, 0, 0))
+                self.outbox.append(mavlink.MAVLink_param_request_read_message(ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, b"MAG_DEC", -1))
+            if self.state == Engage.ENGAGED and self.board_mode != COMPANION:
+                why = "failsafe" if self.board_mode == int(ids.CustomMode.HOLD) else "the remote took over"
+                self.state = Engage.WAITING if self.cfg.reengage_after_failsafe and self.board_mode == int(ids.CustomMode.HOLD) else Engage.HELD
+                self._event(ev.Kind.BOARD_FAILSAFE if "failsafe" in why else ev.Kind.DISENGAGED, ev.WARNING,
+                            f"board left COMPANION mode ({why})")
+            elif self.state == Engage.ENGAGING and self.board_mode == COMPANION and prev != COMPANION:
+                self.state = Engage.ENGAGED
+                self._event(ev.Kind.ENGAGED, ev.INFO, "engaged: driving")
+        for note in self.est.pop_notices():
+            self._event(ev.Kind.ESTIMATOR_DISAGREES if "disagrees" in note else ev.Kind.ESTIMATOR, ev.NOTICE, note)
+
+    def on_scan(self, scan) -> None:
+        self.last_scan = scan
+        self.outbox.append(obstacle_distance(scan, scan.time_usec))
+        if self.recorder is not None:
+            self.recorder.lidar(scan)
+
+    # --- the control step ----------------------------------------------------------------
+    def on_frame(self, frame: Frame) -> StepResult:
+        """One control step for the newest camera frame."""
+        self.steps += 1
+        if self.recorder is not None:
+            self.recorder.camera(_as_camera_frame(frame))
+        self.stacker.push(frame)
+        t = frame.time_usec
+        pose = self.est.pose_at(t)
+        status = self.est.status()
+        if self.cutter is None and self.aerial_map is not None and self.est.home is not None:
+            from onboard.aerial.patch import PatchCutter
+
+            self.cutter = PatchCutter(self.aerial_map.in_frame(self.est.home))
+        patch = None
+        if pose is not None and self.cutter is not None:
+            patch = self.cutter.cut(pose.north_m, pose.east_m, pose.yaw_rad, t, pose.pos_sigma_m)
+            if self.recorder is not None and self.cfg.record_patches:
+                self.recorder.aerial(frame.seq, t, patch.image, flags=0 if patch.complete else 1)
+            self.aerial_stack = (self.aerial_stack + [patch.image])[-self.cfg.history:]
+        result = self._decide(frame, pose, status, patch)
+        self._command(result)
+        if self.recorder is not None:
+            self.recorder.step(frame.seq, t, self._step_record(result, pose, patch))
+        return result
+
+    def _decide(self, frame: Frame, pose, status, patch) -> StepResult:
+        t, seq = frame.time_usec, frame.seq
+
+        def brake(reason: str, kind: ev.Kind | None = None, text: str = "") -> StepResult:
+            if kind is not None:
+                self._event(kind, ev.WARNING, text or reason, once=True)
+            return StepResult(t, seq, 0.0, 0.0, True, reason)
+
+        if self.planner is None:
+            return StepResult(t, seq, 0.0, 0.0, True, "record_only")
+        if status.initialized and status.fresh and not status.gps_aiding:
+            return brake("gps_lost", ev.Kind.GPS_LOST, "braking: GPS lost")
+        self._clear(ev.Kind.GPS_LOST, "GPS back")
+        if not status.usable:
+            why = "no estimate yet" if not status.initialized else ("estimate stale" if not status.fresh else f"pose sigma {status.pos_sigma_m:.2f} m")
+            return brake("pose_invalid", ev.Kind.POSE_INVALID, f"braking: {why}")
+        self._clear(ev.Kind.POSE_INVALID, "pose valid again")
+        if pose is None:
+            return brake("stale_pose", ev.Kind.STALE_POSE, "braking: no pose for the frame's time")
+        self._clear(ev.Kind.STALE_POSE, "pose for frames again")
+        age_s = (self.est.now_us - t) * 1e-6
+        if age_s > self.cfg.max_frame_age_s:
+            return brake("stale_camera", ev.Kind.STALE_CAMERA, f"braking: camera frame {age_s:.2f} s old")
+        self._clear(ev.Kind.STALE_CAMERA, "camera fresh again")
+        stack = self.stacker.stack()
+        if stack is None:
+            return brake("warming_up")
+        if not stack.consecutive:
+            self._event(ev.Kind.FRAMES_DROPPED, ev.NOTICE, f"frames dropped before {seq}", once=True)
+        else:
+            self._active_events.discard(ev.Kind.FRAMES_DROPPED)
+        aerial = None
+        if self.needs_aerial:
+            if patch is None:
+                return brake("no_aerial_map", ev.Kind.AERIAL_OFF_MAP, "braking: no aerial map for the model")
+            if not patch.complete:
+                return brake("aerial_off_map", ev.Kind.AERIAL_OFF_MAP, f"braking: aerial map covers {patch.coverage:.0%} of the patch")
+            if len(self.aerial_stack) < self.cfg.history:
+                return brake("warming_up")
+            aerial = _stack_images(self.aerial_stack)
+            self._clear(ev.Kind.AERIAL_OFF_MAP, "aerial map covers the vehicle again")
+        if self.state != Engage.ENGAGED:
+            self._engage(t)
+            return StepResult(t, seq, 0.0, 0.0, True, f"not_engaged:{self.state.value}")
+        try:
+            plan = self.planner.plan(stack.tensor if self.needs_ground else None, aerial)
+        except Exception as e:  # any failure of the model is a reason to stop, never to crash
+            return brake("model_failure", ev.Kind.MODEL_FAILURE, f"braking: model failed: {type(e).__name__}: {e}"[:120])
+        if not math.isfinite(plan.action):
+            return brake("model_failure", ev.Kind.MODEL_FAILURE, "braking: the model gave a non-finite plan")
+        self._clear(ev.Kind.MODEL_FAILURE, "model working again")
+        steer = float(max(-1.0, min(1.0, plan.action)))
+        throttle = self.cfg.throttle
+        reason = "plan"
+        scan = self.last_scan
+        if scan is not None and (t - scan.time_usec) * 1e-6 <= self.cfg.stop.max_age_s:
+            d = obstacle_ahead(scan, steer, self.cfg.geometry, self.cfg.stop)
+            if d is not None:
+                throttle, reason = 0.0, "obstacle_stop"
+                self._event(ev.Kind.OBSTACLE_STOP, ev.WARNING, f"stopping: obstacle {d:.2f} m ahead", once=True)
+            else:
+                self._clear(ev.Kind.OBSTACLE_STOP, "path clear")
+        return StepResult(t, seq, steer, throttle, throttle <= 0.0, reason, plan.to_log(), plan.timings_ms)
+
+    # --- engaging ------------------------------------------------------------------------
+    def _engage(self, now_us: int) -> None:
+        if now_us < self._next_try_us or not self.board_seen:
+            return
+        self._next_try_us = now_us + int(self.cfg.retry_period_s * 1e6)
+        if not self.board_armed:
+            self.state = Engage.ARMING
+            self.outbox.append(mavlink.MAVLink_command_long_message(
+                ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, mavlink.MAV_CMD_COMPONENT_ARM_DISARM, 0, 1, 0, 0, 0, 0, 0, 0))
+        elif self.board_mode != COMPANION:
+            self.state = Engage.ENGAGING
+            self.outbox.append(mavlink.MAVLink_command_long_message(
+                ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, mavlink.MAV_CMD_DO_SET_MODE, 0,
+                mavlink.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, COMPANION, 0, 0, 0, 0, 0))
+        else:
+            self.state = Engage.ENGAGED
+            self._event(ev.Kind.ENGAGED, ev.INFO, "engaged: driving")
+
+    # --- outputs -------------------------------------------------------------------------
+    def _command(self, r: StepResult) -> None:
+        if self.state == Engage.RECORD_ONLY:
+            return
+        if r.braking:
+            self.brakes += 1
+        self.last_command = (r.steer, r.throttle)
+        self.outbox.append(manual_control(r.steer, r.throttle))
+
+    def brake_command(self) -> None:
+        """Send a brake command now (the daemon's deadline and staleness watchdogs)."""
+        if self.state == Engage.RECORD_ONLY:
+            return
+        self.last_command = (0.0, 0.0)
+        self.brakes += 1
+        self.outbox.append(manual_control(0.0, 0.0))
+
+    def repeat_command(self) -> None:
+        if self.state != Engage.RECORD_ONLY and self.last_command is not None:
+            self.outbox.append(manual_control(*self.last_command))
+
+    def heartbeat(self):
+        return mavlink.MAVLink_heartbeat_message(mavlink.MAV_TYPE_ONBOARD_CONTROLLER, mavlink.MAV_AUTOPILOT_INVALID, 0, 0,
+                                                 mavlink.MAV_STATE_ACTIVE, 3)
+
+    def _step_record(self, r: StepResult, pose, patch) -> dict:
+        rec = {
+            "t_us": r.time_usec, "seq": r.seq, "steer": round(r.steer, 5), "throttle": r.throttle, "braking": r.braking,
+            "reason": r.reason, "state": self.state.value,
+        }
+        if pose is not None:
+            rec["pose"] = [round(pose.north_m, 4), round(pose.east_m, 4), round(pose.yaw_rad, 5), round(pose.pos_sigma_m, 4)]
+        if patch is not None:
+            rec["aerial_coverage"] = round(patch.coverage, 4)
+        if r.plan is not None:
+            rec["plan"] = r.plan
+        if len(self.events) > self._events_logged:
+            rec["events"] = [e.as_record() for e in self.events[self._events_logged :]]
+            self._events_logged = len(self.events)
+        return rec
+
+    def take_outbox(self) -> list:
+        out, self.outbox = self.outbox, []
+        return out
+
+
+def manual_control(steer: float, throttle: float):
+    return mavlink.MAVLink_manual_control_message(
+        ids.VEHICLE_SYSTEM_ID, 0, int(round(max(-1.0, min(1.0, steer)) * ids.MANUAL_CONTROL_STEER_SCALE)),
+        int(round(max(0.0, min(1.0, throttle)) * ids.MANUAL_CONTROL_THROTTLE_SCALE)), 0, 0,
+    )
+
+
+def _stack_images(images: list[np.ndarray]) -> np.ndarray:
+    """HxWx3 uint8 images, oldest first -> float32 [3M, H, W] in [0, 1] (the model contract)."""
+    return np.concatenate([np.moveaxis(im, 2, 0) for im in images], axis=0).astype(np.float32) * np.float32(1 / 255.0)
+
+
+def _as_camera_frame(frame: Frame):
+    from protocol.peripheral import CameraFrame
+
+    return CameraFrame(0, frame.seq, frame.time_usec, frame.image)

@@ -1,0 +1,192 @@
+"""`offroad collect`: exploration data from the emulated vehicle (the paper's off-policy data).
+
+The exploration driver holds the remote (a held random steering, resampled at Gaussian
+intervals, with small noise each step); the on-board stack runs in record-only mode: it
+estimates the pose, cuts the aerial patch for every frame, forwards the Lidar to the board (so
+the board's proximity stop works) and writes a drive log per episode. An episode ends after a
+collision, after being stuck (stopped by an obstacle) for a few seconds, or after `episode_s`;
+the vehicle is then carried to a new free pose, as off-policy data collection does.
+
+    offroad collect --world train --seed 1 --samples 20000 --out runs/data/train [--workers 2]
+
+The aerial map of the world (the survey aligned with `offroad align`) is made once in
+OUT/map unless --map gives one.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing as mp
+import sys
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+from firmware_sim.simulation import SimConfig
+from firmware_sim.vehicle import VehicleParams
+from firmware_sim.world import WorldError, load_world
+from onboard.estimator.estimator import Estimator
+from onboard.pilot import Pilot, PilotConfig
+from onboard.recorder.drivelog import DriveLogWriter
+from trainer.rollout import Rollout
+
+
+@dataclass(frozen=True)
+class CollectConfig:
+    world: str = "train"
+    seed: int = 1
+    samples: int = 20000  # control steps recorded (one camera frame each), over all workers
+    out: str = "runs/data/train"
+    workers: int = 1
+    map_dir: str | None = None
+    episode_s: float = 300.0
+    stuck_s: float = 3.0
+    cruise_speed_mps: float = 2.0
+
+
+def ensure_map(world_name: str, folder: Path) -> Path:
+    """The world's aerial survey, aligned from its landmarks, as the vehicle would have it."""
+    georef = folder / "georef.json"
+    if georef.exists():
+        return folder
+    from firmware_sim.survey import write_survey
+    from tools import align
+
+    survey = folder / "survey"
+    written = write_survey(load_world(world_name), survey)
+    code = align.main(["--image", written["image"], "--landmarks", written["landmarks"], "--out", str(folder)])
+    if code != 0:
+        raise RuntimeError(f"aligning the survey of {world_name} failed")
+    return folder
+
+
+def _worker(cfg: CollectConfig, worker: int, quota: int, map_dir: str, progress) -> dict:
+    from onboard.aerial import load_map
+
+    amap = load_map(map_dir)
+    world = load_world(cfg.world)
+    seed = cfg.seed * 1000 + worker
+    sim_cfg = SimConfig(world=cfg.world, seed=seed, drive="explore", on_collision="stop",
+                        vehicle=VehicleParams(cruise_speed_mps=cfg.cruise_speed_mps))
+    out = Path(cfg.out) / "drives"
+    recorded, episode = 0, 0
+    stats = {"episodes": 0, "collisions": 0, "stuck": 0, "timeouts": 0}
+    rollout = None
+    while recorded < quota:
+        folder = out / f"w{worker}-e{episode:04d}"
+        rec = DriveLogWriter(folder, {"source": "sim", "world": cfg.world, "seed": seed, "worker": worker, "episode": episode,
+                                      "aerial_map": str(Path(map_dir).resolve()), "policy": "explore"})
+        pilot = Pilot(PilotConfig(engage=False), Estimator(), planner=None, aerial_map=amap, recorder=rec)
+        if rollout is None:
+            rollout = Rollout(sim_cfg, pilot, rec, world=world)
+        else:
+            rollout.pilot, rollout.recorder = pilot, rec
+            rollout.sim.reset_pose()
+        t_start, stopped_since, end = rollout.sim.time_s, None, "timeout"
+        n = 0
+        while recorded + n < quota:
+            truth = rollout.step()
+            n += 1
+            if n % 30 == 0:
+                progress.put(30)
+            if truth.collided:
+                end = "collision"
+                for _ in range(6):  # a second against the obstacle: the collision's aftermath is data too
+                    rollout.step()
+                    n += 1
+                break
+            t = rollout.sim.time_s
+            if truth.speed_mps < 0.05 and t - t_start > 5.0:
+                stopped_since = t if stopped_since is None else stopped_since
+                if t - stopped_since >= cfg.stuck_s:
+                    end = "stuck"
+                    break
+            else:
+                stopped_since = None
+            if t - t_start >= cfg.episode_s:
+                break
+        progress.put(n % 30)
+        recorded += n
+        rec.close({"end": end, "steps": n})
+        stats["episodes"] += 1
+        stats[{"collision": "collisions", "stuck": "stuck", "timeout": "timeouts"}[end]] += 1
+        episode += 1
+    return {"worker": worker, "samples": recorded, **stats, "wall_s": rollout.wall_s if rollout else {}}
+
+
+def collect(cfg: CollectConfig, progress_bar: bool = True) -> dict:
+    from tqdm import tqdm
+
+    load_world(cfg.world)  # a bad world name fails here, before any work
+    out = Path(cfg.out)
+    out.mkdir(parents=True, exist_ok=True)
+    if (out / "drives").exists() and any((out / "drives").iterdir()):
+        raise FileExistsError(f"{out / 'drives'} already holds drives: collect into a new folder")
+    map_dir = str(Path(cfg.map_dir) if cfg.map_dir else ensure_map(cfg.world, out / "map"))
+    t0 = time.monotonic()
+    quotas = [cfg.samples // cfg.workers + (1 if w < cfg.samples % cfg.workers else 0) for w in range(cfg.workers)]
+    ctx = mp.get_context("spawn" if cfg.workers > 1 else "fork")
+    with ctx.Manager() as manager:
+        queue = manager.Queue()
+        with tqdm(total=cfg.samples, desc=f"collecting {cfg.world}", unit="sample", disable=not progress_bar, mininterval=1.0) as bar:
+            if cfg.workers == 1:
+                import threading
+
+                done = threading.Event()
+                results: list = []
+
+                def run() -> None:
+                    results.append(_worker(cfg, 0, quotas[0], map_dir, queue))
+                    done.set()
+
+                th = threading.Thread(target=run, daemon=True)
+                th.start()
+                while not done.is_set() or not queue.empty():
+                    try:
+                        bar.update(queue.get(timeout=0.5))
+                    except Exception:
+                        pass
+                th.join()
+            else:
+                with ctx.Pool(cfg.workers) as pool:
+                    pending = [pool.apply_async(_worker, (cfg, w, q, map_dir, queue)) for w, q in enumerate(quotas)]
+                    while not all(p.ready() for p in pending) or not queue.empty():
+                        try:
+                            bar.update(queue.get(timeout=0.5))
+                        except Exception:
+                            pass
+                    results = [p.get() for p in pending]
+    summary = {"config": asdict(cfg), "map": map_dir, "wall_s": round(time.monotonic() - t0, 1), "workers": results,
+               "samples": sum(r["samples"] for r in results), "episodes": sum(r["episodes"] for r in results)}
+    (out / "collect.json").write_text(json.dumps(summary, indent=2, default=str) + "\n")
+    return summary
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="offroad collect", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--world", default="train")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--samples", type=int, default=20000, help="control steps to record, over all workers [20000]")
+    ap.add_argument("--out", required=True, help="new folder: drives/, map/ and collect.json go there")
+    ap.add_argument("--workers", type=int, default=1)
+    ap.add_argument("--map", help="an aligned aerial map to use instead of making one")
+    ap.add_argument("--episode-s", type=float, default=300.0)
+    ap.add_argument("--cruise-speed", type=float, default=2.0)
+    args = ap.parse_args(argv)
+    if args.samples < 1 or args.workers < 1:
+        print("offroad collect: --samples and --workers must be positive", file=sys.stderr)
+        return 2
+    cfg = CollectConfig(args.world, args.seed, args.samples, args.out, args.workers, args.map, args.episode_s,
+                        cruise_speed_mps=args.cruise_speed)
+    try:
+        summary = collect(cfg)
+    except (WorldError, FileExistsError, OSError, RuntimeError) as e:
+        print(f"offroad collect: {e}", file=sys.stderr)
+        return 2
+    print(json.dumps({k: summary[k] for k in ("samples", "episodes", "wall_s", "map")}))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
