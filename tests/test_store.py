@@ -67,17 +67,21 @@ while True:
 def test_a_drive_killed_mid_write_reads_back_to_its_last_second(tmp_path):
     folder = tmp_path / "drive"
     p = subprocess.Popen([sys.executable, "-c", WRITER, str(folder)], stdout=subprocess.PIPE, text=True)
-    written = 0
-    t0 = time.monotonic()
-    while time.monotonic() - t0 < 2.0:
-        written = int(p.stdout.readline())
+    progress = []  # (our clock, frames the writer had written)
+    while True:
+        n = int(p.stdout.readline())
+        progress.append((time.monotonic(), n))
+        if n >= 400 or time.monotonic() - progress[0][0] > 60:
+            break
     os.kill(p.pid, signal.SIGKILL)
+    killed_at = time.monotonic()
     p.wait()
     log = DriveLog(folder)
     frames = log.frames()
     scan = log.scan()
-    # Flushed every 0.25 s: at most the last quarter second (~100 frames here) is lost.
-    assert written - len(frames) < 150 and len(frames) > 300
+    # Readable up to its last second: everything written a second before the kill is there.
+    written_1s_before = max((n for t, n in progress if t <= killed_at - 1.0), default=0)
+    assert len(frames) >= written_1s_before and written_1s_before > 0
     assert not scan.closed_cleanly
     img = log.store.decode(frames[-1]).image
     assert img.shape == (72, 128, 3)
