@@ -71,7 +71,7 @@ def test_a_drive_killed_mid_write_reads_back_to_its_last_second(tmp_path):
     while True:
         n = int(p.stdout.readline())
         progress.append((time.monotonic(), n))
-        if n >= 400 or time.monotonic() - progress[0][0] > 60:
+        if (n >= 400 and time.monotonic() - progress[0][0] > 2.0) or time.monotonic() - progress[0][0] > 60:
             break
     os.kill(p.pid, signal.SIGKILL)
     killed_at = time.monotonic()
