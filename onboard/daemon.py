@@ -41,6 +41,7 @@ class DaemonConfig:
     camera_stale_s: float = 0.5
     signing: SigningConfig | None = None
     status_period_s: float = 5.0
+    board_lost_s: float = 3.0  # no telemetry this long: BOARD_LOST (and, in lockstep, the run is over)
     pilot: PilotConfig = field(default_factory=PilotConfig)
     estimator: EstimatorConfig = field(default_factory=EstimatorConfig)
 
@@ -65,6 +66,8 @@ class Daemon:
         self._steps_since_hb = 0
         self._camera_stale_reported = False
         self._last_status_host = time.monotonic()
+        self._last_board_host: float | None = None
+        self._board_lost = False
         self._last_scan_seq = -1
         self.skipped_frames = 0
         self.late_steps = 0
@@ -100,6 +103,10 @@ class Daemon:
 
     def _read_board(self) -> None:
         for r in self.ep.receive():
+            self._last_board_host = time.monotonic()
+            if self._board_lost:
+                self._board_lost = False
+                self.pilot._event(ev.Kind.RECOVERED, ev.INFO, "board telemetry back")
             if self.recorder is not None:
                 self.recorder.telemetry(self.unix_us(), r.frame)
             t = r.msg.get_type()
@@ -140,8 +147,14 @@ class Daemon:
         while not self._stop:
             now = time.monotonic()
             if cfg.duration_s is not None and self._first_board_us is not None and \
-                    (self.pilot.est.now_us - self._first_board_us) * 1e-6 >= cfg.duration_s:
+                    (self.pilot.est.now_us - self._first_board_us) * 1e-6 >= cfg.duration_s - period:
                 break
+            if self._last_board_host is not None and now - self._last_board_host > cfg.board_lost_s:
+                if not self._board_lost:
+                    self._board_lost = True
+                    self.pilot._event(ev.Kind.BOARD_LOST, ev.CRITICAL, f"no telemetry from the board for {cfg.board_lost_s:g} s")
+                if cfg.lockstep:
+                    break  # a lockstep run ends when the emulator does
             if not cfg.lockstep and now - self._last_hb_host >= cfg.heartbeat_period_s:
                 self._heartbeat()
             self._read_board()

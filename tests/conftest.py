@@ -32,3 +32,12 @@ def tcp_port() -> int:
 def offroad_cmd(*args: str) -> list[str]:
     """Command line running the installed `offroad` entry point with this interpreter."""
     return [sys.executable, "-m", "tools.cli", *args]
+
+
+@pytest.fixture(scope="module")
+def model_and_map(tmp_path_factory):
+    """A randomly initialised fusion model that follows the contract, and the train world's map."""
+    from onboard_fixtures import export_random_model, make_map
+
+    d = tmp_path_factory.mktemp("onboard")
+    return export_random_model(d / "fusion.onnx"), make_map("train", d)
