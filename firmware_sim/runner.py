@@ -221,7 +221,7 @@ class SimRunner:
                 # In lockstep, the step cue: stamped with the boundary it announces, like the frame taken there.
                 sim.board.outbox.append(Outgoing(sim.board.system_time(self.utc_us(), sim.time_us // 1000)))
             self._flush_outbox()
-            if sim.peripheral_out or at_step:
+            if cfg.lockstep and (sim.peripheral_out or at_step):
                 self._flush_peripherals()
             if status_every and k % status_every == 0:
                 self._status_line()
@@ -239,6 +239,10 @@ class SimRunner:
                     # which would burst every stream at many times its rate.
                     self._wall0 -= left
                     self.stats.realtime_slips += 1
+                # A frame taken at the end of the tick is stamped with the tick's end: it leaves
+                # when the wall clock gets there, not a tick early.
+                if sim.peripheral_out or at_step:
+                    self._flush_peripherals()
         self.stats.ticks = sim.tick_count - t0_tick
         self.stats.wall_s = time.monotonic() - self._wall0
         if self.tlog is not None:
