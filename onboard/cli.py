@@ -38,6 +38,8 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--seed", type=int, default=0, help="the planner's random stream")
     ap.add_argument("--providers", default="cpu", help="ONNX Runtime providers in order of preference: tensorrt,cuda,cpu [cpu]")
     ap.add_argument("--threads", type=int, default=2, help="intra-op threads of the model [2]")
+    ap.add_argument("--trt-cache", default="", help="TensorRT engine cache folder (engines take minutes to build on a Jetson)")
+    ap.add_argument("--trt-fp32", action="store_true", help="TensorRT in fp32 instead of fp16")
     ap.add_argument("--classes", help="refuse a model whose class list differs (comma-separated)")
     ap.add_argument("--horizon", type=int, help="refuse a model with another horizon")
     ap.add_argument("--throttle", type=float, default=1.0, help="fraction of cruise speed while driving [1.0]")
@@ -52,7 +54,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def load_model(args):
     """(planner, model inputs, metadata) or raises a ModelError with a clear reason."""
-    from onboard.infer import InferConfig, ModelExpectation, ModelSession
+    from onboard.infer import InferConfig, ModelExpectation, ModelSession, TensorRTOptions
     from onboard.plan import Planner, PlannerConfig
 
     expect = ModelExpectation(
@@ -60,8 +62,9 @@ def load_model(args):
         horizon=args.horizon,
     )
     providers = tuple(p.strip() for p in args.providers.split(",") if p.strip())
+    trt = TensorRTOptions(fp16=not args.trt_fp32, engine_cache_dir=args.trt_cache, k_opt=args.k, k_max=max(args.k, 4096))
     session = ModelSession(InferConfig(args.model, expect=expect, providers=providers, intra_op_threads=args.threads,
-                                       warmup_k=args.k))
+                                       warmup_k=args.k, tensorrt=trt))
     planner = Planner(session, PlannerConfig(k=args.k, sampler=args.sampler, seed=args.seed))
     return planner, session.info.image_inputs, session.describe()
 
