@@ -17,6 +17,8 @@ COMMANDS = {
     "collect": ("trainer.collect", "record exploration drives from the emulated vehicle (off-policy data)"),
     "label": ("trainer.label", "self-supervised terrain labels from the IMU and Lidar of drive logs"),
     "align": ("tools.align", "georeference an aerial mosaic from surveyed landmarks (writes the aerial map)"),
+    "train": ("trainer.train", "train the terrain model on a window dataset (DDP with torchrun)"),
+    "export": ("trainer.export", "export a training run's model to ONNX (the model contract)"),
     "log": ("tools.log.cli", "inspect a drive log or an emulator tlog"),
 }
 

@@ -1,0 +1,71 @@
+"""Configuration of the K-shooting planner."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+SAMPLERS = ("uniform", "held", "cem", "mppi")
+
+
+@dataclass(frozen=True)
+class HeldConfig:
+    """Piecewise-constant sequences: each segment holds one uniform action for min..max steps
+    (the exploration policy's shape; smoother than per-step noise for the same K)."""
+
+    min_steps: int = 2
+    max_steps: int = 6
+
+    def __post_init__(self) -> None:
+        if not 1 <= self.min_steps <= self.max_steps:
+            raise ValueError(f"need 1 <= min_steps <= max_steps, got {self.min_steps}, {self.max_steps}")
+
+
+@dataclass(frozen=True)
+class CemConfig:
+    """Cross-entropy refinement: a Gaussian per step, refitted to the elite sequences."""
+
+    iterations: int = 3  # session calls per plan (K sequences each)
+    elite_fraction: float = 0.02
+    init_std: float = 0.6
+    min_std: float = 0.05  # keeps the search alive when the elites agree
+    momentum: float = 0.0  # 0: the new Gaussian is the elites' fit; a: a*old + (1-a)*fit
+
+    def __post_init__(self) -> None:
+        if self.iterations < 1 or not 0.0 < self.elite_fraction <= 1.0 or self.init_std <= 0 or self.min_std < 0:
+            raise ValueError("cem: iterations >= 1, 0 < elite_fraction <= 1, init_std > 0, min_std >= 0")
+        if not 0.0 <= self.momentum < 1.0:
+            raise ValueError("cem: momentum must be in [0, 1)")
+
+
+@dataclass(frozen=True)
+class MppiConfig:
+    """MPPI refinement: the mean moves to the score-weighted average, weights exp(score / temperature)."""
+
+    iterations: int = 3
+    temperature: float = 0.5  # in score units (expected class-sum over the horizon)
+    noise_std: float = 0.5
+    init_std: float = 0.6
+
+    def __post_init__(self) -> None:
+        if self.iterations < 1 or self.temperature <= 0 or self.noise_std <= 0 or self.init_std <= 0:
+            raise ValueError("mppi: iterations >= 1, temperature, noise_std and init_std > 0")
+
+
+@dataclass(frozen=True)
+class PlannerConfig:
+    k: int = 4096  # sequences scored per session call
+    sampler: str = "uniform"  # uniform (the paper's) | held | cem | mppi
+    held: HeldConfig = field(default_factory=HeldConfig)
+    cem: CemConfig = field(default_factory=CemConfig)
+    mppi: MppiConfig = field(default_factory=MppiConfig)
+    # Put the previous plan, shifted one step, among the candidates (and centre CEM/MPPI on it):
+    # the plan can then only get worse by the model's own judgement. Off for the paper's planner.
+    warm_start: bool = False
+    top_n: int = 5  # best sequences kept in the result for the log
+    seed: int = 0
+
+    def __post_init__(self) -> None:
+        if self.sampler not in SAMPLERS:
+            raise ValueError(f"sampler must be one of {SAMPLERS}, not {self.sampler!r}")
+        if self.k < 1 or self.top_n < 0:
+            raise ValueError("k must be >= 1 and top_n >= 0")

@@ -1,0 +1,175 @@
+"""Batched K-shooting MPC over the terrain model (the paper's planning step, SPEC "Planner").
+
+Per control step: draw K steering sequences [K, H], score all of them in ONE model call,
+score = -sum_i sum_c c * p(y_{t+i} = c) (0 is the smoothest class, so higher is smoother),
+apply the first action of the best. CEM and MPPI, when configured, repeat the call a few
+times with the sampling distribution refitted to the scores.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+
+from onboard.plan import samplers
+from onboard.plan.config import PlannerConfig
+
+
+class Scorer(Protocol):
+    """What the planner needs of a model: onboard.infer.ModelSession is one."""
+
+    @property
+    def horizon(self) -> int: ...
+
+    @property
+    def class_names(self) -> tuple[str, ...]: ...
+
+    def run(self, ground: np.ndarray | None, aerial: np.ndarray | None, actions: np.ndarray) -> np.ndarray: ...
+
+
+def objective(probs: np.ndarray) -> np.ndarray:
+    """probs [K, H, C] -> score [K] = -sum_i sum_c c * p(y_{t+i} = c)."""
+    k, h, c = probs.shape
+    expected = probs.reshape(k * h, c) @ np.arange(c, dtype=probs.dtype)  # E[class] per step
+    return -expected.reshape(k, h).sum(axis=1)
+
+
+@dataclass
+class PlanResult:
+    action: float  # the first action of the best sequence: what is sent
+    sequence: np.ndarray  # [H] the best sequence
+    score: float
+    score_stats: dict[str, float]  # over the last call's K sequences
+    top: list[tuple[float, list[float]]]  # the best few (score, sequence), best first
+    calls: int
+    k: int
+    timings_ms: dict[str, float]
+    iteration_scores: list[dict[str, float]] = field(default_factory=list)  # per call: best, mean, elite mean
+
+    def to_log(self) -> dict:
+        return {"action": self.action, "score": self.score, "sequence": [round(float(v), 4) for v in self.sequence],
+                "score_stats": self.score_stats, "top": self.top, "calls": self.calls, "k": self.k,
+                "timings_ms": self.timings_ms, "iterations": self.iteration_scores}
+
+
+class Planner:
+    def __init__(self, scorer: Scorer, config: PlannerConfig = PlannerConfig()):
+        self.scorer = scorer
+        self.config = config
+        self.horizon = int(scorer.horizon)
+        self.rng = np.random.default_rng(config.seed)
+        self._previous: np.ndarray | None = None
+
+    def reset(self, seed: int | None = None) -> None:
+        """Forget the previous plan and restart the random stream (same seed = same plans)."""
+        self.rng = np.random.default_rng(self.config.seed if seed is None else seed)
+        self._previous = None
+
+    # ---------------------------------------------------------------- one control step
+
+    def plan(self, ground: np.ndarray | None, aerial: np.ndarray | None) -> PlanResult:
+        cfg = self.config
+        t0 = time.perf_counter()
+        timings = {"sample_ms": 0.0, "infer_ms": 0.0, "score_ms": 0.0}
+        shifted = self._shifted_previous() if cfg.warm_start else None
+        if cfg.sampler in ("uniform", "held"):
+            best, stats_src, iters, calls = self._shoot(ground, aerial, shifted, timings)
+        else:
+            best, stats_src, iters, calls = self._refine(ground, aerial, shifted, timings)
+        scores, actions = stats_src
+        best_score, best_seq = best
+        self._previous = best_seq.copy()
+        t_stats = time.perf_counter()
+        result = PlanResult(
+            action=float(best_seq[0]), sequence=best_seq, score=float(best_score),
+            score_stats=self._stats(scores), top=self._top(scores, actions), calls=calls, k=cfg.k,
+            timings_ms=timings, iteration_scores=iters,
+        )
+        timings["stats_ms"] = (time.perf_counter() - t_stats) * 1e3
+        timings["total_ms"] = (time.perf_counter() - t0) * 1e3
+        return result
+
+    def _evaluate(self, ground, aerial, actions: np.ndarray, timings: dict) -> np.ndarray:
+        t0 = time.perf_counter()
+        probs = self.scorer.run(ground, aerial, actions)
+        t1 = time.perf_counter()
+        scores = objective(probs)
+        t2 = time.perf_counter()
+        timings["infer_ms"] += (t1 - t0) * 1e3
+        timings["score_ms"] += (t2 - t1) * 1e3
+        return scores
+
+    def _shoot(self, ground, aerial, shifted, timings):
+        cfg = self.config
+        t0 = time.perf_counter()
+        if cfg.sampler == "uniform":
+            actions = samplers.uniform(self.rng, cfg.k, self.horizon)
+        else:
+            actions = samplers.held(self.rng, cfg.k, self.horizon, cfg.held.min_steps, cfg.held.max_steps)
+        if shifted is not None:
+            actions[0] = shifted
+        timings["sample_ms"] += (time.perf_counter() - t0) * 1e3
+        scores = self._evaluate(ground, aerial, actions, timings)
+        i = int(np.argmax(scores))  # ties: the first, so a seed gives one answer
+        iters = [{"best": float(scores[i]), "mean": float(scores.mean())}]
+        return (scores[i], actions[i].copy()), (scores, actions), iters, 1
+
+    def _refine(self, ground, aerial, shifted, timings):
+        cfg = self.config
+        h = self.horizon
+        is_cem = cfg.sampler == "cem"
+        opts = cfg.cem if is_cem else cfg.mppi
+        mean = shifted.astype(np.float32) if shifted is not None else np.zeros(h, np.float32)
+        std = np.full(h, opts.init_std, np.float32)
+        best_score, best_seq = -np.inf, mean.copy()
+        iters = []
+        scores = actions = None
+        for _ in range(opts.iterations):
+            t0 = time.perf_counter()
+            actions = samplers.gaussian(self.rng, cfg.k, mean, std)
+            actions[0] = np.clip(mean, -1, 1)  # the current mean is always a candidate
+            timings["sample_ms"] += (time.perf_counter() - t0) * 1e3
+            scores = self._evaluate(ground, aerial, actions, timings)
+            i = int(np.argmax(scores))
+            if scores[i] > best_score:
+                best_score, best_seq = float(scores[i]), actions[i].copy()
+            t0 = time.perf_counter()
+            if is_cem:
+                n_elite = max(2, int(round(cfg.cem.elite_fraction * cfg.k)))
+                elite = actions[np.argpartition(-scores, min(n_elite, cfg.k) - 1)[:n_elite]]
+                fit_mean, fit_std = elite.mean(axis=0), elite.std(axis=0)
+                a = cfg.cem.momentum
+                mean = a * mean + (1 - a) * fit_mean
+                std = np.maximum(a * std + (1 - a) * fit_std, cfg.cem.min_std)
+                elite_mean = float(np.sort(scores)[-n_elite:].mean())
+            else:
+                w = np.exp((scores - scores.max()) / cfg.mppi.temperature)
+                w /= w.sum()
+                mean = (w[:, None] * actions).sum(axis=0)
+                std = np.full(h, cfg.mppi.noise_std, np.float32)
+                elite_mean = float((w * scores).sum())
+            mean = mean.astype(np.float32)
+            timings["sample_ms"] += (time.perf_counter() - t0) * 1e3
+            iters.append({"best": float(scores[i]), "mean": float(scores.mean()), "elite_mean": elite_mean})
+        return (best_score, best_seq), (scores, actions), iters, opts.iterations
+
+    def _shifted_previous(self) -> np.ndarray | None:
+        if self._previous is None:
+            return None
+        return np.concatenate([self._previous[1:], self._previous[-1:]]).astype(np.float32)
+
+    @staticmethod
+    def _stats(scores: np.ndarray) -> dict[str, float]:
+        return {"min": float(scores.min()), "median": float(np.median(scores)), "mean": float(scores.mean()),
+                "max": float(scores.max()), "std": float(scores.std())}
+
+    def _top(self, scores: np.ndarray, actions: np.ndarray) -> list[tuple[float, list[float]]]:
+        n = min(self.config.top_n, scores.size)
+        if n == 0:
+            return []
+        idx = np.argpartition(-scores, n - 1)[:n]
+        idx = idx[np.lexsort((idx, -scores[idx]))]  # best first, ties by index
+        return [(float(scores[i]), [round(float(v), 4) for v in actions[i]]) for i in idx]

@@ -1,0 +1,148 @@
+"""ONNX export (trainer/export.py): checker, parity with torch at K = 1 and K = 4096, metadata
+round trip, ONNX Runtime alone runs the file, `offroad export RUN --out MODEL.onnx`."""
+
+import json
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+import onnx
+import pytest
+import torch
+from conftest import REPO, offroad_cmd
+from model_helpers import export, images_np, sharp_model
+
+from onboard.infer.session import parse_metadata
+from trainer.export import META_PREFIX, PARITY_TARGET, parity_check, random_windows, to_onnx
+from trainer.model import ModelConfig
+
+
+@pytest.fixture(scope="module")
+def fusion(tmp_path_factory):
+    cfg = ModelConfig(variant="fusion")
+    m, path, report = export(tmp_path_factory.mktemp("fusion"), cfg, parity_ks=(1, 4096))
+    return cfg, m, path, report
+
+
+def test_checker_and_contract_io(fusion):
+    cfg, _, path, _ = fusion
+    m = onnx.load(str(path))
+    onnx.checker.check_model(m, full_check=True)
+    ins = {i.name: [d.dim_param or d.dim_value for d in i.type.tensor_type.shape.dim] for i in m.graph.input}
+    assert ins == {"ground": [1, 12, 72, 128], "aerial": [1, 12, 72, 128], "actions": ["K", 12]}
+    outs = {o.name: [d.dim_param or d.dim_value for d in o.type.tensor_type.shape.dim] for o in m.graph.output}
+    assert outs == {"probs": ["K", 12, 4]}
+    assert m.opset_import[0].version == 17
+    # only standard ONNX ops (TensorRT and any ONNX Runtime build take it)
+    assert all(n.domain in ("", "ai.onnx") for n in m.graph.node)
+
+
+def test_parity_k1_and_k4096(fusion):
+    cfg, model, path, report = fusion
+    assert report.parity.max_abs_diff_by_k.keys() == {1, 4096}
+    assert report.parity.max_abs_diff <= PARITY_TARGET
+    # the check is not vacuous: the predictions are far from uniform
+    g, a = images_np(cfg)
+    p = model.plan_probs(torch.from_numpy(g), torch.from_numpy(a), torch.rand(64, 12) * 2 - 1).numpy()
+    assert p.max() > 0.9 and p.min() < 0.02
+
+
+@pytest.mark.parametrize("chunk,ks", [(1024, (1, 7, 1025, 3000)), (5, (1, 4, 5, 6, 23))])
+def test_parity_any_k_and_chunking(tmp_path, chunk, ks):
+    """K need not divide into the LSTM chunks: the padded rows are dropped again."""
+    cfg = ModelConfig(variant="fusion", horizon=16, class_names=("smooth", "rough", "obstacle"))
+    model, path, _ = export(tmp_path, cfg, rollout_chunk=chunk)
+    r = parity_check(model, cfg, path, random_windows(cfg, 3, seed=5), ks=ks)
+    assert r.max_abs_diff <= PARITY_TARGET, r
+
+
+@pytest.mark.parametrize("variant", ["ground", "air"])
+def test_single_branch_variants(tmp_path, variant):
+    cfg = ModelConfig(variant=variant)
+    _, path, report = export(tmp_path, cfg, parity_ks=(1, 300))
+    names = [i.name for i in onnx.load(str(path)).graph.input]
+    assert names == (["ground", "actions"] if variant == "ground" else ["aerial", "actions"])
+    assert report.parity.ok
+
+
+def test_metadata_round_trip(fusion):
+    cfg, _, path, report = fusion
+    props = {p.key: p.value for p in onnx.load(str(path)).metadata_props}
+    assert all(k.startswith(META_PREFIX) for k in props)
+    info = parse_metadata(str(path), props)
+    assert info.variant == "fusion"
+    assert info.class_names == cfg.class_names
+    assert (info.horizon, info.history, info.image_hw) == (12, 4, (72, 128))
+    assert info.steer_max_rad == cfg.steer_max_rad and info.control_period_s == cfg.control_period_s
+    assert info.dataset_hash == "test-dataset" and info.git_revision == "0123abc"
+    assert info.format_version == 1
+    assert "oldest first" in info.input_normalisation
+    assert ModelConfig.from_dict(json.loads(props[META_PREFIX + "model_config"])) == cfg
+    assert report.metadata["class_names"] == json.dumps(list(cfg.class_names))
+
+
+def test_naive_graph_matches_the_contract_graph(tmp_path):
+    """The benchmark's per-sequence encoder graph computes the same probabilities."""
+    import onnxruntime as ort
+
+    cfg = ModelConfig(variant="fusion")
+    model = sharp_model(cfg)
+    g, a = images_np(cfg)
+    actions = np.random.default_rng(0).uniform(-1, 1, (9, 12)).astype(np.float32)
+    contract = ort.InferenceSession(to_onnx(model, cfg, git_rev="x").SerializeToString(), providers=["CPUExecutionProvider"])
+    naive = ort.InferenceSession(to_onnx(model, cfg, git_rev="x", naive_encoder=True, rollout_chunk=4).SerializeToString(),
+                                 providers=["CPUExecutionProvider"])
+    p1 = contract.run(None, {"ground": g, "aerial": a, "actions": actions})[0]
+    p2 = naive.run(None, {"ground": np.repeat(g, 9, 0), "aerial": np.repeat(a, 9, 0), "actions": actions})[0]
+    assert np.abs(p1 - p2).max() < 1e-5
+
+
+def test_onnxruntime_alone_runs_the_file(fusion, tmp_path):
+    """A plain script, isolated interpreter (-I: no project on the path), numpy + onnxruntime only."""
+    cfg, model, path, _ = fusion
+    g, a = images_np(cfg, seed=3)
+    actions = np.random.default_rng(3).uniform(-1, 1, (50, 12)).astype(np.float32)
+    np.savez(tmp_path / "inputs.npz", ground=g, aerial=a, actions=actions)
+    script = tmp_path / "plain.py"
+    script.write_text(textwrap.dedent(f"""
+        import json, sys
+        import numpy as np
+        import onnxruntime as ort
+        s = ort.InferenceSession({str(path)!r}, providers=["CPUExecutionProvider"])
+        meta = s.get_modelmeta().custom_metadata_map
+        x = dict(np.load({str(tmp_path / "inputs.npz")!r}))
+        p = s.run(["probs"], x)[0]
+        np.save({str(tmp_path / "probs.npy")!r}, p)
+        bad = [m for m in sys.modules if m.split(".")[0] in ("torch", "trainer", "onboard", "firmware_sim", "onnx")]
+        print(json.dumps({{"shape": list(p.shape), "classes": json.loads(meta["offroad.class_names"]), "imported": bad}}))
+    """))
+    out = subprocess.run([sys.executable, "-I", str(script)], cwd=tmp_path, capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    res = json.loads(out.stdout.strip().splitlines()[-1])
+    assert res == {"shape": [50, 12, 4], "classes": list(cfg.class_names), "imported": []}
+    p = np.load(tmp_path / "probs.npy")
+    ref = model.plan_probs(torch.from_numpy(g), torch.from_numpy(a), torch.from_numpy(actions)).numpy()
+    assert np.abs(p - ref).max() <= PARITY_TARGET
+
+
+def test_cli_export_of_a_training_run(tmp_path):
+    run = tmp_path / "run"
+    train = subprocess.run(offroad_cmd("train", "--data", "synthetic:48", "--run-dir", str(run), "--max-steps", "2",
+                                       "--batch-size", "4", "--hidden-size", "32", "--no-progress", "--eval-every", "2"),
+                           cwd=REPO, capture_output=True, text=True, timeout=300)
+    assert train.returncode == 0, train.stderr
+    out = tmp_path / "model.onnx"
+    r = subprocess.run(offroad_cmd("export", str(run), "--out", str(out), "--parity-windows", "12"),
+                       cwd=REPO, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    report = json.loads(r.stdout)
+    assert report["parity"]["ok"] and report["parity"]["windows"] == 12
+    assert report["parity"]["source"].startswith("validation windows")
+    assert set(report["parity"]["max_abs_diff_by_k"]) == {"1", "4096"}
+    assert report["metadata"]["hidden_size"] == "32"
+    assert len(report["metadata"]["dataset_hash"]) == 16  # the run's dataset, not a placeholder
+    assert out.exists() and report["bytes"] == out.stat().st_size
+    missing = subprocess.run(offroad_cmd("export", str(tmp_path / "nope"), "--out", str(out)), cwd=REPO,
+                             capture_output=True, text=True, timeout=120)
+    assert missing.returncode == 2 and "no checkpoints" in missing.stderr

@@ -1,0 +1,146 @@
+"""The terrain model's architecture (trainer/model.py): shapes per variant, the paper's conv
+block with 'same' padding, the frame layout, the shared-state rollout."""
+
+import math
+
+import pytest
+import torch
+
+from trainer.model import (
+    CONV_LAYERS,
+    ModelConfig,
+    TerrainModel,
+    conv_output_hw,
+    count_flops,
+    frames_to_input,
+    l2_penalty,
+    same_padding,
+)
+
+B = 3
+
+
+def images(cfg: ModelConfig, b: int = B):
+    g = torch.rand(b, cfg.channels, *cfg.image_hw) if cfg.uses_ground else None
+    a = torch.rand(b, cfg.channels, *cfg.image_hw) if cfg.uses_aerial else None
+    return g, a
+
+
+@pytest.mark.parametrize("variant", ["fusion", "ground", "air"])
+def test_shapes_per_variant(variant):
+    torch.manual_seed(0)
+    cfg = ModelConfig(variant=variant)
+    m = TerrainModel(cfg).eval()
+    assert (m.ground is not None) == (variant in ("fusion", "ground"))
+    assert (m.aerial is not None) == (variant in ("fusion", "air"))
+    g, a = images(cfg)
+    actions = torch.rand(B, cfg.horizon) * 2 - 1
+    logits = m(g, a, actions)
+    assert logits.shape == (B, cfg.horizon, cfg.num_classes)
+    h0, c0 = m.encode(g, a)
+    assert h0.shape == c0.shape == (B, cfg.hidden_size)
+    # the state layer sees both branches' features in fusion, one in the others
+    branches = (variant == "fusion") + 1
+    assert m.state_fc.in_features == branches * 64 * 5 * 8
+    assert m.lstm.input_size == 1 and m.lstm.hidden_size == cfg.hidden_size
+
+
+def test_conv_block_is_the_papers():
+    assert [c[0] for c in CONV_LAYERS] == [32, 64, 64, 64]
+    assert [c[1] for c in CONV_LAYERS] == [8, 4, 4, 3]
+    assert [c[2] for c in CONV_LAYERS] == [4, 2, 2, 1]
+    m = TerrainModel(ModelConfig(variant="ground"))
+    convs = list(m.ground.convs)
+    assert [c.in_channels for c in convs] == [12, 32, 64, 64]
+    # 'same' padding: each output is ceil(input / stride): 72x128 -> 18x32 -> 9x16 -> 5x8 -> 5x8
+    x = torch.rand(1, 12, 72, 128)
+    sizes = []
+    for conv, pad in zip(convs, m.ground.pads):
+        x = conv(torch.nn.functional.pad(x, pad))
+        sizes.append(tuple(x.shape[2:]))
+    assert sizes == [(18, 32), (9, 16), (5, 8), (5, 8)]
+    assert conv_output_hw((72, 128)) == (5, 8)
+    assert same_padding(9, 4, 2) == (1, 2)  # TF SAME: the odd pixel goes after
+    assert same_padding(72, 8, 4) == (2, 2)
+
+
+def test_frame_layout_oldest_first_rgb_interleaved():
+    frames = torch.zeros(1, 4, 3, 72, 128, dtype=torch.uint8)
+    for f in range(4):
+        for c in range(3):
+            frames[0, f, c] = 10 * f + c
+    x = frames_to_input(frames)
+    assert x.dtype == torch.float32 and x.shape == (1, 12, 72, 128)
+    # channel order [f0.R, f0.G, f0.B, f1.R, ...], scaled to [0, 1]
+    expect = torch.tensor([10 * f + c for f in range(4) for c in range(3)], dtype=torch.float32) / 255
+    assert torch.allclose(x[0, :, 0, 0], expect)
+    with pytest.raises(ValueError):
+        frames_to_input(torch.zeros(1, 12, 72, 128, dtype=torch.uint8))
+
+
+def test_missing_branch_input_is_an_error():
+    m = TerrainModel(ModelConfig(variant="fusion"))
+    g, _ = images(m.config)
+    with pytest.raises(ValueError, match="aerial"):
+        m(g, None, torch.zeros(B, 12))
+    with pytest.raises(ValueError, match="actions"):
+        m(g, g, torch.zeros(B, 11))
+
+
+def test_shared_state_rollout_equals_per_row():
+    torch.manual_seed(1)
+    cfg = ModelConfig(variant="fusion", horizon=16, class_names=("smooth", "rough", "obstacle"))
+    m = TerrainModel(cfg).eval()
+    g, a = images(cfg, 1)
+    actions = torch.rand(7, 16) * 2 - 1
+    p = m.plan_probs(g, a, actions)
+    assert p.shape == (7, 16, 3)
+    assert torch.allclose(p.sum(-1), torch.ones(7, 16))
+    with torch.no_grad():
+        per_row = torch.softmax(m(g.expand(7, -1, -1, -1), a.expand(7, -1, -1, -1), actions), -1)
+    assert torch.allclose(p, per_row, atol=1e-6)
+    # the actions matter: a different sequence gives different predictions
+    assert not torch.allclose(p[0], p[1])
+
+
+def test_dropout_only_in_training():
+    torch.manual_seed(2)
+    cfg = ModelConfig(variant="ground", dropout=0.5)
+    m = TerrainModel(cfg)
+    g, _ = images(cfg, 2)
+    act = torch.zeros(2, 12)
+    m.train()
+    assert not torch.equal(m(g, None, act), m(g, None, act))
+    m.eval()
+    assert torch.equal(m(g, None, act), m(g, None, act))
+
+
+def test_config_validation_and_round_trip():
+    cfg = ModelConfig(variant="air", horizon=16, class_names=("smooth", "rough", "obstacle"), dropout=0.2)
+    assert ModelConfig.from_dict(cfg.to_dict()) == cfg
+    assert cfg.steer_max_rad == pytest.approx(math.radians(30))
+    assert cfg.control_period_s == pytest.approx(1 / 6)
+    for bad in ({"variant": "both"}, {"class_names": ("a",)}, {"class_names": ("a", "a")}, {"horizon": 0}, {"dropout": 1.0}):
+        with pytest.raises(ValueError):
+            ModelConfig(**bad)
+    with pytest.raises(ValueError, match="unknown"):
+        ModelConfig.from_dict({**cfg.to_dict(), "extra": 1})
+
+
+def test_l2_penalty_covers_weights_not_biases():
+    m = TerrainModel(ModelConfig(variant="ground"))
+    expect = sum(p.pow(2).sum() for n, p in m.named_parameters() if p.dim() > 1)
+    assert torch.allclose(l2_penalty(m), expect)
+    with torch.no_grad():
+        m.head.bias.fill_(100.0)
+    assert torch.allclose(l2_penalty(m), expect)
+
+
+def test_flop_count_is_dominated_by_the_recurrent_matmuls_at_k4096():
+    cfg = ModelConfig()
+    f = count_flops(cfg, 4096)
+    n = cfg.hidden_size
+    assert f.lstm_recurrent == 2 * 4096 * 12 * n * 4 * n
+    assert f.lstm_recurrent > 0.9 * f.matmul_like
+    naive = count_flops(cfg, 4096, encoder_batch=4096)
+    assert naive.conv == 4096 * f.conv

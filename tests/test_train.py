@@ -1,0 +1,214 @@
+"""Training (trainer/train.py): the run directory, checkpoint/resume equal to an uninterrupted
+run, kill -9 then automatic resume (a real subprocess), the window format, and
+DistributedDataParallel under a real torchrun (gloo on CPU)."""
+
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+from conftest import REPO, offroad_cmd
+
+from trainer.batch import DatasetFormatError, DatasetInfo, ListWindows, check_item, collate
+from trainer.synthetic import open_synthetic
+from trainer.train import TrainConfig, checkpoint_paths, load_checkpoint, load_run, train
+
+WORKER = REPO / "tests" / "train_worker.py"
+TORCHRUN = Path(sys.executable).with_name("torchrun")
+
+
+def small(run_dir, **kw) -> TrainConfig:
+    base = dict(run_dir=str(run_dir), batch_size=4, hidden_size=32, lr=1e-3, max_steps=6, eval_every=3, checkpoint_every=3,
+                progress=False, val_max_windows=16, keep_checkpoints=10)
+    return TrainConfig(**{**base, **kw})
+
+
+def same_weights(a: dict, b: dict) -> bool:
+    return a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
+
+
+def max_diff(a: dict, b: dict) -> float:
+    return max((a[k].float() - b[k].float()).abs().max().item() for k in a)
+
+
+def test_run_directory_with_an_in_memory_dataset(tmp_path):
+    tr, va, info = open_synthetic(48)
+    train_ds, val_ds = ListWindows([tr[i] for i in range(len(tr))]), ListWindows([va[i] for i in range(len(va))])
+    model = train(small(tmp_path, max_steps=6, keep_checkpoints=1), train_ds, val_ds, info.to_dict())  # info as a plain dict
+    cfg = json.loads((tmp_path / "config.json").read_text())
+    assert cfg["model"]["class_names"] == list(info.class_names) and cfg["dataset"]["dataset_hash"] == info.dataset_hash
+    rows = (tmp_path / "metrics.csv").read_text().strip().splitlines()
+    assert rows[0].startswith("step,epoch") and len(rows) == 1 + 6
+    val = json.loads((tmp_path / "val_accuracy.json").read_text())["evaluations"]
+    assert [e["step"] for e in val] == [3, 6]
+    assert len(val[-1]["horizon_accuracy"]) == 12 and all(0 <= v <= 1 for v in val[-1]["horizon_accuracy"])
+    assert "turn_horizon_accuracy" in val[-1] and val[-1]["windows"] == 12
+    assert (tmp_path / "val_accuracy.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert [p.name for p in checkpoint_paths(tmp_path)] == ["step_00000006.pt"]  # keep_checkpoints=1
+    ck = load_checkpoint(checkpoint_paths(tmp_path)[0])
+    assert ck["step"] == 6 and {"model", "optimizer", "rng", "epoch", "batch_in_epoch"} <= ck.keys()
+    run = load_run(tmp_path)
+    assert same_weights(run.model.state_dict(), model.state_dict()) and run.dataset_hash == info.dataset_hash
+
+
+def test_loss_goes_down(tmp_path):
+    tr, va, info = open_synthetic(12)  # 9 training windows: it has to fit them
+    train(small(tmp_path, max_steps=40, lr=3e-3, eval_every=40, checkpoint_every=40), tr, va, info)
+    losses = [float(r.split(",")[3]) for r in (tmp_path / "metrics.csv").read_text().strip().splitlines()[1:]]
+    assert np.mean(losses[-6:]) < np.mean(losses[:6]) - 0.5
+
+
+def test_resume_gives_the_uninterrupted_result(tmp_path):
+    """Across an epoch boundary (9 batches per epoch here) and with dropout (RNG state restored)."""
+    tr, va, info = open_synthetic(48)
+    full = train(small(tmp_path / "full", max_steps=12, checkpoint_every=5, dropout=0.3), tr, va, info)
+    part = tmp_path / "part"
+    train(small(part, max_steps=5, checkpoint_every=5, dropout=0.3), tr, va, info)
+    assert [p.name for p in checkpoint_paths(part)] == ["step_00000005.pt"]
+    resumed = train(small(part, max_steps=12, checkpoint_every=5, dropout=0.3), tr, va, info)  # the run dir's last checkpoint
+    assert same_weights(full.state_dict(), resumed.state_dict())
+    # the same training losses, no duplicated rows (the short run's evaluation at its last step is its own)
+    strip = lambda p: [r.split(",")[:2] + r.split(",")[3:6] for r in (p / "metrics.csv").read_text().splitlines()]  # noqa: E731
+    assert strip(part) == strip(tmp_path / "full")
+    # an explicit checkpoint into a fresh directory
+    other = train(small(tmp_path / "other", max_steps=12, checkpoint_every=5, dropout=0.3,
+                        resume=str(tmp_path / "full" / "checkpoints" / "step_00000005.pt")), tr, va, info)
+    assert same_weights(full.state_dict(), other.state_dict())
+    # a mismatched run directory is refused
+    with pytest.raises(ValueError, match="model config"):
+        train(small(part, max_steps=13, hidden_size=16), tr, va, info)
+
+
+def _worker(run_dir, *args, **popen):
+    return subprocess.Popen([sys.executable, str(WORKER), "--run-dir", str(run_dir), *args], cwd=REPO,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **popen)
+
+
+def test_kill9_then_resume_from_the_last_checkpoint(tmp_path):
+    args = ["--steps", "30", "--checkpoint-every", "3", "--batch-size", "4", "--dropout", "0.2"]
+    ref = _worker(tmp_path / "ref", *args)
+    victim = _worker(tmp_path / "run", *args)
+    deadline = time.time() + 240
+    while time.time() < deadline:  # kill once it is well into training
+        steps = [int(p.stem.split("_")[1]) for p in checkpoint_paths(tmp_path / "run")]
+        if steps and max(steps) >= 9:
+            break
+        if victim.poll() is not None:
+            pytest.fail(f"training ended early: {victim.communicate()[1][-2000:]}")
+        time.sleep(0.05)
+    os.kill(victim.pid, signal.SIGKILL)
+    victim.wait(timeout=30)
+    victim.communicate()
+    assert victim.returncode == -signal.SIGKILL
+    assert not (tmp_path / "run" / "final_rank0.pt").exists()
+    saved = checkpoint_paths(tmp_path / "run")
+    for p in saved:  # every checkpoint the killed run left is whole
+        load_checkpoint(p)
+    last = int(saved[-1].stem.split("_")[1])
+    assert 9 <= last < 30
+    again = _worker(tmp_path / "run", *args)
+    _, err = again.communicate(timeout=300)
+    assert again.returncode == 0, err[-3000:]
+    m = re.search(r"resumed from .*step_(\d+)\.pt at step (\d+)", err)
+    assert m and int(m.group(2)) == last
+    _, err = ref.communicate(timeout=300)
+    assert ref.returncode == 0, err[-3000:]
+    a = torch.load(tmp_path / "ref" / "final_rank0.pt")
+    b = torch.load(tmp_path / "run" / "final_rank0.pt")
+    assert same_weights(a, b)
+
+
+def _ddp_pair(tmp_path, steps: int, extra=()):
+    """2 processes x batch 4 under torchrun vs 1 process x batch 8: the same global batches."""
+    common = ["--steps", str(steps), "--hidden-size", "32", "--lr", "1e-3", *extra]
+    env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    ddp = subprocess.run([str(TORCHRUN), "--standalone", "--nproc_per_node", "2", str(WORKER), "--run-dir", str(tmp_path / "ddp"),
+                          "--batch-size", "4", *common], cwd=REPO, capture_output=True, text=True, timeout=600, env=env)
+    assert ddp.returncode == 0, ddp.stderr[-3000:]
+    one = subprocess.run([sys.executable, str(WORKER), "--run-dir", str(tmp_path / "one"), "--batch-size", "8", *common],
+                         cwd=REPO, capture_output=True, text=True, timeout=600, env=env)
+    assert one.returncode == 0, one.stderr[-3000:]
+    r0, r1 = (torch.load(tmp_path / "ddp" / f"final_rank{r}.pt") for r in (0, 1))
+    single = torch.load(tmp_path / "one" / "final_rank0.pt")
+    init = torch.load(next(iter(checkpoint_paths(tmp_path / "one"))), weights_only=False)["model"]
+    return r0, r1, single, init
+
+
+# DDP averages the two ranks' gradients where the single process sums one batch: the same
+# mathematics, a different float32 summation order. Adam divides by sqrt(v), so a gradient
+# element near zero can turn a 1e-7 relative difference into a visible one; the tolerance is
+# therefore stated in units of the step size: max |dw| <= 0.01 * lr * steps.
+def ddp_tolerance(steps: int, lr: float = 1e-3) -> float:
+    return 0.01 * lr * steps
+
+
+def test_ddp_two_processes_match_one_at_double_batch(tmp_path):
+    r0, r1, single, init = _ddp_pair(tmp_path, steps=4, extra=["--checkpoint-every", "1"])
+    assert same_weights(r0, r1)  # identical on both ranks, bit for bit
+    d = max_diff(r0, single)
+    print(f"DDP vs one process: max |dw| = {d:.3g} (tolerance {ddp_tolerance(4):.3g})")
+    assert d <= ddp_tolerance(4), d
+    assert max_diff(single, init) > 10 * ddp_tolerance(4)  # the weights moved (since step 1): the comparison means something
+
+
+@pytest.mark.slow
+def test_ddp_longer_run_with_evaluation_and_resume(tmp_path):
+    steps = 30
+    r0, r1, single, _ = _ddp_pair(tmp_path, steps=steps, extra=["--checkpoint-every", "10", "--eval-every", "10"])
+    assert same_weights(r0, r1)
+    assert max_diff(r0, single) <= ddp_tolerance(steps)
+    ev = json.loads((tmp_path / "ddp" / "val_accuracy.json").read_text())["evaluations"]
+    assert [e["step"] for e in ev] == [10, 20, 30] and ev[-1]["windows"] == 16  # sharded over the ranks, summed
+
+
+def test_window_format_checks():
+    tr, _, info = open_synthetic(8)
+    item = dict(tr[0])
+    check_item(item, 4, 12, 4, (72, 128), ("ground", "aerial"))
+    batch = collate([tr[0], tr[1]])
+    assert batch["ground"].shape == (2, 4, 3, 72, 128) and batch["ground"].dtype == torch.uint8
+    assert batch["labels"].dtype == torch.int64 and batch["turn"].dtype == torch.bool
+    bad = [
+        ({**item, "labels": item["labels"] + 4}, "labels must be in"),
+        ({**item, "ground": item["ground"].astype(np.float32)}, "ground must be uint8"),
+        ({k: v for k, v in item.items() if k != "aerial"}, "lacks 'aerial'"),
+        ({**item, "actions": item["actions"][:11]}, "actions must be"),
+        ({**item, "actions": item["actions"] * 3}, r"\[-1, 1\]"),
+    ]
+    for it, match in bad:
+        with pytest.raises(DatasetFormatError, match=match):
+            check_item(it, 4, 12, 4, (72, 128), ("ground", "aerial"))
+    assert DatasetInfo.coerce(info.to_dict()) == info
+    with pytest.raises(DatasetFormatError):
+        DatasetInfo.coerce({"class_names": ["a", "b"]})
+
+
+def test_train_refuses_bad_items(tmp_path):
+    tr, va, info = open_synthetic(24)
+    items = [dict(tr[i]) for i in range(len(tr))]
+    items[-1]["labels"] = items[-1]["labels"] * 0 + 7
+    with pytest.raises(DatasetFormatError):
+        train(small(tmp_path), ListWindows(items), va, info)
+
+
+def test_air_variant_needs_only_aerial(tmp_path):
+    tr, va, info = open_synthetic(32, views=("aerial",))
+    model = train(small(tmp_path, variant="air", max_steps=2), tr, va, info)
+    assert model.ground is None and model.aerial is not None
+
+
+def test_cli(tmp_path):
+    r = subprocess.run(offroad_cmd("train", "--help"), cwd=REPO, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and "--batch-size" in r.stdout and "--resume" in r.stdout
+    r = subprocess.run(offroad_cmd("train", "--run-dir", str(tmp_path)), cwd=REPO, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and "--data" in r.stderr
+    r = subprocess.run(offroad_cmd("train", "--data", "synthetic:24", "--run-dir", str(tmp_path), "--resume", "--no-progress",
+                                   "--batch-size", "4", "--max-steps", "1"), cwd=REPO, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and "no checkpoint" in r.stderr

@@ -1,0 +1,249 @@
+"""The terrain-predictive network: p(terrain class at t+1..t+H | images, steering sequence).
+
+Image state (M frames stacked as channels) -> one convolutional branch per view (ground,
+aerial) -> concatenated features -> the LSTM's initial state (h0, c0); the steering sequence
+a_t..a_{t+H-1} is the LSTM's input; a linear head and a softmax give the class
+probabilities at each of the H steps (the paper's Fig. 2, after Kahn et al.'s GCG).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass, field
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+VARIANTS = ("fusion", "ground", "air")
+
+# The paper's convolutional block: (filters, kernel, stride), 'same' padding.
+CONV_LAYERS: tuple[tuple[int, int, int], ...] = ((32, 8, 4), (64, 4, 2), (64, 4, 2), (64, 3, 1))
+
+# LSTM hidden size. The planner scores K = 4096 rollouts of H = 12 steps per control step on
+# 2 CPU cores; each step costs a [K, N] x [N, 4N] recurrent matmul (8 K N^2 FLOPs) plus 5
+# transcendental gate evaluations per unit (O(K N)). Measured with ONNX Runtime on the bench
+# machine (bench/planner.py): N = 64 runs the step in ~16 ms but spends 2.5x the time of its
+# bare matmuls in the gates; N = 128 gets the gate work down to ~1.5x but needs ~40 ms, the
+# whole median budget. N = 96 keeps the step at ~25 ms median with room for the p99 (60 ms)
+# and for K = 1024 (< 12 ms), with half again the recurrent capacity of 64.
+DEFAULT_HIDDEN_SIZE = 96
+
+
+def same_padding(size: int, kernel: int, stride: int) -> tuple[int, int]:
+    """TensorFlow 'SAME' padding (the paper's implementation): output = ceil(size / stride),
+    the odd pixel of padding goes after. Returns (before, after)."""
+    out = -(-size // stride)
+    total = max((out - 1) * stride + kernel - size, 0)
+    return total // 2, total - total // 2
+
+
+def conv_output_hw(image_hw: tuple[int, int]) -> tuple[int, int]:
+    h, w = image_hw
+    for _, _, stride in CONV_LAYERS:
+        h, w = -(-h // stride), -(-w // stride)
+    return h, w
+
+
+@dataclass(frozen=True)
+class ModelConfig:
+    variant: str = "fusion"  # fusion | ground | air
+    class_names: tuple[str, ...] = ("smooth", "medium", "rough", "obstacle")  # index = label, 0 smoothest
+    horizon: int = 12  # H: 12 in simulation, 16 in the field setup
+    history: int = 4  # M frames per view, oldest first
+    image_hw: tuple[int, int] = (72, 128)
+    hidden_size: int = DEFAULT_HIDDEN_SIZE
+    state_fc_size: int = 256  # hidden layer between the image features and (h0, c0)
+    dropout: float = 0.0  # on the image features and the state layer; 0 disables
+    steer_max_rad: float = math.radians(30.0)  # action +1 = this much right steering
+    control_period_s: float = 1.0 / 6.0  # one LSTM step = one control step
+
+    def __post_init__(self) -> None:
+        if self.variant not in VARIANTS:
+            raise ValueError(f"variant must be one of {VARIANTS}, not {self.variant!r}")
+        if len(self.class_names) < 2:
+            raise ValueError("at least two classes are needed")
+        if len(set(self.class_names)) != len(self.class_names):
+            raise ValueError(f"class names repeat: {self.class_names}")
+        if self.horizon < 1 or self.history < 1 or self.hidden_size < 1 or self.state_fc_size < 1:
+            raise ValueError("horizon, history, hidden_size and state_fc_size must be positive")
+        if not 0.0 <= self.dropout < 1.0:
+            raise ValueError(f"dropout must be in [0, 1), not {self.dropout}")
+        if len(self.image_hw) != 2 or min(self.image_hw) < 1:
+            raise ValueError(f"image_hw must be (height, width), not {self.image_hw}")
+        # tuples survive a JSON round trip as lists; keep the dataclass hashable and comparable
+        object.__setattr__(self, "class_names", tuple(self.class_names))
+        object.__setattr__(self, "image_hw", tuple(int(v) for v in self.image_hw))
+
+    @property
+    def num_classes(self) -> int:
+        return len(self.class_names)
+
+    @property
+    def channels(self) -> int:
+        return 3 * self.history  # RGB frames stacked: [f0.R, f0.G, f0.B, f1.R, ...]
+
+    @property
+    def uses_ground(self) -> bool:
+        return self.variant in ("fusion", "ground")
+
+    @property
+    def uses_aerial(self) -> bool:
+        return self.variant in ("fusion", "air")
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        d["class_names"] = list(self.class_names)
+        d["image_hw"] = list(self.image_hw)
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict) -> ModelConfig:
+        known = {f for f in cls.__dataclass_fields__}
+        unknown = set(d) - known
+        if unknown:
+            raise ValueError(f"unknown model config keys: {sorted(unknown)}")
+        return cls(**d)
+
+    def to_json(self) -> str:
+        return json.dumps(self.to_dict(), sort_keys=True)
+
+
+def frames_to_input(frames: torch.Tensor) -> torch.Tensor:
+    """uint8 [B, M, 3, H, W] (oldest frame first) -> float32 [B, 3M, H, W] in [0, 1], channels
+    [f0.R, f0.G, f0.B, f1.R, ...]: the model contract's input layout."""
+    if frames.dim() != 5 or frames.shape[2] != 3:
+        raise ValueError(f"frames must be [B, M, 3, H, W], got {tuple(frames.shape)}")
+    b, m, c, h, w = frames.shape
+    x = frames.reshape(b, m * c, h, w)
+    return x.float().div_(255.0) if x.dtype == torch.uint8 else x.float()
+
+
+class ConvBranch(nn.Module):
+    """Four convolutions with ReLU, TF-'SAME' padding, flattened in (C, H, W) order."""
+
+    def __init__(self, in_channels: int, image_hw: tuple[int, int]):
+        super().__init__()
+        self.convs = nn.ModuleList()
+        self.pads: list[tuple[int, int, int, int]] = []  # (left, right, top, bottom) for F.pad
+        h, w = image_hw
+        c = in_channels
+        for filters, kernel, stride in CONV_LAYERS:
+            top, bottom = same_padding(h, kernel, stride)
+            left, right = same_padding(w, kernel, stride)
+            self.pads.append((left, right, top, bottom))
+            self.convs.append(nn.Conv2d(c, filters, kernel, stride))
+            h, w, c = -(-h // stride), -(-w // stride), filters
+        self.out_features = c * h * w
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        for conv, pad in zip(self.convs, self.pads):
+            x = F.relu(conv(F.pad(x, pad)))
+        return x.flatten(1)
+
+
+class TerrainModel(nn.Module):
+    """forward(ground, aerial, actions) -> logits [B, H, C]. Images are float32 [B, 3M, H, W]
+    in [0, 1] (use frames_to_input for uint8 frame stacks); a branch the variant lacks takes None."""
+
+    def __init__(self, config: ModelConfig):
+        super().__init__()
+        self.config = config
+        n = config.hidden_size
+        self.ground = ConvBranch(config.channels, config.image_hw) if config.uses_ground else None
+        self.aerial = ConvBranch(config.channels, config.image_hw) if config.uses_aerial else None
+        features = sum(b.out_features for b in (self.ground, self.aerial) if b is not None)
+        self.dropout = nn.Dropout(config.dropout)
+        self.state_fc = nn.Linear(features, config.state_fc_size)
+        self.state_out = nn.Linear(config.state_fc_size, 2 * n)  # -> (h0, c0)
+        self.lstm = nn.LSTM(input_size=1, hidden_size=n, batch_first=True)
+        self.head = nn.Linear(n, config.num_classes)
+
+    def encode(self, ground: torch.Tensor | None, aerial: torch.Tensor | None) -> tuple[torch.Tensor, torch.Tensor]:
+        """Images -> the LSTM's initial state (h0, c0), each [B, N]."""
+        parts = []
+        for name, branch, x in (("ground", self.ground, ground), ("aerial", self.aerial, aerial)):
+            if branch is None:
+                continue
+            if x is None:
+                raise ValueError(f"variant {self.config.variant!r} needs the {name} images")
+            parts.append(branch(x))
+        z = self.dropout(torch.cat(parts, dim=1) if len(parts) > 1 else parts[0])
+        z = self.dropout(F.relu(self.state_fc(z)))
+        h0, c0 = self.state_out(z).chunk(2, dim=1)
+        return h0, c0
+
+    def rollout(self, h0: torch.Tensor, c0: torch.Tensor, actions: torch.Tensor) -> torch.Tensor:
+        """(h0, c0) [B, N] (or [1, N], shared by every sequence) and actions [B, H] -> logits [B, H, C]."""
+        if actions.dim() != 2 or actions.shape[1] != self.config.horizon:
+            raise ValueError(f"actions must be [B, {self.config.horizon}], got {tuple(actions.shape)}")
+        b = actions.shape[0]
+        h0 = h0.expand(b, -1).unsqueeze(0).contiguous()
+        c0 = c0.expand(b, -1).unsqueeze(0).contiguous()
+        y, _ = self.lstm(actions.unsqueeze(-1), (h0, c0))
+        return self.head(y)
+
+    def forward(self, ground: torch.Tensor | None, aerial: torch.Tensor | None, actions: torch.Tensor) -> torch.Tensor:
+        h0, c0 = self.encode(ground, aerial)
+        return self.rollout(h0, c0, actions)
+
+    @torch.no_grad()
+    def plan_probs(self, ground: torch.Tensor | None, aerial: torch.Tensor | None, actions: torch.Tensor) -> torch.Tensor:
+        """The contract's computation in torch: images [1, 3M, H, W] encoded once, K sequences
+        [K, H] -> probs [K, H, C]. The reference the ONNX export is checked against."""
+        h0, c0 = self.encode(ground, aerial)
+        return torch.softmax(self.rollout(h0, c0, actions), dim=-1)
+
+
+def l2_penalty(model: nn.Module) -> torch.Tensor:
+    """sum of squared weights (matrices and kernels; biases are not regularised)."""
+    terms = [p.pow(2).sum() for name, p in model.named_parameters() if p.dim() > 1]
+    return torch.stack(terms).sum()
+
+
+@dataclass(frozen=True)
+class FlopCount:
+    """FLOPs of one planning call with K sequences: 2 per multiply-accumulate in the
+    convolutions, the linear layers and the LSTM projections; 1 per elementwise operation
+    (bias adds, gate nonlinearities, cell update, softmax terms), listed apart."""
+
+    conv: int
+    state_fc: int
+    lstm_input: int
+    lstm_recurrent: int
+    head: int
+    elementwise: int
+    details: dict = field(default_factory=dict)
+
+    @property
+    def matmul_like(self) -> int:
+        return self.conv + self.state_fc + self.lstm_input + self.lstm_recurrent + self.head
+
+    @property
+    def total(self) -> int:
+        return self.matmul_like + self.elementwise
+
+
+def count_flops(config: ModelConfig, k: int, encoder_batch: int = 1) -> FlopCount:
+    """FLOPs of the planning graph: the encoder on `encoder_batch` image stacks (1 in the
+    contract graph, K in the naive one), then K rollouts of H steps."""
+    n, hz, c = config.hidden_size, config.horizon, config.num_classes
+    branches = int(config.uses_ground) + int(config.uses_aerial)
+    conv = 0
+    h, w = config.image_hw
+    cin = config.channels
+    for filters, kernel, stride in CONV_LAYERS:
+        h, w = -(-h // stride), -(-w // stride)
+        conv += 2 * h * w * filters * cin * kernel * kernel
+        cin = filters
+    conv *= branches * encoder_batch
+    features = branches * cin * h * w
+    state_fc = 2 * encoder_batch * (features * config.state_fc_size + config.state_fc_size * 2 * n)
+    lstm_input = 2 * k * hz * 4 * n  # input size 1
+    lstm_recurrent = 2 * k * hz * n * 4 * n
+    head = 2 * k * hz * n * c
+    # per unit and step: 2 bias adds x 4 gates, 3 sigmoid + 2 tanh, 3 for the cell, 1 for h
+    elementwise = k * hz * n * (8 + 5 + 3 + 1) + k * hz * c * 3  # softmax: exp, sum, divide
+    return FlopCount(conv, state_fc, lstm_input, lstm_recurrent, head, elementwise,
+                     details={"k": k, "encoder_batch": encoder_batch, "hidden_size": n, "horizon": hz})

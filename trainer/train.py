@@ -1,0 +1,489 @@
+"""Off-policy training of the terrain model (the paper's Sec. "Off-Policy Training").
+
+    offroad train --data DATASET --run-dir runs/fusion                 # one process
+    torchrun --nproc_per_node 2 -m trainer.train --data DATASET ...    # DistributedDataParallel, gloo on CPU
+
+Loss: cross-entropy summed over the H steps (mean over the batch) + l2 * sum of squared weights;
+Adam. The run directory holds config.json, checkpoints/ (atomic; a killed run resumes from the
+last one), metrics.csv, val_accuracy.json/.png (per-horizon validation accuracy, the paper's
+Fig. 6) and tb/ when TensorBoard is installed. `train(config, train_ds, val_ds, info)` takes any
+datasets in the trainer/batch.py format.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import dataclasses
+import json
+import os
+import random
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+import torch.distributed as dist
+import torch.nn.functional as F
+from torch.nn.parallel import DistributedDataParallel
+from torch.utils.data import DataLoader, DistributedSampler
+
+from trainer.batch import DatasetInfo, check_item, collate
+from trainer.model import DEFAULT_HIDDEN_SIZE, ModelConfig, TerrainModel, frames_to_input, l2_penalty
+
+CHECKPOINT_FORMAT = 1
+
+
+@dataclass
+class TrainConfig:
+    run_dir: str = "runs/default"
+    data: str | None = None  # dataset path for trainer.dataset.open_dataset, or synthetic[:N]
+    variant: str = "fusion"  # fusion | ground | air
+    hidden_size: int = DEFAULT_HIDDEN_SIZE
+    dropout: float = 0.0
+    batch_size: int = 32  # per process; the global batch is batch_size x processes
+    lr: float = 1e-4
+    l2: float = 1e-6  # lambda of the L2 weight penalty (added to the loss)
+    max_steps: int = 28000  # optimiser steps (the paper: "over 28,000 timesteps")
+    eval_every: int = 1000
+    checkpoint_every: int = 1000
+    keep_checkpoints: int = 3
+    val_max_windows: int = 0  # 0: the whole validation set
+    seed: int = 0
+    num_workers: int = 0
+    torch_threads: int = 0  # 0: torch's default (per process)
+    progress: bool = True
+    tensorboard: bool = True  # used when installed
+    check_items: bool = True  # validate the first items against the window format
+    resume: str | None = None  # a checkpoint path, or "last"; the run dir's last one is used anyway unless no_auto_resume
+    no_auto_resume: bool = False
+
+    def to_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+
+# ---------------------------------------------------------------- data
+
+def open_data(data: str, config: TrainConfig | None = None):
+    """(train_ds, val_ds, info) for `--data`: synthetic[:N] or a dataset path (trainer.dataset)."""
+    if data.startswith("synthetic"):
+        from trainer.synthetic import open_synthetic
+
+        _, _, n = data.partition(":")
+        return open_synthetic(int(n) if n else 512, seed=config.seed if config else 0)
+    from trainer.dataset import open_dataset  # the dataset module (data collection, labels, windows)
+
+    return open_dataset(data)
+
+
+# ---------------------------------------------------------------- checkpoints
+
+def _atomic_write(path: Path, write) -> None:
+    """Write via a temporary file in the same directory, fsync, rename: a kill at any instant
+    leaves the old file or the new one, never a partial one."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix="." + path.name + ".", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            write(f)
+            f.flush()
+            os.fsync(f.fileno())
+        os.chmod(tmp, 0o644)  # mkstemp makes it private; these are ordinary outputs
+        os.replace(tmp, path)
+        dfd = os.open(path.parent, os.O_RDONLY)
+        try:
+            os.fsync(dfd)
+        finally:
+            os.close(dfd)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def checkpoint_paths(run_dir: str | Path) -> list[Path]:
+    d = Path(run_dir) / "checkpoints"
+    return sorted(d.glob("step_*.pt")) if d.is_dir() else []
+
+
+def load_checkpoint(path: str | Path) -> dict:
+    ck = torch.load(path, map_location="cpu", weights_only=False)
+    if not isinstance(ck, dict) or ck.get("format") != CHECKPOINT_FORMAT:
+        raise ValueError(f"{path}: not an offroad checkpoint (format {ck.get('format') if isinstance(ck, dict) else '?'})")
+    return ck
+
+
+def last_checkpoint(run_dir: str | Path) -> tuple[Path, dict] | None:
+    """The newest checkpoint that loads (an unreadable one is skipped, not fatal)."""
+    for p in reversed(checkpoint_paths(run_dir)):
+        try:
+            return p, load_checkpoint(p)
+        except Exception as e:  # noqa: BLE001 - fall back to the previous checkpoint
+            print(f"train: skipping unreadable checkpoint {p}: {e}", file=sys.stderr)
+    return None
+
+
+def _rng_state() -> dict:
+    return {"torch": torch.get_rng_state(), "numpy": np.random.get_state(), "python": random.getstate()}
+
+
+def _set_rng_state(s: dict) -> None:
+    torch.set_rng_state(s["torch"])
+    np.random.set_state(s["numpy"])
+    random.setstate(s["python"])
+
+
+@dataclass
+class RunInfo:
+    model: TerrainModel
+    model_config: ModelConfig
+    train_config: TrainConfig
+    dataset_hash: str
+    checkpoint_path: Path
+    step: int
+
+
+def load_run(run_dir: str | Path, checkpoint: str | Path | None = None) -> RunInfo:
+    """The model of a run directory (its last checkpoint unless one is named), for export and evaluation."""
+    run_dir = Path(run_dir)
+    if checkpoint is not None:
+        path, ck = Path(checkpoint), load_checkpoint(checkpoint)
+    else:
+        found = last_checkpoint(run_dir)
+        if found is None:
+            raise FileNotFoundError(f"{run_dir}: no checkpoints (is it a training run directory?)")
+        path, ck = found
+    mc = ModelConfig.from_dict(ck["model_config"])
+    tc_fields = {f.name for f in dataclasses.fields(TrainConfig)}
+    tc = TrainConfig(**{k: v for k, v in ck["train_config"].items() if k in tc_fields})
+    model = TerrainModel(mc)
+    model.load_state_dict(ck["model"])
+    return RunInfo(model.eval(), mc, tc, ck["dataset_hash"], path, int(ck["step"]))
+
+
+# ---------------------------------------------------------------- metrics
+
+class Metrics:
+    """metrics.csv (one row per logged step; rows past a resumed step are dropped so a resumed
+    run's file reads as an uninterrupted one), TensorBoard when installed."""
+
+    FIELDS = ["step", "epoch", "time_s", "train_loss", "train_ce_per_step", "lr", "val_loss", "val_accuracy", "steps_per_s"]
+
+    def __init__(self, run_dir: Path, resume_step: int, tensorboard: bool):
+        self.path = run_dir / "metrics.csv"
+        rows = []
+        if self.path.exists() and resume_step > 0:
+            with open(self.path, newline="") as f:
+                rows = [r for r in csv.DictReader(f) if r.get("step") and int(r["step"]) <= resume_step]
+        with open(self.path, "w", newline="") as f:
+            w = csv.DictWriter(f, self.FIELDS)
+            w.writeheader()
+            w.writerows(rows)
+        self.tb = None
+        if tensorboard:
+            try:
+                from torch.utils.tensorboard import SummaryWriter
+
+                self.tb = SummaryWriter(str(run_dir / "tb"), purge_step=resume_step + 1 if resume_step else None)
+            except Exception:  # noqa: BLE001 - TensorBoard is optional
+                self.tb = None
+
+    def log(self, row: dict) -> None:
+        with open(self.path, "a", newline="") as f:
+            csv.DictWriter(f, self.FIELDS).writerow({k: row.get(k, "") for k in self.FIELDS})
+            f.flush()
+        if self.tb is not None:
+            for k, v in row.items():
+                if k not in ("step", "epoch") and isinstance(v, (int, float)):
+                    self.tb.add_scalar(k, v, row["step"])
+
+    def close(self) -> None:
+        if self.tb is not None:
+            self.tb.close()
+
+
+def write_val_accuracy(run_dir: Path, history: list[dict]) -> None:
+    """val_accuracy.json (every evaluation) and val_accuracy.png (accuracy per horizon step)."""
+    _atomic_write(run_dir / "val_accuracy.json", lambda f: f.write(json.dumps({"evaluations": history}, indent=1).encode()))
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except Exception:  # noqa: BLE001 - the JSON is the record; the plot is a convenience
+        return
+    last = history[-1]
+    steps = np.arange(1, len(last["horizon_accuracy"]) + 1)
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot(steps, last["horizon_accuracy"], "o-", label="all windows")
+    for key, label in (("turn_horizon_accuracy", "turning (>= 45 deg)"), ("straight_horizon_accuracy", "not turning")):
+        if last.get(key):
+            ax.plot(steps, last[key], "s--", label=label)
+    ax.set_xlabel("prediction step i (t + i)")
+    ax.set_ylabel("validation accuracy")
+    ax.set_ylim(0, 1)
+    ax.set_title(f"{last['variant']}: step {last['step']}, {last['windows']} windows")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    buf = _png(fig)
+    plt.close(fig)
+    _atomic_write(run_dir / "val_accuracy.png", lambda f: f.write(buf))
+
+
+def _png(fig) -> bytes:
+    import io
+
+    b = io.BytesIO()
+    fig.savefig(b, format="png", dpi=100)
+    return b.getvalue()
+
+
+# ---------------------------------------------------------------- evaluation
+
+def _images(batch: dict, mc: ModelConfig) -> tuple[torch.Tensor | None, torch.Tensor | None]:
+    g = frames_to_input(batch["ground"]) if mc.uses_ground else None
+    a = frames_to_input(batch["aerial"]) if mc.uses_aerial else None
+    return g, a
+
+
+@torch.no_grad()
+def evaluate(model: TerrainModel, val_ds, mc: ModelConfig, config: TrainConfig, rank: int, world: int) -> dict:
+    """Per-horizon accuracy and loss over the validation set, sharded over the processes."""
+    model.eval()
+    n = len(val_ds) if not config.val_max_windows else min(len(val_ds), config.val_max_windows)
+    idx = list(range(rank, n, world))
+    hz = mc.horizon
+    sums = torch.zeros(4 * hz + 3, dtype=torch.float64)  # correct[H], turn_correct[H], straight_correct[H], spare[H]; loss, count, turn count
+    if idx:
+        loader = DataLoader(val_ds, batch_size=config.batch_size, sampler=idx, collate_fn=collate,
+                            num_workers=config.num_workers, generator=torch.Generator().manual_seed(0))
+        for batch in loader:
+            g, a = _images(batch, mc)
+            logits = model(g, a, batch["actions"])
+            y = batch["labels"]
+            ce = F.cross_entropy(logits.reshape(-1, mc.num_classes), y.reshape(-1), reduction="none").view(y.shape)
+            correct = (logits.argmax(-1) == y).double()
+            sums[:hz] += correct.sum(0)
+            if "turn" in batch:
+                t = batch["turn"].double()[:, None]
+                sums[hz:2 * hz] += (correct * t).sum(0)
+                sums[2 * hz:3 * hz] += (correct * (1 - t)).sum(0)
+                sums[-1] += t.sum()
+            sums[-3] += ce.sum(1).sum()
+            sums[-2] += y.shape[0]
+    if world > 1:
+        dist.all_reduce(sums)
+    count, turns = sums[-2].item(), sums[-1].item()
+    out = {"windows": int(count), "val_loss": sums[-3].item() / max(count, 1),
+           "horizon_accuracy": (sums[:hz] / max(count, 1)).tolist()}
+    out["val_accuracy"] = float(np.mean(out["horizon_accuracy"]))
+    if turns > 0:
+        out["turn_windows"] = int(turns)
+        out["turn_horizon_accuracy"] = (sums[hz:2 * hz] / turns).tolist()
+        if count - turns > 0:
+            out["straight_horizon_accuracy"] = (sums[2 * hz:3 * hz] / (count - turns)).tolist()
+    return out
+
+
+# ---------------------------------------------------------------- training
+
+def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
+    """Train (or resume) in config.run_dir. Runs under torchrun when WORLD_SIZE > 1. Returns the model."""
+    # --- processes: torchrun sets WORLD_SIZE / RANK; gloo runs DDP on CPU
+    world = int(os.environ.get("WORLD_SIZE", "1"))
+    rank = int(os.environ.get("RANK", "0"))
+    if world > 1 and not dist.is_initialized():
+        dist.init_process_group("gloo")
+    main_proc = rank == 0
+    if config.torch_threads:
+        torch.set_num_threads(config.torch_threads)
+
+    # --- the model's configuration comes from the dataset (classes, horizon, history)
+    info = DatasetInfo.coerce(info)
+    first = train_ds[0]
+    horizon = info.horizon or int(np.asarray(first["actions"]).shape[0])
+    history = info.history or int(np.asarray(first.get("ground", first.get("aerial"))).shape[0])
+    mc = ModelConfig(variant=config.variant, class_names=info.class_names, horizon=horizon, history=history,
+                     image_hw=info.image_hw, hidden_size=config.hidden_size, dropout=config.dropout)
+    views = [v for v in ("ground", "aerial") if getattr(mc, "uses_" + v)]
+    if config.check_items:
+        for ds in (train_ds, val_ds):
+            for i in {0, len(ds) - 1}:
+                check_item(ds[i], mc.num_classes, horizon, history, mc.image_hw, views)
+
+    run_dir = Path(config.run_dir)
+    if main_proc:
+        run_dir.mkdir(parents=True, exist_ok=True)
+
+    # --- seeding: the same seed gives the same initial weights on every rank (DDP also broadcasts them)
+    torch.manual_seed(config.seed)
+    np.random.seed(config.seed)
+    random.seed(config.seed)
+    model = TerrainModel(mc)
+    optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
+    step, epoch, batch_in_epoch = 0, 0, 0
+    val_history: list[dict] = []
+
+    # --- resume: an explicit checkpoint, else the run directory's last one
+    found = None
+    if config.resume and config.resume != "last":
+        found = (Path(config.resume), load_checkpoint(config.resume))
+    elif config.resume == "last" or not config.no_auto_resume:
+        found = last_checkpoint(run_dir)
+        if found is None and config.resume == "last":
+            raise FileNotFoundError(f"--resume: no checkpoint in {run_dir / 'checkpoints'}")
+    if found is not None:
+        path, ck = found
+        if ck["model_config"] != mc.to_dict():
+            raise ValueError(f"{path}: checkpoint model config {ck['model_config']} differs from this run's {mc.to_dict()}")
+        if ck["dataset_hash"] != info.dataset_hash:
+            raise ValueError(f"{path}: trained on dataset {ck['dataset_hash']}, this run has {info.dataset_hash}")
+        model.load_state_dict(ck["model"])
+        optimizer.load_state_dict(ck["optimizer"])
+        step, epoch, batch_in_epoch = ck["step"], ck["epoch"], ck["batch_in_epoch"]
+        val_history = ck.get("val_history", [])
+        states = ck["rng"]
+        _set_rng_state(states[rank] if rank < len(states) else states[0])
+        if main_proc:
+            print(f"train: resumed from {path} at step {step}", file=sys.stderr)
+    if main_proc:
+        _atomic_write(run_dir / "config.json", lambda f: f.write(json.dumps(
+            {"train": config.to_dict(), "model": mc.to_dict(), "dataset": info.to_dict(), "world_size": world}, indent=2).encode()))
+
+    net = DistributedDataParallel(model) if world > 1 else model
+    metrics = Metrics(run_dir, step, config.tensorboard) if main_proc else None
+
+    # --- data order: a permutation per epoch from (seed, epoch), each rank its share, so a resumed
+    # run replays the same batches (the loader gets its own generator and leaves torch's RNG alone)
+    sampler = DistributedSampler(train_ds, num_replicas=world, rank=rank, shuffle=True, seed=config.seed, drop_last=True)
+    steps_per_epoch = len(sampler) // config.batch_size
+    if steps_per_epoch == 0:
+        raise ValueError(f"{len(train_ds)} training windows are too few for batch {config.batch_size} x {world} processes")
+
+    def save_checkpoint() -> None:
+        states = [None] * world
+        if world > 1:
+            dist.all_gather_object(states, _rng_state())
+        else:
+            states = [_rng_state()]
+        if main_proc:
+            ck = {"format": CHECKPOINT_FORMAT, "step": step, "epoch": epoch, "batch_in_epoch": batch_in_epoch,
+                  "model": model.state_dict(), "optimizer": optimizer.state_dict(), "rng": states,
+                  "model_config": mc.to_dict(), "train_config": config.to_dict(), "dataset_hash": info.dataset_hash,
+                  "class_names": list(mc.class_names), "val_history": val_history, "world_size": world}
+            _atomic_write(run_dir / "checkpoints" / f"step_{step:08d}.pt", lambda f: torch.save(ck, f))
+            for old in checkpoint_paths(run_dir)[:-config.keep_checkpoints]:
+                old.unlink(missing_ok=True)
+        if world > 1:
+            dist.barrier()
+
+    progress = None
+    if main_proc and config.progress:
+        from tqdm import tqdm
+
+        progress = tqdm(total=config.max_steps, initial=step, desc=f"train {mc.variant}", unit="step", dynamic_ncols=True)
+    t_start, t_last, steps_last = time.time(), time.time(), step
+
+    while step < config.max_steps:
+        sampler.set_epoch(epoch)
+        order = list(sampler)
+        batches = [order[i * config.batch_size:(i + 1) * config.batch_size] for i in range(batch_in_epoch, steps_per_epoch)]
+        loader = DataLoader(train_ds, batch_sampler=batches, collate_fn=collate, num_workers=config.num_workers,
+                            generator=torch.Generator().manual_seed(config.seed + epoch))
+        for batch in loader:
+            # --- one optimiser step
+            net.train()
+            g, a = _images(batch, mc)
+            logits = net(g, a, batch["actions"])  # [B, H, C]
+            y = batch["labels"]
+            ce = F.cross_entropy(logits.reshape(-1, mc.num_classes), y.reshape(-1), reduction="none").view(y.shape)
+            loss = ce.sum(1).mean() + config.l2 * l2_penalty(model)  # the paper's Eq. 4, averaged over the batch
+            optimizer.zero_grad(set_to_none=True)
+            loss.backward()
+            optimizer.step()
+            step += 1
+            batch_in_epoch += 1
+
+            # --- log, evaluate, checkpoint
+            row = None
+            if main_proc:
+                now = time.time()
+                row = {"step": step, "epoch": epoch, "time_s": round(now - t_start, 3), "train_loss": loss.item(),
+                       "train_ce_per_step": ce.mean().item(), "lr": optimizer.param_groups[0]["lr"]}
+                if progress is not None:
+                    progress.update(1)
+                    progress.set_postfix(loss=f"{loss.item():.3f}")
+            if step % config.eval_every == 0 or step == config.max_steps:
+                ev = evaluate(model, val_ds, mc, config, rank, world)
+                ev |= {"step": step, "variant": mc.variant}
+                val_history.append(ev)
+                if main_proc:
+                    row |= {"val_loss": ev["val_loss"], "val_accuracy": ev["val_accuracy"]}
+                    write_val_accuracy(run_dir, val_history)
+            if main_proc:
+                now = time.time()
+                row["steps_per_s"] = round((step - steps_last) / max(now - t_last, 1e-9), 3)
+                t_last, steps_last = now, step
+                metrics.log(row)
+            if step % config.checkpoint_every == 0 or step == config.max_steps:
+                save_checkpoint()
+            if step >= config.max_steps:
+                break
+        else:
+            epoch += 1
+            batch_in_epoch = 0
+            continue
+        break
+
+    if progress is not None:
+        progress.close()
+    if metrics is not None:
+        metrics.close()
+    return model
+
+
+# ---------------------------------------------------------------- command line
+
+def parse_args(argv: list[str] | None) -> TrainConfig:
+    ap = argparse.ArgumentParser(prog="offroad train", description="train the terrain model (trainer/train.py)")
+    defaults = TrainConfig()
+    for f in dataclasses.fields(TrainConfig):
+        name = "--" + f.name.replace("_", "-")
+        default = getattr(defaults, f.name)
+        if f.type in ("bool", bool):
+            if default:
+                ap.add_argument("--no-" + f.name.replace("_", "-"), dest=f.name, action="store_false", help=f"disable {f.name}")
+            else:
+                ap.add_argument(name, dest=f.name, action="store_true")
+        elif f.name == "resume":
+            ap.add_argument(name, nargs="?", const="last", default=None,
+                            help="resume: from the run directory's last checkpoint, or from the named one")
+        else:
+            typ = {"int": int, "float": float}.get(str(f.type), str)
+            ap.add_argument(name, dest=f.name, type=typ, default=default, help=f"(default {default})")
+    return TrainConfig(**vars(ap.parse_args(argv)))
+
+
+def main(argv: list[str] | None = None) -> int:
+    config = parse_args(argv)
+    if not config.data:
+        print("offroad train: --data is required (a dataset path, or synthetic[:N])", file=sys.stderr)
+        return 2
+    try:
+        train_ds, val_ds, info = open_data(config.data, config)
+        train(config, train_ds, val_ds, info)
+    except (FileNotFoundError, ValueError) as e:
+        print(f"offroad train: {e}", file=sys.stderr)
+        return 2
+    finally:
+        if dist.is_initialized():
+            dist.destroy_process_group()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
