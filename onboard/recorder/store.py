@@ -3,7 +3,7 @@
 `records.bin` holds records in the peripheral stream's framing (protocol/peripheral.py: a
 32-byte header with magic, kind, stream, sequence number, board time, payload length and two
 CRCs, then the payload). `records.idx` holds one 28-byte entry per record
-(offset, time_usec, length, kind, stream, seq). Both are appended to and flushed to the OS
+(offset, time_usec, length, kind, stream, flags, seq). Both are appended to and flushed to the OS
 at least every `flush_period_s`, so a process killed at any instant leaves a store readable up
 to its last flush. The index is a cache: a missing, short or damaged index is rebuilt by
 scanning the records, checking every CRC; a torn last record is ignored.
@@ -24,7 +24,7 @@ from protocol.peripheral import HEADER, HEADER_LEN, MAGIC, VERSION, decode_paylo
 
 RECORDS = "records.bin"
 INDEX = "records.idx"
-_ENTRY = struct.Struct("<QQIBBxxI")  # offset, time_usec, payload length, kind, stream, seq (28 bytes)
+_ENTRY = struct.Struct("<QQIBBBxI")  # offset, time_usec, payload length, kind, stream, flags, seq (28 bytes)
 
 KIND_STEP = 16  # a control step's record: JSON payload (docs/drive-log.md)
 KIND_AERIAL = 17  # the aerial patch cut for a frame: camera payload encoding
@@ -46,6 +46,7 @@ class Entry:
     length: int
     kind: int
     stream: int
+    flags: int
     seq: int
 
 
@@ -64,7 +65,7 @@ class StoreWriter:
         rec = encode_record(kind, stream, seq, time_usec, payload, flags)
         self._data.write(rec)
         # The index entry goes out after its record, so an entry never points past the data.
-        self._index.write(_ENTRY.pack(self._offset, time_usec, len(payload), kind, stream, seq & 0xFFFFFFFF))
+        self._index.write(_ENTRY.pack(self._offset, time_usec, len(payload), kind, stream, flags, seq & 0xFFFFFFFF))
         self._offset += len(rec)
         self.records += 1
         now = time.monotonic()
@@ -78,7 +79,7 @@ class StoreWriter:
         if magic != MAGIC or len(record) != HEADER_LEN + plen:
             raise StoreError("not a whole peripheral record")
         self._data.write(record)
-        self._index.write(_ENTRY.pack(self._offset, t_us, plen, kind, stream, seq))
+        self._index.write(_ENTRY.pack(self._offset, t_us, plen, kind, stream, flags, seq))
         self._offset += len(record)
         self.records += 1
 
@@ -167,7 +168,7 @@ class StoreReader:
                 self.scan.corrupt_records += 1
                 pos += 1
                 continue
-            out.append(Entry(pos, t_us, plen, kind, stream, seq))
+            out.append(Entry(pos, t_us, plen, kind, stream, flags, seq))
             pos = end
         return out
 

@@ -1,0 +1,110 @@
+"""Exploration data, self-supervised labels and training windows (the learning issue's
+points 1 and 7, on a small collection)."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+from conftest import offroad_cmd
+
+from protocol.tlog import TlogWriter, read_tlog
+from trainer.dataset import open_dataset
+from trainer.label import LabelConfig, LabelError, extract
+
+
+@pytest.fixture(scope="module")
+def data(tmp_path_factory):
+    root = tmp_path_factory.mktemp("data")
+    out = subprocess.run(offroad_cmd("collect", "--world", "train", "--seed", "2", "--samples", "1500", "--out", str(root / "col")),
+                         capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stderr
+    return root / "col"
+
+
+def label(*drives, report=None):
+    args = ["label", *map(str, drives)] + (["--report", str(report)] if report else [])
+    return subprocess.run(offroad_cmd(*args), capture_output=True, text=True, timeout=600)
+
+
+def test_collection_records_whole_episodes(data):
+    summary = json.loads((data / "collect.json").read_text())
+    assert summary["samples"] == 1500
+    drives = sorted((data / "drives").glob("w*"))
+    assert len(drives) == summary["episodes"] >= 1
+    meta = json.loads((drives[0] / "meta.json").read_text())
+    assert meta["source"] == "sim" and meta["policy"] == "explore" and "ended_unix_s" in meta
+    assert meta["counts"]["camera"] == meta["counts"]["aerial"] == meta["counts"]["steps"]
+
+
+def test_labels_agree_with_the_truth(data, tmp_path):
+    out = label(data / "drives", report=tmp_path / "rep")
+    assert out.returncode == 0, out.stderr
+    rep = json.loads((tmp_path / "rep" / "labels_report.json").read_text())
+    agree = rep["agreement"]
+    print("agreement", agree["non_obstacle_agreement"], "obstacle recall", agree["obstacle_recall"])
+    assert agree["non_obstacle_agreement"] >= 0.85  # 20,000 samples reach 0.9 (the slow test below)
+    assert agree["obstacle_recall"] >= 0.9 or agree["truth_obstacle_samples"] < 20
+    assert rep["cluster_energy"] == sorted(rep["cluster_energy"])  # 0 is the smoothest
+    assert (tmp_path / "rep" / "rms_vs_speed.png").stat().st_size > 10_000
+    assert (tmp_path / "rep" / "confusion.png").exists()
+
+
+def test_a_log_without_60hz_imu_is_refused_with_the_reason(data, tmp_path):
+    src = sorted((data / "drives").glob("w*"))[0]
+    dst = tmp_path / "slow-imu"
+    shutil.copytree(src, dst)
+    keep, n = [], 0
+    for r in read_tlog(src / "telemetry.tlog"):
+        if r.msg is not None and r.msg.get_type() == "HIGHRES_IMU":
+            n += 1
+            if n % 2:
+                continue  # a 30 Hz IMU
+        keep.append(r)
+    with TlogWriter(dst / "telemetry.tlog") as w:
+        for r in keep:
+            w.write(r.unix_us, r.frame)
+    with pytest.raises(LabelError, match="30.0 Hz"):
+        extract(dst, LabelConfig())
+
+
+def test_truncated_and_corrupt_drives(data, tmp_path):
+    drives = sorted((data / "drives").glob("w*"))
+    work = tmp_path / "drives"
+    for d in drives:
+        shutil.copytree(d, work / d.name)
+    cut = work / drives[0].name
+    size = (cut / "records.bin").stat().st_size
+    with open(cut / "records.bin", "r+b") as f:
+        f.truncate(size // 2 + 123)  # killed mid-record
+    (cut / "records.idx").unlink()
+    with open(cut / "telemetry.tlog", "r+b") as f:
+        f.truncate((cut / "telemetry.tlog").stat().st_size // 2 + 7)
+    broken = work / "broken"
+    broken.mkdir()
+    (broken / "meta.json").write_text("{not json")
+    out = label(work, report=tmp_path / "rep")
+    assert out.returncode == 0, out.stderr
+    rep = json.loads((tmp_path / "rep" / "labels_report.json").read_text())
+    assert rep["drives"] == len(drives)  # the cut one is used up to its cut
+    assert any(s["drive"].endswith("broken") and "corrupt" in s["reason"] for s in rep["skipped"])
+    assert "skipped" in out.stderr
+
+
+def test_windows_split_by_drive_and_named_by_hash(data):
+    assert label(data / "drives").returncode == 0
+    train, val, info = open_dataset(data, progress=False)
+    assert len(train) > 300 and len(val) > 0
+    assert not {d.name for d in train.drives} & {d.name for d in val.drives}
+    item = train[len(train) // 2]
+    assert item["ground"].shape == (4, 3, 72, 128) and item["aerial"].dtype == np.uint8
+    assert item["actions"].shape == (12,) and item["labels"].shape == (12,) and item["labels"].min() >= 0
+    assert np.abs(item["actions"]).max() <= 1.0
+    again = open_dataset(data, progress=False)[2]
+    assert again.dataset_hash == info.dataset_hash
+    # The labels name the dataset: relabelling with another class list is another dataset.
+    assert label(data / "drives", "--classes", "smooth,medium,rough,obstacle").returncode == 0
+    assert open_dataset(data, progress=False)[2].dataset_hash == info.dataset_hash

@@ -1,0 +1,237 @@
+"""Training windows from labelled drive logs (the window format of trainer/batch.py).
+
+A window at sample j of a drive: the M ground frames and M aerial patches of samples j-M+1..j
+(oldest first), the steering actions a_j..a_{j+H-1}, and the labels y_{j+1}..y_{j+H}. Samples
+are those of `offroad label` (each control step in simulation, every 0.35 m in the field). A
+window is kept only if its frames follow each other, its patches are all on the map and all its
+labels are known. Drives are split 3:1 into training and validation, by drive (not by frame:
+neighbouring frames are nearly the same picture), in the order of a hash of their names.
+
+The index is built once and cached in the dataset folder (windows.npz, dataset.json); the hash
+of the drives' labels, the configuration and the index names the dataset. Items are read at
+random from the drives' record stores (memory-mapped).
+
+    open_dataset("runs/data/train")  ->  (train_windows, val_windows, DatasetInfo)
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+
+from onboard.recorder.drivelog import DriveLog, DriveLogError
+from onboard.recorder.store import KIND_AERIAL, StoreError
+from protocol.peripheral import CAMERA_META, KIND_CAMERA
+from trainer.batch import DatasetInfo
+from trainer.label import LABELS
+
+INDEX = "windows.npz"
+INFO = "dataset.json"
+
+
+@dataclass(frozen=True)
+class DatasetConfig:
+    horizon: int = 12
+    history: int = 4
+    val_fraction: float = 0.25
+    turn_deg: float = 45.0  # a window "turns" when the heading changes this much over its horizon
+    views: tuple[str, ...] = ("ground", "aerial")
+    image_hw: tuple[int, int] = (72, 128)
+
+
+def _drive_folders(root: Path) -> list[Path]:
+    if (root / "meta.json").exists():
+        return [root]
+    found = sorted(p.parent for p in root.glob("*/meta.json")) + sorted(p.parent for p in root.glob("drives/*/meta.json"))
+    return sorted(set(found))
+
+
+def _hash(name: str) -> str:
+    return hashlib.sha256(name.encode()).hexdigest()
+
+
+@dataclass
+class DriveWindows:
+    folder: Path
+    name: str
+    validation: bool
+    camera: np.ndarray  # [S] store entry index of each sample's frame
+    aerial: np.ndarray  # [S] store entry index of the sample's aerial patch (-1: none)
+    actions: np.ndarray  # [S] float32
+    labels: np.ndarray  # [S] int64 (-1 unknown)
+    yaw: np.ndarray  # [S] on-board heading at the sample (nan: unknown)
+    starts: np.ndarray  # sample indices j of the valid windows
+
+
+def _scan_drive(folder: Path, cfg: DatasetConfig, classes: tuple[str, ...]) -> DriveWindows:
+    lab = np.load(folder / LABELS, allow_pickle=False)
+    if tuple(str(c) for c in lab["classes"]) != classes:
+        raise DriveLogError(f"{folder}: labelled with classes {list(lab['classes'])}, the dataset uses {list(classes)}")
+    log = DriveLog(folder)
+    entries = log.store.entries
+    cam_idx = [i for i, e in enumerate(entries) if e.kind == KIND_CAMERA and e.stream == 0]
+    aer_by_seq = {e.seq: i for i, e in enumerate(entries) if e.kind == KIND_AERIAL}
+    aer_ok = {e.seq: not e.flags & 1 for e in entries if e.kind == KIND_AERIAL}  # bit 0: partly off the map
+    steps = {s["seq"]: s for s in log.steps()}
+    fi = lab["frame_index"].astype(np.int64)
+    keep = (fi >= 0) & (fi < len(cam_idx))
+    fi = fi[keep]
+    labels = lab["label"].astype(np.int64)[keep]
+    actions = np.clip(lab["steer"].astype(np.float32)[keep], -1.0, 1.0)
+    camera = np.array([cam_idx[i] for i in fi], dtype=np.int64)
+    seqs = np.array([entries[c].seq for c in camera], dtype=np.int64)
+    aerial = np.array([aer_by_seq.get(int(q), -1) if aer_ok.get(int(q), False) else -1 for q in seqs], dtype=np.int64)
+    yaw = np.array([steps[int(q)]["pose"][2] if int(q) in steps and "pose" in steps[int(q)] else np.nan for q in seqs])
+    m, h = cfg.history, cfg.horizon
+    s = len(camera)
+    starts = []
+    need_aerial = "aerial" in cfg.views
+    by_step = sampled_by_step(lab)
+    for j in range(m - 1, s - h):
+        frames = seqs[j - m + 1 : j + 1]
+        if by_step and np.any(np.diff(frames) != 1):  # a frame lost inside the history
+            continue
+        if need_aerial and np.any(aerial[j - m + 1 : j + 1] < 0):
+            continue
+        if np.any(labels[j + 1 : j + 1 + h] < 0):
+            continue
+        starts.append(j)
+    log.close()
+    name = folder.name
+    return DriveWindows(folder, name, False, camera, aerial, actions, labels, yaw,
+                        np.array(starts, dtype=np.int64))
+
+
+def sampled_by_step(lab) -> bool:
+    """Sampled per control step: consecutive samples are consecutive frames (else by distance)."""
+    fi = lab["frame_index"]
+    return len(fi) < 2 or float(np.median(np.diff(fi))) <= 1.0
+
+
+class WindowSet:
+    """The windows of some drives, read at random. Each DataLoader worker opens its own stores."""
+
+    def __init__(self, drives: list[DriveWindows], cfg: DatasetConfig):
+        self.drives = drives
+        self.cfg = cfg
+        self.index = np.array([(d, j) for d, dw in enumerate(drives) for j in dw.starts], dtype=np.int64).reshape(-1, 2)
+        self._logs: dict[int, DriveLog] = {}
+
+    def __len__(self) -> int:
+        return len(self.index)
+
+    def __getstate__(self):
+        state = dict(self.__dict__)
+        state["_logs"] = {}  # memory maps do not travel to worker processes; each opens its own
+        return state
+
+    def _log(self, d: int) -> DriveLog:
+        log = self._logs.get(d)
+        if log is None:
+            log = self._logs[d] = DriveLog(self.drives[d].folder)
+        return log
+
+    def _images(self, log: DriveLog, entry_idx: np.ndarray) -> np.ndarray:
+        h, w = self.cfg.image_hw
+        out = np.empty((len(entry_idx), 3, h, w), dtype=np.uint8)
+        for k, ei in enumerate(entry_idx):
+            e = log.store.entries[int(ei)]
+            raw = np.frombuffer(log.store.payload(e, verify=False), dtype=np.uint8, offset=CAMERA_META.size)
+            out[k] = raw.reshape(h, w, 3).transpose(2, 0, 1)
+        return out
+
+    def __getitem__(self, i: int) -> dict:
+        d, j = self.index[i]
+        dw = self.drives[d]
+        log = self._log(int(d))
+        m, h = self.cfg.history, self.cfg.horizon
+        item = {
+            "actions": dw.actions[j : j + h].astype(np.float32),
+            "labels": dw.labels[j + 1 : j + 1 + h].astype(np.int64),
+        }
+        if "ground" in self.cfg.views:
+            item["ground"] = self._images(log, dw.camera[j - m + 1 : j + 1])
+        if "aerial" in self.cfg.views:
+            item["aerial"] = self._images(log, dw.aerial[j - m + 1 : j + 1])
+        y0, y1 = dw.yaw[j], dw.yaw[min(j + h, len(dw.yaw) - 1)]
+        item["turn"] = bool(np.isfinite(y0) and np.isfinite(y1) and abs(math.remainder(y1 - y0, 2 * math.pi)) >= math.radians(self.cfg.turn_deg))
+        return item
+
+
+def _labels_digest(folders: list[Path]) -> str:
+    h = hashlib.sha256()
+    for f in folders:
+        h.update(f.name.encode())
+        h.update((f / LABELS).read_bytes())
+    return h.hexdigest()
+
+
+def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = True) -> dict:
+    """Index the labelled drives under root (cached); returns the dataset description."""
+    from tqdm import tqdm
+
+    cfg = cfg or DatasetConfig()
+    root = Path(root)
+    folders = [f for f in _drive_folders(root) if (f / LABELS).exists()]
+    unlabelled = [str(f) for f in _drive_folders(root) if not (f / LABELS).exists()]
+    if not folders:
+        raise DriveLogError(f"no labelled drive logs under {root} (run offroad label first)")
+    classes = tuple(str(c) for c in np.load(folders[0] / LABELS)["classes"])
+    digest = hashlib.sha256((_labels_digest(folders) + json.dumps(asdict(cfg), sort_keys=True)).encode()).hexdigest()[:16]
+    info_path = root / INFO
+    if info_path.exists():
+        info = json.loads(info_path.read_text())
+        if info.get("dataset_hash") == digest and (root / INDEX).exists():
+            return info
+    drives, skipped = [], [{"drive": d, "reason": "not labelled"} for d in unlabelled]
+    for f in tqdm(folders, desc="indexing drives", unit="drive", disable=not progress):
+        try:
+            drives.append(_scan_drive(f, cfg, classes))
+        except (DriveLogError, StoreError, OSError, ValueError, KeyError) as e:
+            skipped.append({"drive": str(f), "reason": str(e)})
+    # 3:1 by drive: drives in the order of their name's hash go to validation until it holds a
+    # quarter of the windows (a plain hash test would leave the share to chance with few drives).
+    total = sum(len(d.starts) for d in drives)
+    val_windows = 0
+    for d in sorted(drives, key=lambda d: _hash(d.name)):
+        d.validation = val_windows < cfg.val_fraction * total and len(drives) > 1
+        val_windows += len(d.starts) if d.validation else 0
+    np.savez(root / INDEX, **{f"{k}_{i}": getattr(d, k) for i, d in enumerate(drives)
+                              for k in ("camera", "aerial", "actions", "labels", "yaw", "starts")})
+    info = {
+        "dataset_hash": digest,
+        "class_names": list(classes),
+        "horizon": cfg.horizon,
+        "history": cfg.history,
+        "image_hw": list(cfg.image_hw),
+        "views": list(cfg.views),
+        "config": asdict(cfg),
+        "drives": [{"name": d.name, "folder": str(d.folder.resolve()), "validation": bool(d.validation), "windows": int(len(d.starts))}
+                   for d in drives],
+        "train_windows": int(sum(len(d.starts) for d in drives if not d.validation)),
+        "val_windows": int(sum(len(d.starts) for d in drives if d.validation)),
+        "skipped": skipped,
+    }
+    info_path.write_text(json.dumps(info, indent=2) + "\n")
+    return info
+
+
+def open_dataset(path: str | Path, cfg: DatasetConfig | None = None, progress: bool = True):
+    """(train WindowSet, validation WindowSet, DatasetInfo) for the labelled drives under path."""
+    cfg = cfg or DatasetConfig()
+    root = Path(path)
+    info = build(root, cfg, progress)
+    idx = np.load(root / INDEX)
+    drives = []
+    for i, d in enumerate(info["drives"]):
+        drives.append(DriveWindows(Path(d["folder"]), d["name"], d["validation"], *(idx[f"{k}_{i}"] for k in
+                                   ("camera", "aerial", "actions", "labels", "yaw", "starts"))))
+    train = WindowSet([d for d in drives if not d.validation], cfg)
+    val = WindowSet([d for d in drives if d.validation], cfg)
+    dinfo = DatasetInfo(info["dataset_hash"], tuple(info["class_names"]), cfg.horizon, cfg.history, cfg.image_hw, cfg.views)
+    return train, val, dinfo
