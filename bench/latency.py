@@ -13,7 +13,6 @@ baseline in the same run, at K=1 (the pipeline without the planner's work).
 from __future__ import annotations
 
 import argparse
-import json
 import signal
 import subprocess
 import sys
