@@ -109,8 +109,6 @@ class Simulation:
         self.sim_events: list[tuple[int, str]] = []
         self.lidar_enabled = c.lidar
         self._truth_braking = True
-        self._clearance_tick = -(10**9)
-        self._clearance_m = 99.0
         self.camera = None
         self.camera_seq = 0
         if c.camera:
@@ -153,10 +151,8 @@ class Simulation:
         if self.board.actuation.brake:
             flags |= mav.OFFROAD_TRUTH_BRAKING
         cls = 3 if v.collided or not w.contains(cn, ce) else int(w.terrain[i, j])
-        if self.tick_count - self._clearance_tick >= 24:  # 10 Hz is plenty for checking labels, and it costs
-            self._clearance_tick = self.tick_count
-            self._clearance_m = path_clearance_m(w, self.vehicle.p, v.north_m, v.east_m, v.yaw_rad, v.steer_rad)
-        ahead = self._clearance_m
+        # Along the path the vehicle is about to follow: the commanded steering (the servo gets there in 0.2 s).
+        ahead = path_clearance_m(w, self.vehicle.p, v.north_m, v.east_m, v.yaw_rad, self.board.actuation.steer * self.vehicle.p.max_steer_rad)
         return mav.MAVLink_offroad_truth_message(
             self.time_us, v.north_m, v.east_m, v.yaw_rad, v.speed_mps, v.steer_rad, float(w.roughness[i, j]), ahead,
             self.reset_count & 0xFFFF, cls, flags,

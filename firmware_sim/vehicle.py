@@ -138,41 +138,58 @@ class Vehicle:
 
 
 def path_clearance_m(world: World, p: VehicleParams, north_m: float, east_m: float, yaw_rad: float, steer_rad: float,
-                     max_m: float = 10.0) -> float:
-    """True distance from the front bumper, along the arc the current steering describes, to
-    the first obstacle whose solid footprint reaches into the vehicle's corridor (or to the
-    world's fence); `max_m` + 89 (99 m) when there is none within `max_m`. Ground truth for
-    checking the Lidar's obstacle labels."""
+                     max_m: float = 10.0, margin_m: float = 0.15) -> float:
+    """True distance from the front bumper, along the arc the steering describes, to the first
+    obstacle whose solid footprint reaches into the vehicle's corridor (its width plus `margin_m`
+    each side, the corridor of the pre-emptive stop), the world's fence included; 99 m when
+    there is none within `max_m`. Ground truth for checking the Lidar's obstacle labels."""
     none = 99.0
     c, s = math.cos(yaw_rad), math.sin(yaw_rad)
-    best = none
-    # The fence, straight ahead of the bumper.
-    fn = north_m + p.front_reach_m * c
-    fe = east_m + p.front_reach_m * s
-    for d, lo, hi in ((c, world.north_min_m - fn, world.north_max_m - fn), (s, world.east_min_m - fe, world.east_max_m - fe)):
-        if d > 1e-6:
-            best = min(best, hi / d)
-        elif d < -1e-6:
-            best = min(best, lo / d)
+    reach = max_m + 2.0
+    ns, es, rs = [], [], []
     if len(world.obstacles):
         dn = world.obs_n - north_m
         de = world.obs_e - east_m
-        near = dn * dn + de * de < (max_m + 2.0) ** 2
-        if near.any():
-            x = dn[near] * c + de[near] * s
-            y = -dn[near] * s + de[near] * c
-            r = world.obs_r[near]
-            kappa = math.tan(steer_rad) / p.wheelbase_m
-            if abs(kappa) < 1e-3:
-                along, lateral = x - p.front_reach_m, np.abs(y)
-            else:
-                radius = 1.0 / kappa
-                rho = np.hypot(x, y - radius)
-                lateral = np.abs(rho - abs(radius))
-                phi = np.arctan2(x, (radius - y) if radius > 0 else (y - radius))
-                phi = np.where(phi < -0.5, phi + 2 * np.pi, phi)
-                along = abs(radius) * phi - p.front_reach_m
-            hit = (lateral - r < p.half_width_m) & (along + r > -0.3)
-            if hit.any():
-                best = min(best, float(np.maximum(along[hit] - r[hit], 0.0).min()))
+        near = dn * dn + de * de < reach * reach
+        ns.append(dn[near])
+        es.append(de[near])
+        rs.append(world.obs_r[near])
+    # The fence as posts every 0.25 m along the edges within reach.
+    for fixed, lo, hi, along_north in (
+        (world.north_min_m, world.east_min_m, world.east_max_m, False), (world.north_max_m, world.east_min_m, world.east_max_m, False),
+        (world.east_min_m, world.north_min_m, world.north_max_m, True), (world.east_max_m, world.north_min_m, world.north_max_m, True),
+    ):
+        gap = abs(fixed - (east_m if along_north else north_m))
+        if gap > reach:
+            continue
+        centre = north_m if along_north else east_m
+        t = np.arange(max(lo, centre - reach), min(hi, centre + reach), 0.25)
+        if along_north:
+            ns.append(t - north_m)
+            es.append(np.full(len(t), fixed - east_m))
+        else:
+            ns.append(np.full(len(t), fixed - north_m))
+            es.append(t - east_m)
+        rs.append(np.zeros(len(t)))
+    if not ns:
+        return none
+    dn, de, r = np.concatenate(ns), np.concatenate(es), np.concatenate(rs)
+    if len(dn) == 0:
+        return none
+    x = dn * c + de * s
+    y = -dn * s + de * c
+    kappa = math.tan(steer_rad) / p.wheelbase_m
+    if abs(kappa) < 1e-3:
+        along, lateral = x - p.front_reach_m, np.abs(y)
+    else:
+        radius = 1.0 / kappa
+        rho = np.hypot(x, y - radius)
+        lateral = np.abs(rho - abs(radius))
+        phi = np.arctan2(x, (radius - y) if radius > 0 else (y - radius))
+        phi = np.where(phi < -0.5, phi + 2 * np.pi, phi)
+        along = abs(radius) * phi - p.front_reach_m
+    hit = (lateral - r < p.half_width_m + margin_m) & (along + r > -0.3)
+    if not hit.any():
+        return none
+    best = float(np.maximum(along[hit] - r[hit], 0.0).min())
     return best if best <= max_m else none

@@ -352,7 +352,7 @@ def generate_world(spec: dict) -> World:
     # Roughness coefficient per cell: a class base times a smooth log-normal field, so the
     # vibration of neighbouring classes overlaps (SPEC: class appearance and feel overlap).
     r = spec.get("roughness", {})
-    base = np.array([r.get("smooth", 1.0), r.get("medium", 10.0), r.get("rough", 70.0), r.get("rough", 70.0)], dtype=np.float32)
+    base = np.array([r.get("smooth", 1.0), r.get("medium", 12.0), r.get("rough", 100.0), r.get("rough", 100.0)], dtype=np.float32)
     sigma_log = float(r.get("patch_sigma_log", 0.25))
     f_var = _noise_field(rng, shape, res, float(t.get("patch_scale_m", 10.0)) * 0.5)
 

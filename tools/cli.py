@@ -19,6 +19,8 @@ COMMANDS = {
     "align": ("tools.align", "georeference an aerial mosaic from surveyed landmarks (writes the aerial map)"),
     "train": ("trainer.train", "train the terrain model on a window dataset (DDP with torchrun)"),
     "export": ("trainer.export", "export a training run's model to ONNX (the model contract)"),
+    "eval": ("trainer.evaluate", "on-policy episodes in the paper's units (Table I)"),
+    "reproduce": ("trainer.reproduce", "the paper's simulation experiment end to end, with a report"),
     "log": ("tools.log.cli", "inspect a drive log or an emulator tlog"),
 }
 

@@ -18,6 +18,7 @@ from __future__ import annotations
 import argparse
 import json
 import multiprocessing as mp
+import os
 import sys
 import time
 from dataclasses import asdict, dataclass
@@ -62,7 +63,12 @@ def ensure_map(world_name: str, folder: Path) -> Path:
 
 
 def _worker(cfg: CollectConfig, worker: int, quota: int, map_dir: str, progress) -> dict:
+    import cv2
+
     from onboard.aerial import load_map
+
+    if cfg.workers > 1:
+        cv2.setNumThreads(1)  # one core per worker: OpenCV's own threads would fight the other workers
 
     amap = load_map(map_dir)
     world = load_world(cfg.world)
@@ -127,6 +133,9 @@ def collect(cfg: CollectConfig, progress_bar: bool = True) -> dict:
     t0 = time.monotonic()
     quotas = [cfg.samples // cfg.workers + (1 if w < cfg.samples % cfg.workers else 0) for w in range(cfg.workers)]
     ctx = mp.get_context("spawn" if cfg.workers > 1 else "fork")
+    if cfg.workers > 1:
+        for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+            os.environ.setdefault(var, "1")  # inherited by the spawned workers
     with ctx.Manager() as manager:
         queue = manager.Queue()
         with tqdm(total=cfg.samples, desc=f"collecting {cfg.world}", unit="sample", disable=not progress_bar, mininterval=1.0) as bar:

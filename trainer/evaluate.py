@@ -1,0 +1,404 @@
+"""`offroad eval`: on-policy episodes in the paper's units (its Table I and Fig. 6).
+
+Each episode starts the emulated vehicle at a random free pose of the world (seeded by the
+episode's number) and runs the real on-board stack against the emulated board in lockstep
+(trainer/rollout.py): the Pilot engages the board itself, then drives with the model's planner
+(or the random policy) until the first collision or `episode_s` of driving. Per control step the
+reward is r = |C| - 1 - y, y the true class under the vehicle (the obstacle class on a
+collision); the return is their sum. The pre-emptive obstacle stops (the board's proximity stop
+and the on-board Lidar stop) are off, as in the paper's simulation: an obstacle the policy does
+not avoid is a collision that ends the episode. Every episode is also a drive log, so
+`offroad log summary` recomputes its return.
+
+    offroad eval --model fusion.onnx --world test --episodes 30 --json runs/eval/fusion-test.json --plots runs/eval/plots
+    offroad eval --policy random --world test --episodes 30 --json runs/eval/random-test.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import multiprocessing as mp
+import os
+import sys
+import time
+from dataclasses import asdict, dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from firmware_sim.board.params import BoardParams
+from firmware_sim.simulation import SimConfig
+from firmware_sim.world import CLASS_NAMES, WorldError, load_world
+from onboard.estimator.estimator import Estimator
+from onboard.obstacles import StopConfig
+from onboard.pilot import Engage, Pilot, PilotConfig
+from onboard.plan import PlanResult
+from onboard.recorder.drivelog import DriveLogWriter
+from trainer.rollout import Rollout
+
+# The paper's Table I (simulation average on-policy return, +- one standard deviation).
+PAPER_TABLE_I = {
+    "train": {"fusion": (1768.4, 496.1), "ground": (1527.8, 644.7), "air": (618.5, 460.4), "random": (178.5, 189.6)},
+    "test": {"fusion": (2026.3, 253.2), "ground": (1621.4, 531.2), "air": (576.8, 441.6), "random": (155.7, 127.7)},
+}
+PAPER_TEST_SHARES = {"fusion_smooth": 0.90, "fusion_rough": 0.0183, "ground_rough": 0.1122}
+
+
+class EvalError(ValueError):
+    """A configuration that cannot be evaluated; said before any episode runs."""
+
+
+@dataclass(frozen=True)
+class EvalConfig:
+    model: str | None = None
+    policy: str = "model"  # "model" or "random"
+    world: str = "test"
+    episodes: int = 30
+    episode_s: float = 120.0  # of driving, from the moment the board is engaged
+    engage_timeout_s: float = 30.0
+    seed: int = 0
+    workers: int = 1
+    k: int = 1024
+    sampler: str = "uniform"
+    horizon: int = 12  # the model must have this horizon
+    map_dir: str | None = None
+    logs_dir: str | None = None  # one drive log per episode here (None: no logs)
+    proximity_stop: bool = False
+    cruise_speed_mps: float = 2.0
+
+
+class RandomPolicy:
+    """The paper's random baseline: a uniform steering action at every step."""
+
+    def __init__(self, horizon: int, seed: int):
+        self.horizon = horizon
+        self.rng = np.random.default_rng(seed)
+
+    def plan(self, ground, aerial) -> PlanResult:
+        seq = self.rng.uniform(-1.0, 1.0, self.horizon).astype(np.float32)
+        return PlanResult(float(seq[0]), seq, 0.0, {}, [], 0, 1, {"total_ms": 0.0})
+
+
+def check(cfg: EvalConfig) -> dict:
+    """Everything that can be wrong before the episodes start, with a clear message."""
+    if cfg.policy not in ("model", "random"):
+        raise EvalError(f"policy must be 'model' or 'random', not {cfg.policy!r}")
+    if cfg.episodes < 1 or cfg.workers < 1:
+        raise EvalError("--episodes and --workers must be positive")
+    try:
+        load_world(cfg.world)
+    except WorldError as e:
+        raise EvalError(str(e)) from e
+    info: dict = {"variant": "random", "class_names": list(CLASS_NAMES), "horizon": cfg.horizon}
+    if cfg.policy == "model":
+        if not cfg.model:
+            raise EvalError("--model MODEL.onnx is needed (or --policy random)")
+        from onboard.infer import InferConfig, ModelError, ModelExpectation, ModelSession
+
+        try:
+            s = ModelSession(InferConfig(cfg.model, expect=ModelExpectation(class_names=tuple(CLASS_NAMES), horizon=cfg.horizon),
+                                         warmup_runs=0))
+        except ModelError as e:
+            raise EvalError(f"{e} (the emulator's classes are {', '.join(CLASS_NAMES)}; the evaluation's horizon is {cfg.horizon})") from e
+        info = {"variant": s.info.variant, "class_names": list(s.info.class_names), "horizon": s.info.horizon, "path": cfg.model}
+    for folder in filter(None, [cfg.logs_dir]):
+        _writable(Path(folder))
+    return info
+
+
+def _writable(folder: Path) -> None:
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        probe = folder / ".offroad-write-test"
+        probe.write_text("")
+        probe.unlink()
+    except OSError as e:
+        raise EvalError(f"cannot write to {folder}: {e.strerror or e}") from e
+
+
+def _planner(cfg: EvalConfig, threads: int, seed: int):
+    if cfg.policy == "random":
+        return RandomPolicy(cfg.horizon, seed), ()
+    from onboard.infer import InferConfig, ModelSession
+    from onboard.plan import Planner, PlannerConfig
+
+    s = ModelSession(InferConfig(cfg.model, intra_op_threads=threads, warmup_k=cfg.k))
+    return Planner(s, PlannerConfig(k=cfg.k, sampler=cfg.sampler, seed=seed)), s.info.image_inputs
+
+
+def run_episode(cfg: EvalConfig, episode: int, planner, inputs, amap, world) -> dict:
+    seed = cfg.seed * 100_000 + episode
+    board = BoardParams()
+    if not cfg.proximity_stop:
+        board.proximity_stop_m = 0.0
+    from firmware_sim.vehicle import VehicleParams
+
+    sim_cfg = SimConfig(world=cfg.world, seed=seed, drive="none", on_collision="stop", board=board,
+                        vehicle=VehicleParams(cruise_speed_mps=cfg.cruise_speed_mps))
+    rec = None
+    if cfg.logs_dir:
+        rec = DriveLogWriter(Path(cfg.logs_dir) / f"ep{episode:04d}", {"source": "sim", "world": cfg.world, "seed": seed, "episode": episode,
+                                                                         "policy": cfg.policy, "model": cfg.model, "aerial_map": cfg.map_dir})
+    stop = StopConfig() if cfg.proximity_stop else StopConfig(stop_distance_m=-1.0)
+    pilot = Pilot(PilotConfig(stop=stop), Estimator(), planner, amap, rec, inputs)
+    if hasattr(planner, "reset"):
+        planner.reset(seed)
+    ro = Rollout(sim_cfg, pilot, rec, world=world)
+    c = len(CLASS_NAMES)
+    max_steps = int(round(cfg.episode_s * sim_cfg.control_rate_hz))
+    engage_steps = int(cfg.engage_timeout_s * sim_cfg.control_rate_hz)
+    counts = np.zeros(c, dtype=int)
+    ret, steps, collided, waited = 0, 0, False, 0
+    track = []
+    t0 = time.perf_counter()
+    start = (ro.sim.vehicle.s.north_m, ro.sim.vehicle.s.east_m, ro.sim.vehicle.s.yaw_rad)
+    odo0 = None
+    while steps < max_steps:
+        truth = ro.step()
+        if pilot.state != Engage.ENGAGED:
+            waited += 1
+            if waited > engage_steps:
+                break
+            continue
+        if odo0 is None:
+            odo0 = ro.sim.vehicle.s.odometer_m
+        y = c - 1 if truth.collided else min(truth.terrain_class, c - 1)
+        ret += c - 1 - y
+        counts[y] += 1
+        steps += 1
+        track.append((round(truth.north_m, 2), round(truth.east_m, 2), int(y)))
+        if truth.collided:
+            collided = True
+            break
+    distance = ro.sim.vehicle.s.odometer_m - (odo0 or 0.0)
+    if rec is not None:
+        rec.close({"return": int(ret), "steps": steps, "collided": collided})
+    shares = counts / max(1, steps)
+    return {
+        "episode": episode, "seed": seed, "start": [round(v, 3) for v in start], "engaged": steps > 0,
+        "return": int(ret), "steps": steps, "collided": collided, "distance_m": round(distance, 2),
+        "class_steps": {CLASS_NAMES[i]: int(counts[i]) for i in range(c)},
+        "class_shares": {CLASS_NAMES[i]: round(float(shares[i]), 4) for i in range(c)},
+        "wall_s": round(time.perf_counter() - t0, 2), "track": track,
+        "log": str(Path(cfg.logs_dir) / f"ep{episode:04d}") if cfg.logs_dir else None,
+    }
+
+
+def _load_map(cfg: EvalConfig):
+    if cfg.policy == "random" or not cfg.map_dir:
+        return None
+    from onboard.aerial import load_map
+
+    return load_map(cfg.map_dir)
+
+
+def _worker(args) -> list[dict]:
+    cfg, episodes, threads, queue = args
+    world = load_world(cfg.world)
+    planner, inputs = _planner(cfg, threads, cfg.seed)
+    amap = _load_map(cfg)
+    out = []
+    for ep in episodes:
+        out.append(run_episode(cfg, ep, planner, inputs, amap, world))
+        if queue is not None:
+            queue.put(1)
+    return out
+
+
+def evaluate(cfg: EvalConfig, progress: bool = True) -> dict:
+    from tqdm import tqdm
+
+    info = check(cfg)
+    if cfg.policy == "model" and "aerial" in _inputs_of(cfg) and not cfg.map_dir:
+        from trainer.collect import ensure_map
+
+        cfg = replace(cfg, map_dir=str(ensure_map(cfg.world, Path(cfg.logs_dir or "runs/maps").parent / f"map-{cfg.world}")))
+    t0 = time.monotonic()
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
+    workers = min(cfg.workers, cfg.episodes)
+    threads = max(1, cores // workers)
+    chunks = [list(range(w, cfg.episodes, workers)) for w in range(workers)]
+    bar = tqdm(total=cfg.episodes, desc=f"eval {info['variant']} in {cfg.world}", unit="episode", disable=not progress)
+    if workers == 1:
+        episodes = []
+        planner, inputs = _planner(cfg, threads, cfg.seed)
+        amap, world = _load_map(cfg), load_world(cfg.world)
+        for ep in chunks[0]:
+            episodes.append(run_episode(cfg, ep, planner, inputs, amap, world))
+            bar.update(1)
+    else:
+        ctx = mp.get_context("spawn")
+        with ctx.Manager() as manager:
+            q = manager.Queue()
+            with ctx.Pool(workers) as pool:
+                pending = pool.map_async(_worker, [(cfg, ch, threads, q) for ch in chunks])
+                while not pending.ready() or not q.empty():
+                    try:
+                        bar.update(q.get(timeout=0.5))
+                    except Exception:
+                        pass
+                episodes = [e for part in pending.get() for e in part]
+    bar.close()
+    episodes.sort(key=lambda e: e["episode"])
+    return {"config": asdict(cfg), "model": info, "totals": totals(episodes, int(round(cfg.episode_s * 6))), "episodes": episodes,
+            "wall_s": round(time.monotonic() - t0, 1)}
+
+
+def _inputs_of(cfg: EvalConfig) -> tuple[str, ...]:
+    if cfg.policy == "random":
+        return ()
+    import onnx
+
+    return tuple(i.name for i in onnx.load(cfg.model, load_external_data=False).graph.input if i.name != "actions")
+
+
+def totals(episodes: list[dict], max_steps: int = 720) -> dict:
+    returns = np.array([e["return"] for e in episodes], dtype=float)
+    steps = sum(e["steps"] for e in episodes)
+    class_steps = {c: sum(e["class_steps"][c] for e in episodes) for c in CLASS_NAMES}
+    return {
+        "episodes": len(episodes),
+        "return_mean": round(float(returns.mean()), 1),
+        "return_std": round(float(returns.std()), 1),
+        "max_return_per_episode": (len(CLASS_NAMES) - 1) * max_steps,
+        "class_shares": {c: round(class_steps[c] / max(1, steps), 4) for c in CLASS_NAMES},
+        "collisions": int(sum(e["collided"] for e in episodes)),
+        "distance_m_mean": round(float(np.mean([e["distance_m"] for e in episodes])), 1),
+        "steps": int(steps),
+        "not_engaged": int(sum(not e["engaged"] for e in episodes)),
+    }
+
+
+# ------------------------------------------------------------------------------------------
+# Plots: trajectories over the aerial map coloured by terrain (Fig. 5, 7); terrain shares (Fig. 6)
+# ------------------------------------------------------------------------------------------
+COLOURS = ["#3a9a3a", "#d0a030", "#c03a2a", "#222222"]
+
+
+def plot_trajectories(result: dict, path: Path, max_episodes: int = 12) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import LineCollection
+
+    world = load_world(result["config"]["world"])
+    fig, ax = plt.subplots(figsize=(7, 7), dpi=110)
+    _world_background(ax, world, result["config"].get("map_dir"))
+    for e in result["episodes"][:max_episodes]:
+        if len(e["track"]) < 2:
+            continue
+        tr = np.array(e["track"], dtype=float)
+        pts = tr[:, [1, 0]]
+        ax.plot(pts[:, 0], pts[:, 1], color="black", lw=3.2, zorder=2)
+        segs = np.stack([pts[:-1], pts[1:]], axis=1)
+        ax.add_collection(LineCollection(segs, colors=[COLOURS[int(c)] for c in tr[1:, 2]], lw=2.0, zorder=3))
+        ax.plot(*pts[0], "o", color="white", mec="black", zorder=4)
+        if e["collided"]:
+            ax.plot(*pts[-1], "x", color="red", ms=9, mew=2.5, zorder=5)
+    ax.set_xlabel("east (m)")
+    ax.set_ylabel("north (m)")
+    t = result["totals"]
+    ax.set_title(f"{result['model']['variant']} in '{world.name}': return {t['return_mean']:.0f} ± {t['return_std']:.0f}")
+    handles = [plt.Line2D([], [], color=COLOURS[i], lw=3, label=CLASS_NAMES[i]) for i in range(4)]
+    ax.legend(handles=handles, loc="lower right", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def _world_background(ax, world, map_dir: str | None) -> None:
+    extent = (world.east_min_m, world.east_max_m, world.north_min_m, world.north_max_m)
+    if map_dir:
+        try:
+            import cv2
+
+            from onboard.aerial import load_map
+
+            amap = load_map(map_dir).in_frame(world.home)
+            res = 0.25
+            h = int((world.north_max_m - world.north_min_m) / res)
+            w = int((world.east_max_m - world.east_min_m) / res)
+            # Pixel (col, row) of the plot -> NED -> map pixel, one warp.
+            m = np.array([[0.0, -res, world.north_max_m - res / 2], [res, 0.0, world.east_min_m + res / 2]])
+            full = np.vstack([amap.ned_to_pixel, [0, 0, 1]]) @ np.vstack([m, [0, 0, 1]])
+            img = cv2.warpAffine(amap.image[..., :3], full[:2], (w, h), flags=cv2.INTER_AREA | cv2.WARP_INVERSE_MAP)
+            ax.imshow(img, extent=extent, interpolation="bilinear")
+            return
+        except Exception:
+            pass  # the class map below is the fallback
+    img = np.array([[160, 215, 160], [235, 215, 160], [230, 160, 150], [90, 90, 90]], dtype=np.uint8)[world.terrain[::-1]]
+    ax.imshow(img, extent=extent, interpolation="nearest")
+
+
+def plot_shares(results: dict[str, dict], path: Path, title: str = "terrain traversed on policy") -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    names = list(results)
+    fig, ax = plt.subplots(figsize=(1.6 * len(names) + 3, 4), dpi=110)
+    x = np.arange(len(names))
+    width = 0.8 / len(CLASS_NAMES)
+    for i, c in enumerate(CLASS_NAMES):
+        vals = [100 * results[n]["totals"]["class_shares"][c] for n in names]
+        ax.bar(x + (i - 1.5) * width, vals, width, color=COLOURS[i], label=c)
+    ax.set_xticks(x, names)
+    ax.set_ylabel("% of steps")
+    ax.set_title(title)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="offroad eval", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    who = ap.add_mutually_exclusive_group(required=True)
+    who.add_argument("--model", help="the model (.onnx)")
+    who.add_argument("--policy", choices=("random",), help="a baseline instead of a model")
+    ap.add_argument("--world", default="test")
+    ap.add_argument("--episodes", type=int, default=30)
+    ap.add_argument("--episode-s", type=float, default=120.0)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--workers", type=int, default=1)
+    ap.add_argument("--k", type=int, default=1024, help="sequences per planning step [1024]")
+    ap.add_argument("--sampler", default="uniform")
+    ap.add_argument("--horizon", type=int, default=12, help="the horizon the model must have [12]")
+    ap.add_argument("--map", help="the world's aligned aerial map (made if not given)")
+    ap.add_argument("--json", required=True, help="results here (per episode and in total)")
+    ap.add_argument("--plots", help="folder for the trajectory and terrain-share plots")
+    ap.add_argument("--logs", help="one drive log per episode in this folder [next to --json]")
+    ap.add_argument("--no-logs", action="store_true")
+    args = ap.parse_args(argv)
+    out = Path(args.json)
+    logs = None if args.no_logs else (args.logs or str(out.with_suffix("")) + "-episodes")
+    cfg = EvalConfig(model=args.model, policy="random" if args.policy else "model", world=args.world, episodes=args.episodes,
+                     episode_s=args.episode_s, seed=args.seed, workers=args.workers, k=args.k, sampler=args.sampler,
+                     horizon=args.horizon, map_dir=args.map, logs_dir=logs)
+    try:
+        _writable(out.parent)
+        if args.plots:
+            _writable(Path(args.plots))
+        if logs and Path(logs).exists() and any(Path(logs).iterdir()):
+            raise EvalError(f"{logs} already holds episodes: give another --json or --logs")
+        result = evaluate(cfg)
+    except EvalError as e:
+        print(f"offroad eval: {e}", file=sys.stderr)
+        return 2
+    out.write_text(json.dumps(result, indent=1) + "\n")
+    if args.plots:
+        p = Path(args.plots)
+        plot_trajectories(result, p / f"trajectories-{result['model']['variant']}-{cfg.world}.png")
+        plot_shares({result["model"]["variant"]: result}, p / f"shares-{result['model']['variant']}-{cfg.world}.png")
+    t = result["totals"]
+    print(json.dumps({"variant": result["model"]["variant"], "world": cfg.world, **{k: t[k] for k in
+                      ("episodes", "return_mean", "return_std", "class_shares", "collisions", "distance_m_mean")}}))
+    return 0 if math.isfinite(t["return_mean"]) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,278 @@
+"""`offroad reproduce`: the paper's simulation experiment, end to end, resumable.
+
+    offroad reproduce --out runs/paper --profile paper     # 75,000 samples, 28,000 steps, 30 episodes
+    offroad reproduce --out runs/small --profile small     # the same pipeline, sized for 45 minutes on 2 cores
+
+Stages, each skipped when its output is already there (so an interrupted run continues):
+collect exploration drives in `train` -> self-supervised labels -> training windows -> train
+fusion, ground and air (training resumes from its last checkpoint) -> export each to ONNX with
+a parity check -> evaluate the three models and the random policy on policy in `train` and
+`test` -> the report (report.md and PNG): Table I beside the paper's numbers, terrain shares,
+per-horizon accuracy, smooth and rough rates.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import sys
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+
+VARIANTS = ("fusion", "ground", "air")
+POLICIES = VARIANTS + ("random",)
+WORLDS = ("train", "test")
+
+
+@dataclass(frozen=True)
+class Profile:
+    samples: int
+    train_steps: int
+    eval_every: int
+    episodes: int
+    episode_s: float
+    k: int
+    parity_windows: int
+    collect_workers: int = 2
+    eval_workers: int = 1
+
+
+PROFILES = {
+    # The paper's sizes: ~75,000 samples (3.5 h of driving), >28,000 training steps at batch 32,
+    # 30+ episodes of up to two minutes per model and world.
+    "paper": Profile(samples=75_000, train_steps=28_000, eval_every=2_000, episodes=30, episode_s=120.0, k=1024, parity_windows=1000),
+    # Everything scaled down to fit 45 minutes on 2 cores.
+    "small": Profile(samples=9_000, train_steps=2_500, eval_every=500, episodes=10, episode_s=60.0, k=512, parity_windows=200),
+}
+
+
+class Stage:
+    def __init__(self, out: Path, log):
+        self.out = out
+        self.log = log
+        self.state_path = out / "state.json"
+        self.state = json.loads(self.state_path.read_text()) if self.state_path.exists() else {"done": {}}
+
+    def done(self, name: str) -> bool:
+        return name in self.state["done"]
+
+    def mark(self, name: str, info: dict | None = None) -> None:
+        self.state["done"][name] = {"at_unix_s": time.time(), **(info or {})}
+        tmp = self.state_path.with_suffix(".tmp")
+        tmp.write_text(json.dumps(self.state, indent=2) + "\n")
+        tmp.replace(self.state_path)
+
+
+def reproduce(out: Path, profile_name: str, seed: int = 1) -> Path:
+    from trainer.collect import CollectConfig, collect, ensure_map
+    from trainer.dataset import open_dataset
+    from trainer.label import LabelConfig, label_drives
+
+    prof = PROFILES[profile_name]
+    out.mkdir(parents=True, exist_ok=True)
+    st = Stage(out, print)
+    saved = out / "profile.json"
+    if saved.exists() and json.loads(saved.read_text())["name"] != profile_name:
+        raise ValueError(f"{out} holds a '{json.loads(saved.read_text())['name']}' run: use another --out for '{profile_name}'")
+    saved.write_text(json.dumps({"name": profile_name, **asdict(prof)}, indent=2) + "\n")
+    t0 = time.monotonic()
+    data = out / "data"
+    maps = {w: out / "maps" / w for w in WORLDS}
+
+    def stage(name: str) -> bool:
+        if st.done(name):
+            print(f"[reproduce] {name}: done already")
+            return False
+        print(f"[reproduce] {name} ...", flush=True)
+        return True
+
+    if stage("maps"):
+        for w in WORLDS:
+            ensure_map(w, maps[w])
+        st.mark("maps")
+    if stage("collect"):
+        if data.exists():
+            shutil.rmtree(data)  # an interrupted collection starts over (it is the shortest stage)
+        s = collect(CollectConfig(world="train", seed=seed, samples=prof.samples, out=str(data), workers=prof.collect_workers,
+                                  map_dir=str(maps["train"])))
+        st.mark("collect", {"samples": s["samples"], "episodes": s["episodes"], "wall_s": s["wall_s"]})
+    if stage("label"):
+        rep = label_drives(sorted(str(p) for p in (data / "drives").glob("w*")), LabelConfig(), out / "labels")
+        st.mark("label", {"agreement": rep.agreement, "samples": rep.samples})
+    if stage("dataset"):
+        tr, va, info = open_dataset(data)
+        st.mark("dataset", {"hash": info.dataset_hash, "train_windows": len(tr), "val_windows": len(va)})
+    from trainer import train as tr_mod
+
+    for v in VARIANTS:
+        name = f"train-{v}"
+        if stage(name):
+            code = tr_mod.main(["--data", str(data), "--run-dir", str(out / "runs" / v), "--variant", v, "--max-steps", str(prof.train_steps),
+                                "--eval-every", str(prof.eval_every), "--checkpoint-every", str(prof.eval_every), "--seed", str(seed)])
+            if code != 0:
+                raise RuntimeError(f"training {v} failed (exit {code})")
+            st.mark(name)
+    from trainer import export as ex_mod
+
+    for v in VARIANTS:
+        name = f"export-{v}"
+        if stage(name):
+            (out / "models").mkdir(exist_ok=True)
+            code = ex_mod.main([str(out / "runs" / v), "--out", str(out / "models" / f"{v}.onnx"), "--parity-windows", str(prof.parity_windows)])
+            if code != 0:
+                raise RuntimeError(f"exporting {v} failed (exit {code})")
+            st.mark(name)
+    from trainer.evaluate import EvalConfig, evaluate, plot_trajectories
+
+    (out / "eval").mkdir(exist_ok=True)
+    for w in WORLDS:
+        for p in POLICIES:
+            name = f"eval-{p}-{w}"
+            if stage(name):
+                logs = out / "eval" / f"{p}-{w}-episodes"
+                if logs.exists():
+                    shutil.rmtree(logs)
+                cfg = EvalConfig(model=None if p == "random" else str(out / "models" / f"{p}.onnx"), policy="random" if p == "random" else "model",
+                                 world=w, episodes=prof.episodes, episode_s=prof.episode_s, seed=seed, workers=prof.eval_workers, k=prof.k,
+                                 map_dir=str(maps[w]), logs_dir=str(logs))
+                result = evaluate(cfg)
+                (out / "eval" / f"{p}-{w}.json").write_text(json.dumps(result, indent=1) + "\n")
+                plot_trajectories(result, out / "eval" / f"trajectories-{p}-{w}.png")
+                st.mark(name, {"return_mean": result["totals"]["return_mean"]})
+    report = write_report(out, profile_name, prof)
+    st.mark("report", {"total_wall_s_this_invocation": round(time.monotonic() - t0, 1)})
+    return report
+
+
+# ------------------------------------------------------------------------------------------
+# The report
+# ------------------------------------------------------------------------------------------
+def _majority_rate(out: Path) -> list[float]:
+    from trainer.dataset import open_dataset
+
+    _, val, info = open_dataset(out / "data", progress=False)
+    h = info.horizon
+    labels = np.array([dw.labels[j + 1 : j + 1 + h] for dw in val.drives for j in dw.starts])
+    return [float(np.bincount(labels[:, i]).max() / len(labels)) for i in range(h)]
+
+
+def _last_eval(run: Path) -> dict:
+    return json.loads((run / "val_accuracy.json").read_text())["evaluations"][-1]
+
+
+def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from trainer.evaluate import PAPER_TABLE_I, PAPER_TEST_SHARES, plot_shares
+
+    results = {(p, w): json.loads((out / "eval" / f"{p}-{w}.json").read_text()) for p in POLICIES for w in WORLDS}
+    acc = {v: _last_eval(out / "runs" / v) for v in VARIANTS}
+    majority = _majority_rate(out)
+    st = json.loads((out / "state.json").read_text())["done"]
+    # Per-horizon accuracy, the three variants in one figure (the paper's Fig. 6).
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4), dpi=110)
+    steps = np.arange(1, len(majority) + 1)
+    for v, colour in zip(VARIANTS, ("#1f6fb4", "#2ca02c", "#d62728")):
+        axes[0].plot(steps, acc[v]["horizon_accuracy"], "o-", color=colour, label=v)
+        if acc[v].get("turn_horizon_accuracy"):
+            axes[1].plot(steps, acc[v]["turn_horizon_accuracy"], "o-", color=colour, label=v)
+    for ax, title in zip(axes, ("all validation windows", "windows turning by >= 45 degrees")):
+        ax.plot(steps, majority, "k--", label="majority class")
+        ax.set_xlabel("horizon step")
+        ax.set_ylabel("accuracy")
+        ax.set_title(title)
+        ax.legend()
+    fig.tight_layout()
+    fig.savefig(out / "horizon_accuracy.png")
+    plt.close(fig)
+    for w in WORLDS:
+        plot_shares({p: results[(p, w)] for p in POLICIES}, out / f"terrain_shares_{w}.png", f"terrain traversed on policy, {w} world")
+    # Table I and the rates.
+    lines = [f"# Reproduction of the paper's simulation results ({profile_name} profile)", ""]
+    lines += [f"Profile: {prof.samples:,} exploration samples, {prof.train_steps:,} training steps at batch 32, {prof.episodes} episodes "
+              f"of up to {prof.episode_s:g} s per model and world, K = {prof.k} sequences per planning step.", ""]
+    lab = st.get("label", {}).get("agreement") or {}
+    if lab:
+        lines += [f"Self-supervised labels: {100 * lab['non_obstacle_agreement']:.1f}% agreement with the emulator's truth on "
+                  f"non-obstacle steps, obstacle recall {100 * lab['obstacle_recall']:.1f}%.", ""]
+    lines += ["## Table I: average on-policy return (± std)", "", "| world | " + " | ".join(POLICIES) + " |",
+              "|---|" + "---|" * len(POLICIES)]
+    for w in WORLDS:
+        lines.append(f"| {w} (ours) | " + " | ".join(f"{results[(p, w)]['totals']['return_mean']:.0f} ± {results[(p, w)]['totals']['return_std']:.0f}"
+                                               for p in POLICIES) + " |")
+        lines.append(f"| {w} (paper) | " + " | ".join(f"{PAPER_TABLE_I[w][p][0]:.0f} ± {PAPER_TABLE_I[w][p][1]:.0f}" for p in POLICIES) + " |")
+    order_ok = {w: [results[(p, w)]["totals"]["return_mean"] for p in POLICIES] for w in WORLDS}
+    lines += ["", "Order fusion > ground > air > random: " + ", ".join(
+        f"{w} {'holds' if all(a > b for a, b in zip(order_ok[w], order_ok[w][1:])) else 'does not hold'}" for w in WORLDS), ""]
+    max_ret = results[("fusion", "test")]["totals"]["max_return_per_episode"]
+    lines += [f"(The most an episode can return is {max_ret}: {prof.episode_s:g} s at 6 Hz, 3 per step.)", ""]
+    lines += ["## Terrain traversed on policy (% of steps)", "", "| world | policy | smooth | medium | rough | obstacle | collisions | distance (m) |",
+              "|---|---|---|---|---|---|---|---|"]
+    for w in WORLDS:
+        for p in POLICIES:
+            t = results[(p, w)]["totals"]
+            s = t["class_shares"]
+            lines.append(f"| {w} | {p} | {100 * s['smooth']:.1f} | {100 * s['medium']:.1f} | {100 * s['rough']:.2f} | {100 * s['obstacle']:.2f} | "
+                         f"{t['collisions']}/{t['episodes']} | {t['distance_m_mean']:.0f} |")
+    fs, gs = results[("fusion", "test")]["totals"]["class_shares"], results[("ground", "test")]["totals"]["class_shares"]
+    ratio = gs["rough"] / fs["rough"] if fs["rough"] > 0 else float("inf")
+    lines += ["", f"Test world: fusion keeps {100 * fs['smooth']:.1f}% of steps on smooth terrain (paper {100 * PAPER_TEST_SHARES['fusion_smooth']:.0f}%), "
+              f"{100 * fs['rough']:.2f}% on rough (paper {100 * PAPER_TEST_SHARES['fusion_rough']:.2f}%), against {100 * gs['rough']:.2f}% for "
+              f"ground-only (paper {100 * PAPER_TEST_SHARES['ground_rough']:.2f}%): {ratio:.1f}x less rough (paper 6.1x).", ""]
+    lines += ["## Validation accuracy over the horizon", "", "| model | mean | step 1 | step 6 | step 12 | turning windows (mean) | above majority at every step |",
+              "|---|---|---|---|---|---|---|"]
+    for v in VARIANTS:
+        a = acc[v]["horizon_accuracy"]
+        ta = acc[v].get("turn_horizon_accuracy") or [float("nan")]
+        lines.append(f"| {v} | {100 * np.mean(a):.1f}% | {100 * a[0]:.1f}% | {100 * a[min(5, len(a) - 1)]:.1f}% | {100 * a[-1]:.1f}% | "
+                     f"{100 * np.nanmean(ta):.1f}% | {'yes' if all(x > m for x, m in zip(a, majority)) else 'no'} |")
+    lines.append(f"| majority class | {100 * np.mean(majority):.1f}% | {100 * majority[0]:.1f}% | {100 * majority[min(5, len(majority) - 1)]:.1f}% | "
+                 f"{100 * majority[-1]:.1f}% | | |")
+    lines += ["", "![per-horizon accuracy](horizon_accuracy.png)", "", "![terrain shares, test](terrain_shares_test.png)",
+              "![terrain shares, train](terrain_shares_train.png)", "", "![fusion in test](eval/trajectories-fusion-test.png)", ""]
+    lines += ["Every number above comes from the files under this folder: `eval/*.json` (each episode, and a drive log per episode "
+              "that `offroad log summary` recomputes), `runs/*/val_accuracy.json`, `labels/labels_report.json`, `state.json`."]
+    path = out / "report.md"
+    path.write_text("\n".join(lines) + "\n")
+    summary = {"profile": profile_name, "table_i": {w: {p: results[(p, w)]["totals"]["return_mean"] for p in POLICIES} for w in WORLDS},
+               "test_shares": {p: results[(p, "test")]["totals"]["class_shares"] for p in POLICIES},
+               "horizon_accuracy": {v: acc[v]["horizon_accuracy"] for v in VARIANTS},
+               "turn_horizon_accuracy": {v: acc[v].get("turn_horizon_accuracy") for v in VARIANTS}, "majority": majority,
+               "rough_ratio_ground_over_fusion": ratio}
+    (out / "report.json").write_text(json.dumps(summary, indent=2) + "\n")
+    return path
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="offroad reproduce", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", required=True, help="the run's folder (rerun with the same folder to continue)")
+    ap.add_argument("--profile", choices=tuple(PROFILES), default="small")
+    ap.add_argument("--seed", type=int, default=1)
+    args = ap.parse_args(argv)
+    out = Path(args.out)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        (out / ".write-test").write_text("")
+        (out / ".write-test").unlink()
+    except OSError as e:
+        print(f"offroad reproduce: cannot write to {out}: {e.strerror or e}", file=sys.stderr)
+        return 2
+    try:
+        report = reproduce(out, args.profile, args.seed)
+    except (ValueError, RuntimeError) as e:
+        print(f"offroad reproduce: {e}", file=sys.stderr)
+        return 2
+    print(f"offroad reproduce: report in {report}")
+    print(report.read_text())
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
