@@ -1,128 +1,155 @@
-"""`offroad demo`: the emulated vehicle, end to end, on this machine.
+"""`offroad demo`: the emulated vehicle, end to end, on this machine in a few minutes.
 
-It runs the emulator (board firmware, sensors, world) in lockstep with the exploration driver
-on the remote, through the same MAVLink bytes a ground station would see, and writes a short
-report: the trajectory over the world coloured by the terrain under the vehicle, the terrain
-shares, collisions, and the board estimator's accuracy against the emulator's truth.
+1. the emulated vehicle explores the `train` world with the exploration driver on its remote,
+   the on-board stack recording (drive logs with camera, aerial patches, Lidar, telemetry);
+2. self-supervised labels from its IMU and Lidar;
+3. a small fusion model trained on them (or `--model` to skip 1-3);
+4. the model drives on policy in the `test` world through the real on-board stack and the
+   emulated board, beside the random policy;
+5. a short report (report.md, summary.json) with plots: the trajectories over the aerial map,
+   the terrain shares, the per-horizon accuracy, and the planner's predicted paths.
 
-    offroad demo [--world train] [--seconds 120] [--out runs/demo]
+    offroad demo [--out runs/demo] [--model MODEL.onnx] [--samples 2400] [--train-steps 800]
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import shutil
 import sys
 import time
 from pathlib import Path
 
-import numpy as np
-
-from firmware_sim.simulation import SimConfig, Simulation
-from firmware_sim.world import CLASS_NAMES, WorldError, load_world
-from protocol import ids
-from protocol.endpoint import MavEndpoint
-from protocol.links import MemoryLink
-from protocol.tlog import TlogWriter
-from tools.log.estimator import analyse
-
-CLASS_COLOURS = np.array([[70, 170, 70], [200, 170, 60], [190, 60, 50], [30, 30, 30]], dtype=np.uint8)
-
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="offroad demo", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--world", default="train")
+    ap.add_argument("--out", default="runs/demo", help="the demo's folder [runs/demo]")
+    ap.add_argument("--model", help="drive this model instead of training one")
+    ap.add_argument("--samples", type=int, default=2400, help="exploration steps to record [2400: 400 s of driving]")
+    ap.add_argument("--train-steps", type=int, default=800)
+    ap.add_argument("--episodes", type=int, default=3)
+    ap.add_argument("--episode-s", type=float, default=60.0)
+    ap.add_argument("--k", type=int, default=256, help="sequences per planning step [256]")
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--seconds", type=float, default=120.0, help="simulated seconds of driving [120]")
-    ap.add_argument("--out", default="runs/demo", help="report folder [runs/demo]")
     args = ap.parse_args(argv)
     out = Path(args.out)
     try:
-        world = load_world(args.world)
         out.mkdir(parents=True, exist_ok=True)
         (out / ".write-test").write_text("")
         (out / ".write-test").unlink()
-    except (WorldError, OSError) as e:
+        if args.model and not Path(args.model).is_file():
+            raise OSError(f"no model file {args.model}")
+    except OSError as e:
         print(f"offroad demo: {e}", file=sys.stderr)
         return 2
-
-    from tqdm import tqdm
-
-    sim = Simulation(SimConfig(world=args.world, seed=args.seed, drive="explore", on_collision="reset", lidar=False, camera=False), world=world)
-    # What the board says goes out as MAVLink bytes on an in-memory link, and into a tlog.
-    a, b = MemoryLink.pair("demo")
-    board_ep = MavEndpoint(a, ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID)
-    gcs = MavEndpoint(b, ids.GCS_SYSTEM_ID, ids.GCS_COMPONENT_ID)
-    tlog = TlogWriter(out / "telemetry.tlog")
-    track: list[tuple[float, float, int]] = []
-    steps = int(args.seconds * sim.config.control_rate_hz)
     t0 = time.monotonic()
-    print(f"offroad demo: world {world.name}, {args.seconds:g} s of exploration in lockstep -> {out}", flush=True)
-    for _ in tqdm(range(steps), desc="driving", unit="step", mininterval=0.5):
-        for _ in range(sim.ticks_per_step):
-            sim.tick()
-            for item in sim.take_outbox():
-                tlog.write(1_767_225_600_000_000 + sim.time_us, board_ep.send(item.msg))
-        gcs.receive()  # a ground station's view: decoded, as MAVProxy would
-        s = sim.vehicle.s
-        track.append((s.north_m, s.east_m, sim.true_class()))
-    tlog.close()
-    wall = time.monotonic() - t0
+    timings: dict[str, float] = {}
 
-    classes = np.array([c for _, _, c in track])
-    shares = {CLASS_NAMES[c]: round(float(np.mean(classes == c)), 4) for c in range(4)}
-    est = analyse(str(out / "telemetry.tlog"))
+    def say(text: str) -> None:
+        print(f"[demo {time.monotonic() - t0:6.1f} s] {text}", flush=True)
+
+    from trainer.collect import CollectConfig, collect, ensure_map
+
+    say("making the aerial maps (survey + alignment from the landmarks)")
+    maps = {w: ensure_map(w, out / "maps" / w) for w in ("train", "test")}
+    train_info = None
+    if args.model:
+        model = Path(args.model)
+    else:
+        from trainer import export as ex_mod
+        from trainer import train as tr_mod
+        from trainer.label import LabelConfig, label_drives
+
+        data = out / "data"
+        if data.exists():
+            shutil.rmtree(data)
+        say(f"1/5 exploring the train world: {args.samples} control steps")
+        t = time.monotonic()
+        col = collect(CollectConfig(world="train", seed=args.seed, samples=args.samples, out=str(data), workers=1, map_dir=str(maps["train"])))
+        timings["collect_s"] = round(time.monotonic() - t, 1)
+        say(f"   {col['samples']} samples in {col['episodes']} episodes")
+        say("2/5 labelling from the IMU and Lidar")
+        t = time.monotonic()
+        rep = label_drives(sorted(str(p) for p in (data / "drives").glob("w*")), LabelConfig(), out / "labels")
+        timings["label_s"] = round(time.monotonic() - t, 1)
+        if rep.agreement:
+            say(f"   labels agree with the emulator's truth on {100 * rep.agreement['non_obstacle_agreement']:.1f}% of steps")
+        say(f"3/5 training a fusion model: {args.train_steps} steps")
+        t = time.monotonic()
+        run = out / "run"
+        if run.exists():
+            shutil.rmtree(run)
+        code = tr_mod.main(["--data", str(data), "--run-dir", str(run), "--variant", "fusion", "--max-steps", str(args.train_steps),
+                            "--eval-every", str(max(100, args.train_steps // 4)), "--checkpoint-every", str(max(100, args.train_steps // 4)),
+                            "--seed", str(args.seed)])
+        if code != 0:
+            print("offroad demo: training failed", file=sys.stderr)
+            return 1
+        model = out / "fusion.onnx"
+        code = ex_mod.main([str(run), "--out", str(model), "--parity-windows", "50", "--no-parity-k4096"])
+        if code != 0:
+            print("offroad demo: export failed", file=sys.stderr)
+            return 1
+        timings["train_s"] = round(time.monotonic() - t, 1)
+        train_info = json.loads((run / "val_accuracy.json").read_text())["evaluations"][-1]
+    from trainer.evaluate import EvalConfig, evaluate, plot_shares, plot_trajectories
+
+    results = {}
+    for name, policy, path in (("fusion", "model", str(model)), ("random", "random", None)):
+        say(f"4/5 driving on policy in the test world: {name}, {args.episodes} episodes of up to {args.episode_s:g} s")
+        t = time.monotonic()
+        logs = out / "eval" / f"{name}-episodes"
+        if logs.exists():
+            shutil.rmtree(logs)
+        results[name] = evaluate(EvalConfig(model=path, policy=policy, world="test", episodes=args.episodes, episode_s=args.episode_s,
+                                            seed=args.seed, k=args.k, map_dir=str(maps["test"]), logs_dir=str(logs)))
+        timings[f"eval_{name}_s"] = round(time.monotonic() - t, 1)
+        (out / "eval" / f"{name}.json").write_text(json.dumps(results[name], indent=1) + "\n")
+    say("5/5 writing the report")
+    plot_trajectories(results["fusion"], out / "trajectories.png")
+    plot_shares(results, out / "terrain_shares.png", "terrain traversed on policy, test world")
+    plan_plot = None
+    try:
+        from tools.log.plots import plot_plans
+        from tools.log.summary import read_drive
+
+        first = sorted((out / "eval" / "fusion-episodes").glob("ep*"))[0]
+        plan_plot = out / "planned_paths.png"
+        plot_plans(read_drive(first), plan_plot, steps=4)
+    except Exception as e:  # the report stands without this figure
+        say(f"   (no planned-path figure: {e})")
+        plan_plot = None
+    if train_info and (out / "run" / "val_accuracy.png").exists():
+        shutil.copy(out / "run" / "val_accuracy.png", out / "horizon_accuracy.png")
     summary = {
-        "world": world.name,
-        "seed": args.seed,
-        "simulated_s": args.seconds,
-        "wall_s": round(wall, 1),
-        "speed_x": round(args.seconds / wall, 1),
-        "distance_m": round(sim.vehicle.s.odometer_m, 1),
-        "collisions": sim.collisions,
-        "terrain_shares": shares,
-        "estimator_rtk_fixed": est["by_fix"].get("rtk_fixed"),
-        "messages_received_by_ground_station": gcs.rx_messages,
+        "model": str(model),
+        "returns": {n: {k: r["totals"][k] for k in ("return_mean", "return_std", "class_shares", "collisions", "distance_m_mean")}
+                    for n, r in results.items()},
+        "max_return_per_episode": results["fusion"]["totals"]["max_return_per_episode"],
+        "validation_accuracy": None if train_info is None else {"mean": train_info["val_accuracy"], "per_step": train_info["horizon_accuracy"]},
+        "timings_s": timings,
+        "wall_s": round(time.monotonic() - t0, 1),
     }
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
-    plot_track(world, track, out / "trajectory.png")
-    print(json.dumps(summary, indent=2))
-    print(f"offroad demo: wrote {out / 'trajectory.png'}, {out / 'summary.json'}, {out / 'telemetry.tlog'}")
+    lines = ["# offroad demo", "", f"Model: `{model}`" + ("" if args.model else f" (trained here on {args.samples} exploration steps, "
+             f"{args.train_steps} training steps)"), "", "| policy | return (mean ± std) | smooth | medium | rough | collisions |", "|---|---|---|---|---|---|"]
+    for n, r in results.items():
+        t = r["totals"]
+        s = t["class_shares"]
+        lines.append(f"| {n} | {t['return_mean']:.0f} ± {t['return_std']:.0f} | {100 * s['smooth']:.0f}% | {100 * s['medium']:.0f}% | "
+                     f"{100 * s['rough']:.0f}% | {t['collisions']}/{t['episodes']} |")
+    lines += ["", f"(At most {summary['max_return_per_episode']} per episode of {args.episode_s:g} s.) A demo-sized model is small: "
+              "`offroad reproduce --profile small|paper` runs the full experiment.", "", "![trajectories](trajectories.png)",
+              "![terrain shares](terrain_shares.png)"]
+    if plan_plot:
+        lines.append("![the planner's predicted paths, coloured by score](planned_paths.png)")
+    if train_info:
+        lines.append("![validation accuracy over the horizon](horizon_accuracy.png)")
+    (out / "report.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines[:4 + len(results) + 2]))
+    say(f"done: {out / 'report.md'}")
     return 0
-
-
-def plot_track(world, track, path: Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib.collections import LineCollection
-
-    # The map pale, the path in full colour with a dark edge, so the path stands out.
-    img = CLASS_COLOURS[world.terrain[::-1]].astype(np.float32)
-    img = img * np.where(world.canopy[::-1, :, None], 0.6, 1.0)
-    img = (0.45 * img + 0.55 * 255).astype(np.uint8)
-    extent = (world.east_min_m, world.east_max_m, world.north_min_m, world.north_max_m)
-    fig, ax = plt.subplots(figsize=(7, 7), dpi=110)
-    ax.imshow(img, extent=extent, interpolation="nearest")
-    tr = np.array(track)
-    jumps = np.where(np.hypot(np.diff(tr[:, 0]), np.diff(tr[:, 1])) > 2.0)[0] + 1  # resets after collisions
-    for seg in np.split(tr, jumps):
-        if len(seg) < 2:
-            continue
-        pts = seg[:, [1, 0]]
-        ax.plot(pts[:, 0], pts[:, 1], color="black", lw=4.0, solid_capstyle="round", zorder=2)
-        lines = LineCollection(np.stack([pts[:-1], pts[1:]], axis=1), colors=CLASS_COLOURS[seg[1:, 2].astype(int)] / 255.0, lw=2.4, zorder=3)
-        ax.add_collection(lines)
-        ax.plot(*pts[0], marker="o", color="white", mec="black", zorder=4)
-    ax.set_xlabel("east (m)")
-    ax.set_ylabel("north (m)")
-    ax.set_title(f"exploration in world '{world.name}' (darker: tree canopy)")
-    handles = [plt.Line2D([], [], marker="s", ls="", color=CLASS_COLOURS[c] / 255.0, label=CLASS_NAMES[c]) for c in range(4)]
-    ax.legend(handles=handles, loc="lower right", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
 
 
 if __name__ == "__main__":
