@@ -234,6 +234,9 @@ class Simulation:
             self._sim_event(f"SIM: collision with {what} at {s.north_m:.1f},{s.east_m:.1f}")
             if self.config.truth:
                 board.outbox.append(Outgoing(self.truth_message()))
+        if self.config.truth and self.tick_count % self.ticks_per_step == 0:
+            # The truth at each control step boundary, the instant its frame is taken.
+            board.outbox.append(Outgoing(self.truth_message()))
         if self.camera_enabled and self.tick_count % self.ticks_per_step == 0:
             # The frame of a control step is taken at its boundary, before the companion's
             # command for that step is awaited (zero latency in lockstep).

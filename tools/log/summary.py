@@ -227,7 +227,9 @@ def episode_return(log, num_classes: int) -> dict:
     A step with no sample within 0.1 s has no truth: it is not counted (`steps_without_truth`).
     Reward r = C - 1 - y. The return is the sum of r over the steps in order, from the first
     through the first step that is collided (included, with r = 0), or through the last step
-    when the drive never collides.
+    when the drive never collides. When the on-board computer drove (some step records say
+    `state: engaged`), only those steps count: the episode starts when the policy drives, not
+    while the daemon warms up and engages the board (what `offroad eval` counts too).
 
     `log`: a DriveLog, a DriveData (read_drive) or a drive folder. Raises ValueError when the
     log holds no OFFROAD_TRUTH (not from the emulator) or num_classes < 2.
@@ -245,8 +247,10 @@ def episode_return(log, num_classes: int) -> dict:
         y = np.where(at["collided"], c_obs, np.minimum(at["cls"], c_obs))
         total, counted, first = 0, 0, None
         counts = [0] * num_classes
+        engaged = [s.get("state") == "engaged" for s in data.steps] if data.steps else []
+        policy_only = any(engaged)
         for i in range(len(times)):
-            if not at["has"][i]:
+            if not at["has"][i] or (policy_only and not engaged[i]):
                 continue
             total += c_obs - int(y[i])
             counts[int(y[i])] += 1

@@ -1,0 +1,58 @@
+"""`offroad eval`: on-policy episodes, their returns recomputed from the drive logs, and the
+refusals before any work (the evaluation issue's points 4 and 5)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import time
+
+import pytest
+from conftest import offroad_cmd
+
+from tools.log.summary import episode_return
+
+
+def run(*args, timeout=900):
+    return subprocess.run(offroad_cmd(*args), capture_output=True, text=True, timeout=timeout)
+
+
+def test_random_and_model_episodes_and_their_returns_from_the_logs(tmp_path, model_and_map):
+    model, _ = model_and_map
+    for name, who in (("random", ["--policy", "random"]), ("model", ["--model", str(model), "--k", "64"])):
+        out = run("eval", *who, "--world", "test", "--episodes", "2", "--episode-s", "40", "--json", str(tmp_path / f"{name}.json"),
+                  "--plots", str(tmp_path / "plots"))
+        assert out.returncode == 0, out.stderr
+        res = json.loads((tmp_path / f"{name}.json").read_text())
+        assert res["totals"]["episodes"] == 2 and res["totals"]["max_return_per_episode"] == 3 * 240
+        for ep in res["episodes"]:
+            assert ep["engaged"] and 0 < ep["steps"] <= 240
+            assert ep["steps"] == 240 or ep["collided"]
+            again = episode_return(ep["log"], 4)
+            assert again["return"] == ep["return"] and again["steps_counted"] == ep["steps"], (again, ep["return"], ep["steps"])
+    assert (tmp_path / "plots" / "trajectories-random-test.png").stat().st_size > 10_000
+    assert (tmp_path / "plots" / "shares-fusion-test.png").exists()
+
+
+@pytest.mark.parametrize("case", ["classes", "horizon", "world", "unwritable"])
+def test_refused_before_any_work(tmp_path, model_and_map, case):
+    from onboard_fixtures import export_random_model
+
+    model, _ = model_and_map
+    args = ["--model", str(model), "--world", "test", "--json", str(tmp_path / "out" / "r.json")]
+    if case == "classes":
+        args[1] = str(export_random_model(tmp_path / "three.onnx", classes=("smooth", "rough", "obstacle")))
+    elif case == "horizon":
+        args[1] = str(export_random_model(tmp_path / "h16.onnx", horizon=16))
+    elif case == "world":
+        args[3] = "mars"
+    else:
+        blocker = tmp_path / "a-file"  # a folder that cannot be made, even by root
+        blocker.write_text("")
+        args[5] = str(blocker / "sub" / "r.json")
+    t0 = time.monotonic()
+    out = run("eval", *args, timeout=120)
+    assert out.returncode == 2, out.stdout + out.stderr
+    assert time.monotonic() - t0 < 60  # said before the episodes
+    expected = {"classes": "class", "horizon": "horizon", "world": "unknown world 'mars'", "unwritable": "cannot write"}[case]
+    assert expected in out.stderr and "Traceback" not in out.stderr, out.stderr
