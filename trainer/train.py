@@ -170,7 +170,8 @@ class Metrics:
     """metrics.csv (one row per logged step; rows past a resumed step are dropped so a resumed
     run's file reads as an uninterrupted one), TensorBoard when installed."""
 
-    FIELDS = ["step", "epoch", "time_s", "train_loss", "train_ce_per_step", "lr", "val_loss", "val_accuracy", "steps_per_s"]
+    FIELDS = ["step", "epoch", "time_s", "train_loss", "train_ce_per_step", "lr", "val_loss", "val_accuracy", "steps_per_s",
+              "data_wait_s", "compute_s"]
 
     def __init__(self, run_dir: Path, resume_step: int, tensorboard: bool):
         self.path = run_dir / "metrics.csv"
@@ -394,8 +395,10 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
         batches = [order[i * config.batch_size:(i + 1) * config.batch_size] for i in range(batch_in_epoch, steps_per_epoch)]
         loader = DataLoader(train_ds, batch_sampler=batches, collate_fn=collate, num_workers=config.num_workers,
                             generator=torch.Generator().manual_seed(config.seed + epoch))
+        t_fetch = time.perf_counter()
         for batch in loader:
-            # --- one optimiser step
+            # --- one optimiser step (timed apart from the wait for its batch: the data loader's share)
+            data_wait_s = time.perf_counter() - t_fetch
             net.train()
             g, a = _images(batch, mc)
             logits = net(g, a, batch["actions"])  # [B, H, C]
@@ -405,6 +408,7 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
             optimizer.zero_grad(set_to_none=True)
             loss.backward()
             optimizer.step()
+            compute_s = time.perf_counter() - t_fetch - data_wait_s
             step += 1
             batch_in_epoch += 1
 
@@ -413,7 +417,8 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
             if main_proc:
                 now = time.time()
                 row = {"step": step, "epoch": epoch, "time_s": round(now - t_start, 3), "train_loss": loss.item(),
-                       "train_ce_per_step": ce.mean().item(), "lr": optimizer.param_groups[0]["lr"]}
+                       "train_ce_per_step": ce.mean().item(), "lr": optimizer.param_groups[0]["lr"],
+                       "data_wait_s": round(data_wait_s, 5), "compute_s": round(compute_s, 5)}
                 if progress is not None:
                     progress.update(1)
                     progress.set_postfix(loss=f"{loss.item():.3f}")
@@ -433,6 +438,7 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
                 save_checkpoint()
             if step >= config.max_steps:
                 break
+            t_fetch = time.perf_counter()  # evaluation and checkpoints above are not the loader's wait
         else:
             epoch += 1
             batch_in_epoch = 0

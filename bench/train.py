@@ -1,0 +1,73 @@
+"""Training speed on real windows: samples per second, and the share of each optimiser step
+spent waiting for its batch (target: <= 10%), from trainer/train.py's own per-step timing
+(metrics.csv: data_wait_s, compute_s).
+
+Measured on a labelled collection (--data; one is made with offroad collect + label when not
+given): the fusion model at batch 32 with the data loader in the training process
+(num_workers 0) and, in the same run as the comparison, with one loader worker process.
+
+    python bench/train.py --json bench/results/train.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from common import machine, write  # noqa: E402
+
+
+def measure(data: str, run_dir: Path, steps: int, workers: int, variant: str) -> dict:
+    from trainer import train
+
+    code = train.main(["--data", data, "--run-dir", str(run_dir), "--variant", variant, "--max-steps", str(steps),
+                       "--eval-every", str(10 * steps), "--checkpoint-every", str(10 * steps), "--num-workers", str(workers),
+                       "--no-progress", "--no-tensorboard", "--no-auto-resume"])
+    if code != 0:
+        raise RuntimeError("training failed")
+    rows = list(csv.DictReader(open(run_dir / "metrics.csv")))[10:]  # past the first steps' warm-up
+    wait = np.array([float(r["data_wait_s"]) for r in rows])
+    comp = np.array([float(r["compute_s"]) for r in rows])
+    step = wait + comp
+    return {"num_workers": workers, "steps_timed": len(rows), "median_step_s": round(float(np.median(step)), 4),
+            "samples_per_s": round(32 / float(np.median(step)), 1), "data_wait_share": round(float(wait.sum() / step.sum()), 4),
+            "median_data_wait_s": round(float(np.median(wait)), 5)}
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--data", help="a labelled collection (offroad collect + offroad label)")
+    ap.add_argument("--steps", type=int, default=150)
+    ap.add_argument("--variant", default="fusion")
+    ap.add_argument("--json")
+    args = ap.parse_args()
+    with tempfile.TemporaryDirectory() as d:
+        data = args.data
+        if data is None:
+            from trainer.collect import CollectConfig, collect
+            from trainer.label import LabelConfig, label_drives
+
+            data = f"{d}/data"
+            collect(CollectConfig(samples=3000, out=data), progress_bar=False)
+            label_drives(sorted(str(p) for p in Path(data, "drives").glob("w*")), LabelConfig(), progress=False)
+        in_process = measure(data, Path(d) / "run0", args.steps, 0, args.variant)
+        one_worker = measure(data, Path(d) / "run1", args.steps, 1, args.variant)
+    result = {
+        "benchmark": f"training the {args.variant} model on real windows, batch 32 (trainer/train.py's own step timing)",
+        "machine": machine(),
+        "measured": in_process,
+        "comparison_one_loader_worker": one_worker,
+        "target": {"data_wait_share_max": 0.10},
+    }
+    write(result, args.json)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
