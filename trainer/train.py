@@ -56,6 +56,7 @@ class TrainConfig:
     seed: int = 0
     num_workers: int = 0
     torch_threads: int = 0  # 0: torch's default (per process)
+    device: str = "cpu"  # cpu | cuda | cuda:N | auto (cuda when there is one); under torchrun, cuda is the local rank's GPU
     progress: bool = True
     tensorboard: bool = True  # used when installed
     check_items: bool = True  # validate the first items against the window format
@@ -245,10 +246,22 @@ def _png(fig) -> bytes:
 
 # ---------------------------------------------------------------- evaluation
 
-def _images(batch: dict, mc: ModelConfig) -> tuple[torch.Tensor | None, torch.Tensor | None]:
-    g = frames_to_input(batch["ground"]) if mc.uses_ground else None
-    a = frames_to_input(batch["aerial"]) if mc.uses_aerial else None
+def _images(batch: dict, mc: ModelConfig, device: torch.device = torch.device("cpu")) -> tuple[torch.Tensor | None, torch.Tensor | None]:
+    # uint8 goes to the device (a quarter of the bytes), the conversion to float happens there
+    g = frames_to_input(batch["ground"].to(device, non_blocking=True)) if mc.uses_ground else None
+    a = frames_to_input(batch["aerial"].to(device, non_blocking=True)) if mc.uses_aerial else None
     return g, a
+
+
+def pick_device(name: str) -> torch.device:
+    if name == "auto":
+        name = "cuda" if torch.cuda.is_available() else "cpu"
+    if name == "cuda" and "LOCAL_RANK" in os.environ:
+        name = f"cuda:{int(os.environ['LOCAL_RANK'])}"
+    dev = torch.device(name)
+    if dev.type == "cuda" and not torch.cuda.is_available():
+        raise ValueError(f"--device {name}: this torch has no CUDA (install the CUDA build: docs/install.md)")
+    return dev
 
 
 @torch.no_grad()
@@ -262,12 +275,14 @@ def evaluate(model: TerrainModel, val_ds, mc: ModelConfig, config: TrainConfig, 
     if idx:
         loader = DataLoader(val_ds, batch_size=config.batch_size, sampler=idx, collate_fn=collate,
                             num_workers=config.num_workers, generator=torch.Generator().manual_seed(0))
+        dev = next(model.parameters()).device
         for batch in loader:
-            g, a = _images(batch, mc)
-            logits = model(g, a, batch["actions"])
-            y = batch["labels"]
+            g, a = _images(batch, mc, dev)
+            logits = model(g, a, batch["actions"].to(dev))
+            y = batch["labels"].to(dev)
             ce = F.cross_entropy(logits.reshape(-1, mc.num_classes), y.reshape(-1), reduction="none").view(y.shape)
-            correct = (logits.argmax(-1) == y).double()
+            correct = (logits.argmax(-1) == y).double().cpu()
+            ce = ce.cpu()
             sums[:hz] += correct.sum(0)
             if "turn" in batch:
                 t = batch["turn"].double()[:, None]
@@ -297,8 +312,9 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     # --- processes: torchrun sets WORLD_SIZE / RANK; gloo runs DDP on CPU
     world = int(os.environ.get("WORLD_SIZE", "1"))
     rank = int(os.environ.get("RANK", "0"))
+    device = pick_device(config.device)
     if world > 1 and not dist.is_initialized():
-        dist.init_process_group("gloo")
+        dist.init_process_group("nccl" if device.type == "cuda" else "gloo")
     main_proc = rank == 0
     if config.torch_threads:
         torch.set_num_threads(config.torch_threads)
@@ -324,7 +340,7 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     torch.manual_seed(config.seed)
     np.random.seed(config.seed)
     random.seed(config.seed)
-    model = TerrainModel(mc)
+    model = TerrainModel(mc).to(device)
     optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
     step, epoch, batch_in_epoch = 0, 0, 0
     val_history: list[dict] = []
@@ -343,7 +359,7 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
             raise ValueError(f"{path}: checkpoint model config {ck['model_config']} differs from this run's {mc.to_dict()}")
         if ck["dataset_hash"] != info.dataset_hash:
             raise ValueError(f"{path}: trained on dataset {ck['dataset_hash']}, this run has {info.dataset_hash}")
-        model.load_state_dict(ck["model"])
+        model.load_state_dict(ck["model"])  # load_checkpoint maps to the CPU; the copy lands on the model's device
         optimizer.load_state_dict(ck["optimizer"])
         step, epoch, batch_in_epoch = ck["step"], ck["epoch"], ck["batch_in_epoch"]
         val_history = ck.get("val_history", [])
@@ -355,7 +371,7 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
         _atomic_write(run_dir / "config.json", lambda f: f.write(json.dumps(
             {"train": config.to_dict(), "model": mc.to_dict(), "dataset": info.to_dict(), "world_size": world}, indent=2).encode()))
 
-    net = DistributedDataParallel(model) if world > 1 else model
+    net = DistributedDataParallel(model, device_ids=[device.index] if device.type == "cuda" else None) if world > 1 else model
     metrics = Metrics(run_dir, step, config.tensorboard) if main_proc else None
 
     # --- data order: a permutation per epoch from (seed, epoch), each rank its share, so a resumed
@@ -400,9 +416,9 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
             # --- one optimiser step (timed apart from the wait for its batch: the data loader's share)
             data_wait_s = time.perf_counter() - t_fetch
             net.train()
-            g, a = _images(batch, mc)
-            logits = net(g, a, batch["actions"])  # [B, H, C]
-            y = batch["labels"]
+            g, a = _images(batch, mc, device)
+            logits = net(g, a, batch["actions"].to(device))  # [B, H, C]
+            y = batch["labels"].to(device)
             ce = F.cross_entropy(logits.reshape(-1, mc.num_classes), y.reshape(-1), reduction="none").view(y.shape)
             loss = ce.sum(1).mean() + config.l2 * l2_penalty(model)  # the paper's Eq. 4, averaged over the batch
             optimizer.zero_grad(set_to_none=True)
