@@ -109,6 +109,7 @@ class Simulation:
         self.sim_events: list[tuple[int, str]] = []
         self.lidar_enabled = c.lidar
         self._truth_braking = True
+        self._clearance_m: float | None = None
         self.camera = None
         self.camera_seq = 0
         if c.camera:
@@ -151,8 +152,12 @@ class Simulation:
         if self.board.actuation.brake:
             flags |= mav.OFFROAD_TRUTH_BRAKING
         cls = 3 if v.collided or not w.contains(cn, ce) else int(w.terrain[i, j])
-        # Along the path the vehicle is about to follow: the commanded steering (the servo gets there in 0.2 s).
-        ahead = path_clearance_m(w, self.vehicle.p, v.north_m, v.east_m, v.yaw_rad, self.board.actuation.steer * self.vehicle.p.max_steer_rad)
+        # Along the path the vehicle is about to follow: the commanded steering (the servo gets there
+        # in 0.2 s). Swept at every control step boundary and collision; 30 Hz samples between reuse it.
+        if self.tick_count % self.ticks_per_step == 0 or v.collided or self._clearance_m is None:
+            self._clearance_m = path_clearance_m(w, self.vehicle.p, v.north_m, v.east_m, v.yaw_rad,
+                                                 self.board.actuation.steer * self.vehicle.p.max_steer_rad)
+        ahead = self._clearance_m
         return mav.MAVLink_offroad_truth_message(
             self.time_us, v.north_m, v.east_m, v.yaw_rad, v.speed_mps, v.steer_rad, float(w.roughness[i, j]), ahead,
             self.reset_count & 0xFFFF, cls, flags,

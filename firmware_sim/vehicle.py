@@ -137,59 +137,44 @@ class Vehicle:
         return None
 
 
+def arc_poses(north_m: float, east_m: float, yaw_rad: float, kappa: float, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Poses of the reference point after driving arc lengths `s` at curvature `kappa` (+ right)."""
+    if abs(kappa) < 1e-6:
+        return north_m + s * math.cos(yaw_rad), east_m + s * math.sin(yaw_rad), np.full_like(s, yaw_rad)
+    yaw = yaw_rad + kappa * s
+    r = 1.0 / kappa
+    return north_m + r * (np.sin(yaw) - math.sin(yaw_rad)), east_m - r * (np.cos(yaw) - math.cos(yaw_rad)), yaw
+
+
 def path_clearance_m(world: World, p: VehicleParams, north_m: float, east_m: float, yaw_rad: float, steer_rad: float,
-                     max_m: float = 10.0, margin_m: float = 0.15) -> float:
-    """True distance from the front bumper, along the arc the steering describes, to the first
-    obstacle whose solid footprint reaches into the vehicle's corridor (its width plus `margin_m`
-    each side, the corridor of the pre-emptive stop), the world's fence included; 99 m when
-    there is none within `max_m`. Ground truth for checking the Lidar's obstacle labels."""
+                     max_m: float = 3.0, margin_m: float = 0.1, step_m: float = 0.05) -> float:
+    """How far the vehicle can drive along the arc its steering describes before its footprint
+    (grown by `margin_m` at the front and sides) touches an obstacle or the world's fence; 99 m
+    when the first `max_m` are clear. The footprint is swept exactly (sampled every `step_m`), so
+    a tight turn's outer front corner counts. Ground truth for checking the Lidar's obstacle
+    labels, whose own sweep (onboard/obstacles.py) sees only what the Lidar sees."""
     none = 99.0
-    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
-    reach = max_m + 2.0
-    ns, es, rs = [], [], []
+    s = np.arange(0.0, max_m + 1e-9, step_m)
+    pn, pe, py = arc_poses(north_m, east_m, yaw_rad, math.tan(steer_rad) / p.wheelbase_m, s)
+    c, sn = np.cos(py), np.sin(py)
+    front, rear, half = p.front_reach_m + margin_m, p.rear_overhang_m, p.half_width_m + margin_m
+    hit = np.zeros(len(s), dtype=bool)
+    # The fence: any corner of the grown footprint outside the world.
+    for fx, fy in ((front, half), (front, -half), (-rear, half), (-rear, -half)):
+        cn, ce = pn + fx * c - fy * sn, pe + fx * sn + fy * c
+        hit |= (cn < world.north_min_m) | (cn >= world.north_max_m) | (ce < world.east_min_m) | (ce >= world.east_max_m)
     if len(world.obstacles):
-        dn = world.obs_n - north_m
-        de = world.obs_e - east_m
-        near = dn * dn + de * de < reach * reach
-        ns.append(dn[near])
-        es.append(de[near])
-        rs.append(world.obs_r[near])
-    # The fence as posts every 0.25 m along the edges within reach.
-    for fixed, lo, hi, along_north in (
-        (world.north_min_m, world.east_min_m, world.east_max_m, False), (world.north_max_m, world.east_min_m, world.east_max_m, False),
-        (world.east_min_m, world.north_min_m, world.north_max_m, True), (world.east_max_m, world.north_min_m, world.north_max_m, True),
-    ):
-        gap = abs(fixed - (east_m if along_north else north_m))
-        if gap > reach:
-            continue
-        centre = north_m if along_north else east_m
-        t = np.arange(max(lo, centre - reach), min(hi, centre + reach), 0.25)
-        if along_north:
-            ns.append(t - north_m)
-            es.append(np.full(len(t), fixed - east_m))
-        else:
-            ns.append(np.full(len(t), fixed - north_m))
-            es.append(t - east_m)
-        rs.append(np.zeros(len(t)))
-    if not ns:
-        return none
-    dn, de, r = np.concatenate(ns), np.concatenate(es), np.concatenate(rs)
-    if len(dn) == 0:
-        return none
-    x = dn * c + de * s
-    y = -dn * s + de * c
-    kappa = math.tan(steer_rad) / p.wheelbase_m
-    if abs(kappa) < 1e-3:
-        along, lateral = x - p.front_reach_m, np.abs(y)
-    else:
-        radius = 1.0 / kappa
-        rho = np.hypot(x, y - radius)
-        lateral = np.abs(rho - abs(radius))
-        phi = np.arctan2(x, (radius - y) if radius > 0 else (y - radius))
-        phi = np.where(phi < -0.5, phi + 2 * np.pi, phi)
-        along = abs(radius) * phi - p.front_reach_m
-    hit = (lateral - r < p.half_width_m + margin_m) & (along + r > -0.3)
+        dn0, de0 = world.obs_n - north_m, world.obs_e - east_m
+        near = dn0 * dn0 + de0 * de0 < (max_m + 2.5) ** 2
+        if near.any():
+            dn = world.obs_n[near][None, :] - pn[:, None]  # poses x obstacles
+            de = world.obs_e[near][None, :] - pe[:, None]
+            x = dn * c[:, None] + de * sn[:, None]
+            y = -dn * sn[:, None] + de * c[:, None]
+            cx = np.clip(x, -rear, front)
+            cy = np.clip(y, -half, half)
+            r = world.obs_r[near][None, :]
+            hit |= ((x - cx) ** 2 + (y - cy) ** 2 < r * r).any(axis=1)
     if not hit.any():
         return none
-    best = float(np.maximum(along[hit] - r[hit], 0.0).min())
-    return best if best <= max_m else none
+    return float(s[int(np.argmax(hit))])

@@ -25,6 +25,7 @@ class VehicleGeometry:
     wheelbase_m: float = 0.60
     max_steer_rad: float = math.radians(30.0)
     front_reach_m: float = 0.78  # rear axle to front bumper
+    rear_overhang_m: float = 0.15  # rear axle to the back
     half_width_m: float = 0.26
     lidar_forward_m: float = 0.70
 
@@ -61,28 +62,36 @@ def points_in_vehicle_frame(scan: LidarScan, geom: VehicleGeometry) -> np.ndarra
     return np.stack([geom.lidar_forward_m + r[ok] * np.cos(a[ok]), r[ok] * np.sin(a[ok])], axis=1)
 
 
-def distance_along_path(points: np.ndarray, steer: float, geom: VehicleGeometry, cfg: StopConfig) -> float:
-    """Distance from the bumper, along the arc the steering describes, to the nearest point
-    inside the vehicle's corridor; inf when the corridor is clear."""
+def distance_along_path(points: np.ndarray, steer: float, geom: VehicleGeometry, cfg: StopConfig, max_m: float = 3.0,
+                        step_m: float = 0.05) -> float:
+    """How far the vehicle can drive along the arc the steering describes before its footprint
+    (grown by cfg.margin_m at the front and sides) reaches a Lidar return; inf when the first
+    `max_m` are clear. The footprint is swept exactly (sampled every `step_m`), so a tight turn's
+    outer front corner counts."""
     if len(points) == 0:
         return math.inf
-    x, y = points[:, 0], points[:, 1]
-    half = geom.half_width_m + cfg.margin_m
+    reach = max_m + geom.front_reach_m + 1.0
+    pts = points[np.hypot(points[:, 0], points[:, 1]) < reach]
+    if len(pts) == 0:
+        return math.inf
+    s = np.arange(0.0, max_m + 1e-9, step_m)
     kappa = math.tan(max(-1.0, min(1.0, steer)) * geom.max_steer_rad) / geom.wheelbase_m
-    if abs(kappa) < 1e-3:
-        along, lateral = x - geom.front_reach_m, np.abs(y)
+    if abs(kappa) < 1e-6:
+        x, y, yaw = s, np.zeros_like(s), np.zeros_like(s)
     else:
-        radius = 1.0 / kappa  # turning centre at (0, radius): right turns have radius > 0
-        rho = np.hypot(x, y - radius)
-        lateral = np.abs(rho - abs(radius))
-        phi = np.arctan2(x, (radius - y) if radius > 0 else (y - radius))
-        phi = np.where(phi < -0.5, phi + 2 * np.pi, phi)
-        along = abs(radius) * phi - geom.front_reach_m
-    inside = (lateral < half) & (along > -0.3)
-    return float(np.min(np.maximum(along[inside], 0.0))) if inside.any() else math.inf
+        yaw = kappa * s  # + right, like the frame's y
+        x, y = np.sin(yaw) / kappa, (1.0 - np.cos(yaw)) / kappa
+    c, sn = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
+    dx, dy = pts[None, :, 0] - x[:, None], pts[None, :, 1] - y[:, None]
+    u = dx * c + dy * sn  # the returns in the frame of each pose along the arc
+    v = -dx * sn + dy * c
+    half = geom.half_width_m + cfg.margin_m
+    inside = ((u > -geom.rear_overhang_m) & (u < geom.front_reach_m + cfg.margin_m) & (np.abs(v) < half)).any(axis=1)
+    return float(s[int(np.argmax(inside))]) if inside.any() else math.inf
 
 
 def obstacle_ahead(scan: LidarScan, steer: float, geom: VehicleGeometry, cfg: StopConfig) -> float | None:
-    """Distance to an obstacle in the path within the stop distance, else None."""
+    """How far the vehicle can drive before reaching an obstacle, when that is within the stop
+    distance; else None."""
     d = distance_along_path(points_in_vehicle_frame(scan, geom), steer, geom, cfg)
     return d if d <= cfg.stop_distance_m else None

@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from onboard.obstacles import StopConfig, VehicleGeometry, obstacle_ahead
+from onboard.obstacles import StopConfig, VehicleGeometry, distance_along_path, points_in_vehicle_frame
 from onboard.recorder.drivelog import DriveLog, DriveLogError, write_json_atomic
 
 LABELS = "labels.npz"
@@ -48,6 +48,9 @@ class LabelConfig:
     every_m: float = 0.35
     min_speed_mps: float = 0.5  # slower: no roughness label (unknown)
     stop_distance_m: float = 1.0  # an obstacle this close along the path is the obstacle class
+    # The footprint swept along the commanded path is grown by this much: the Lidar sees only the
+    # near side of an obstacle, and a near miss is as much an obstacle as a touch.
+    obstacle_margin_m: float = 0.15
     collision_accel_mps2: float = 20.0  # a deceleration beyond any brake's is a collision
     seed: int = 0
 
@@ -154,18 +157,23 @@ def extract(folder: str | Path, cfg: LabelConfig) -> DriveSamples:
     si = np.clip(np.searchsorted(servo_t, times, side="left"), 0, max(0, len(servo_t) - 1))
     steer = servo_s[si] if len(servo_s) else np.zeros(len(times))
     # Lidar: the newest scan at or before the sample, along the commanded path.
-    geom, stop = VehicleGeometry(), StopConfig(stop_distance_m=cfg.stop_distance_m)
+    geom, stop = VehicleGeometry(), StopConfig(stop_distance_m=cfg.stop_distance_m, margin_m=cfg.obstacle_margin_m)
     scans = log.scans()
     scan_t = np.array([e.time_usec for e in scans], dtype=np.int64)
     lidar_obs = np.zeros(len(times), dtype=bool)
     if len(scans):
         k = np.searchsorted(scan_t, times, side="right") - 1
-        cache: dict[int, object] = {}
+        cache: dict[int, np.ndarray] = {}
         for n, (ki, t) in enumerate(zip(k, times)):
-            if ki < 0 or (t - scan_t[ki]) * 1e-6 > 0.3:
+            age_s = (t - scan_t[ki]) * 1e-6
+            if ki < 0 or age_s > 0.3:
                 continue
-            scan = cache.get(ki) or cache.setdefault(ki, log.store.decode(scans[ki]))
-            lidar_obs[n] = obstacle_ahead(scan, float(steer[n]), geom, stop) is not None
+            pts = cache.get(ki)
+            if pts is None:
+                pts = cache[ki] = points_in_vehicle_frame(log.store.decode(scans[ki]), geom)
+            # The vehicle moved on since the scan: what it saw is that much closer now.
+            d = distance_along_path(pts, float(steer[n]), geom, stop) - np.nan_to_num(speed[n]) * age_s
+            lidar_obs[n] = d <= cfg.stop_distance_m
     obstacle = lidar_obs | collision
     moving = np.nan_to_num(speed, nan=0.0) >= cfg.min_speed_mps
     out = DriveSamples(name, times, fidx, feats, rms, speed, obstacle, moving, steer)
