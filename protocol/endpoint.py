@@ -3,6 +3,7 @@ checks and decoding of what we receive, with every drop counted by its reason.""
 
 from __future__ import annotations
 
+import struct
 import time
 from collections import Counter
 from collections.abc import Callable, Hashable
@@ -14,6 +15,44 @@ from protocol.links import Link
 from protocol.signing import SignatureGate, SigningConfig, utc_us_to_signing_timestamp
 
 MAX_STREAM_PARSERS = 64
+
+# --- packing: the same bytes as pymavlink's MAVLink 2 packer, at a third of its cost (the board
+# sends ~250 messages per simulated second, and the emulator runs at 100x realtime).
+_HEADER = struct.Struct("<BBBBBBBHB")
+_CRC = struct.Struct("<H")
+_SPECS: dict[type, tuple] = {}
+
+
+def _spec(cls) -> tuple:
+    spec = _SPECS.get(cls)
+    if spec is None:
+        types = dict(zip(cls.fieldnames, cls.fieldtypes))
+        fields = []
+        for name, n in zip(cls.ordered_fieldnames, cls.array_lengths):
+            if types[name] == "char":
+                fields.append(("_" + name + "_raw", False))  # pymavlink keeps the bytes of a string here
+            else:
+                fields.append((name, n > 0))
+        fields = tuple(fields)
+        spec = _SPECS[cls] = (cls.id, bytes((cls.crc_extra,)), cls.unpacker, fields)
+    return spec
+
+
+def pack_unsigned(msg, seq: int, system_id: int, component_id: int) -> bytes:
+    msgid, extra, unpacker, fields = _spec(type(msg))
+    values: list = []
+    for name, is_array in fields:
+        v = getattr(msg, name)
+        if is_array:
+            values.extend(v)
+        else:
+            values.append(v)
+    payload = unpacker.pack(*values).rstrip(b"\0") or b"\0"  # MAVLink 2 trims trailing zeros, keeps one byte
+    head = _HEADER.pack(0xFD, len(payload), 0, 0, seq, system_id, component_id, msgid & 0xFFFF, msgid >> 16)
+    body = head + payload
+    crc = mavlink.x25crc(body[1:])
+    crc.accumulate(extra)
+    return body + _CRC.pack(crc.crc)
 
 
 def wall_utc_us() -> int:
@@ -59,7 +98,9 @@ class MavEndpoint:
         mav = self.mav
         if mav.signing.sign_outgoing:
             mav.signing.timestamp = max(mav.signing.timestamp, utc_us_to_signing_timestamp(self.clock_utc_us()))
-        buf = msg.pack(mav)
+            buf = msg.pack(mav)  # pymavlink signs
+        else:
+            buf = pack_unsigned(msg, mav.seq, mav.srcSystem, mav.srcComponent)
         mav.seq = (mav.seq + 1) & 0xFF
         return buf
 

@@ -401,7 +401,7 @@ class MemoryLink(Link):
 
     def send(self, data: bytes) -> None:
         if self.peer is not None:
-            self.peer.inbox.append(bytes(data))
+            self.peer.inbox.append(data if type(data) is bytes else bytes(data))  # immutable: no copy needed
             self.counters.tx_bytes += len(data)
 
     def recv(self) -> list[tuple[Hashable, bytes]]:

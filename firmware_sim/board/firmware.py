@@ -39,6 +39,7 @@ SCHEDULE = {
     "mag": (24, 7),  # compass heading fusion 10 Hz
     "home": (2400, 4),  # HOME_POSITION every 10 s (and on request)
     "odom": (24, 9),  # WHEEL_DISTANCE 10 Hz (the motor's hall sensors)
+    "servo": (24, 11),  # SERVO_OUTPUT_RAW 10 Hz
 }
 SENSORS = (
     mav.MAV_SYS_STATUS_SENSOR_3D_GYRO
@@ -351,6 +352,7 @@ class Board:
 
         if (k - SCHEDULE["nav"][1]) % SCHEDULE["nav"][0] == 0:
             self.outbox.extend(self._nav_messages())
+        if (k - SCHEDULE["servo"][1]) % SCHEDULE["servo"][0] == 0:
             self.outbox.append(Outgoing(self._servo_output()))
         if (k - SCHEDULE["rc"][1]) % SCHEDULE["rc"][0] == 0:
             self.outbox.append(Outgoing(self._rc_channels()))
