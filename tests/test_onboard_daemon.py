@@ -47,10 +47,11 @@ def manual_control_times(tlog) -> np.ndarray:
     return np.array([r.unix_us for r in read_tlog(tlog) if r.msg is not None and r.msg.get_type() == "MANUAL_CONTROL"])
 
 
-def run_lockstep(tmp_path, model, amap, seconds, k):
+def lockstep_pair(tmp_path, model, amap, seconds, k, sim_extra=(), onboard_extra=()):
+    """offroad sim --lockstep and offroad onboard --lockstep over UDP, run to the end."""
     port = free_port()
-    sim, periph = start_sim(tmp_path, f"udpin:127.0.0.1:{port}", "--lockstep", "--wait-companion", "60", "--duration", str(seconds))
-    onb = start_onboard(tmp_path, f"udpout:127.0.0.1:{port}", periph, model, amap, "--lockstep", "--duration", str(seconds), "--k", str(k))
+    sim, periph = start_sim(tmp_path, f"udpin:127.0.0.1:{port}", "--lockstep", "--wait-companion", "60", "--duration", str(seconds), *sim_extra)
+    onb = start_onboard(tmp_path, f"udpout:127.0.0.1:{port}", periph, model, amap, "--lockstep", "--k", str(k), *onboard_extra)
     try:
         sim_out, _ = sim.communicate(timeout=seconds * 6 + 120)
         onb_out, _ = onb.communicate(timeout=60)
@@ -58,9 +59,12 @@ def run_lockstep(tmp_path, model, amap, seconds, k):
         for p in (sim, onb):
             if p.poll() is None:
                 p.kill()
-    assert sim.returncode == 0, sim_out
-    assert onb.returncode == 0, onb_out
-    rep = json.loads((tmp_path / "sim.json").read_text())
+    assert sim.returncode == 0 and onb.returncode == 0, sim_out + onb_out
+    return json.loads((tmp_path / "sim.json").read_text())
+
+
+def run_lockstep(tmp_path, model, amap, seconds, k):
+    rep = lockstep_pair(tmp_path, model, amap, seconds, k, onboard_extra=("--duration", str(seconds)))
     mc = manual_control_times(tmp_path / "sim.tlog")
     engaged = [r for r in read_tlog(tmp_path / "sim.tlog") if r.msg is not None and r.msg.get_type() == "HEARTBEAT"
                and r.msg.get_srcComponent() == 1 and r.msg.custom_mode == 15]
@@ -209,18 +213,7 @@ def test_bad_models_are_refused_before_anything_starts(tmp_path, model_and_map, 
 
 
 def lockstep_case(tmp_path, model, amap, seconds, *sim_extra):
-    port = free_port()
-    sim, periph = start_sim(tmp_path, f"udpin:127.0.0.1:{port}", "--lockstep", "--wait-companion", "60", "--duration", str(seconds), *sim_extra)
-    onb = start_onboard(tmp_path, f"udpout:127.0.0.1:{port}", periph, model, amap, "--lockstep", "--k", "128")
-    try:
-        sim_out, _ = sim.communicate(timeout=seconds * 6 + 120)
-        onb_out, _ = onb.communicate(timeout=60)
-    finally:
-        for p in (sim, onb):
-            if p.poll() is None:
-                p.kill()
-    assert sim.returncode == 0 and onb.returncode == 0, sim_out + onb_out
-    return json.loads((tmp_path / "sim.json").read_text()), the_drive(tmp_path)
+    return lockstep_pair(tmp_path, model, amap, seconds, 128, sim_extra), the_drive(tmp_path)
 
 
 def test_gps_lost_brakes_with_a_typed_event(tmp_path, model_and_map):

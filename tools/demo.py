@@ -34,13 +34,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=1)
     args = ap.parse_args(argv)
     out = Path(args.out)
+    from trainer.evaluate import EvalError, ensure_writable
+
     try:
-        out.mkdir(parents=True, exist_ok=True)
-        (out / ".write-test").write_text("")
-        (out / ".write-test").unlink()
+        ensure_writable(out)
         if args.model and not Path(args.model).is_file():
-            raise OSError(f"no model file {args.model}")
-    except OSError as e:
+            raise EvalError(f"no model file {args.model}")
+    except EvalError as e:
         print(f"offroad demo: {e}", file=sys.stderr)
         return 2
     t0 = time.monotonic()

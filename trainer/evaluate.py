@@ -104,11 +104,12 @@ def check(cfg: EvalConfig) -> dict:
             raise EvalError(f"{e} (the emulator's classes are {', '.join(CLASS_NAMES)}; the evaluation's horizon is {cfg.horizon})") from e
         info = {"variant": s.info.variant, "class_names": list(s.info.class_names), "horizon": s.info.horizon, "path": cfg.model}
     for folder in filter(None, [cfg.logs_dir]):
-        _writable(Path(folder))
+        ensure_writable(Path(folder))
     return info
 
 
-def _writable(folder: Path) -> None:
+def ensure_writable(folder: Path) -> None:
+    """Make the folder and prove a file can be written in it, or raise EvalError saying why."""
     try:
         folder.mkdir(parents=True, exist_ok=True)
         probe = folder / ".offroad-write-test"
@@ -380,9 +381,9 @@ def main(argv: list[str] | None = None) -> int:
                      episode_s=args.episode_s, seed=args.seed, workers=args.workers, k=args.k, sampler=args.sampler,
                      horizon=args.horizon, map_dir=args.map, logs_dir=logs)
     try:
-        _writable(out.parent)
+        ensure_writable(out.parent)
         if args.plots:
-            _writable(Path(args.plots))
+            ensure_writable(Path(args.plots))
         if logs and Path(logs).exists() and any(Path(logs).iterdir()):
             raise EvalError(f"{logs} already holds episodes: give another --json or --logs")
         result = evaluate(cfg)

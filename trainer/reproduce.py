@@ -257,12 +257,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=1)
     args = ap.parse_args(argv)
     out = Path(args.out)
+    from trainer.evaluate import EvalError, ensure_writable
+
     try:
-        out.mkdir(parents=True, exist_ok=True)
-        (out / ".write-test").write_text("")
-        (out / ".write-test").unlink()
-    except OSError as e:
-        print(f"offroad reproduce: cannot write to {out}: {e.strerror or e}", file=sys.stderr)
+        ensure_writable(out)
+    except EvalError as e:
+        print(f"offroad reproduce: {e}", file=sys.stderr)
         return 2
     try:
         report = reproduce(out, args.profile, args.seed)
