@@ -12,21 +12,38 @@ from pathlib import Path
 
 
 def machine() -> dict:
-    cpu = platform.processor() or ""
+    """What the numbers were measured on: CPU, vector ISA, caches, usable cores, software."""
+    info: dict = {"cpu": platform.processor() or ""}
     try:
+        fields = {}
         for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
+            if not line.strip():
+                break  # the first processor is enough
+            k, _, v = line.partition(":")
+            fields[k.strip()] = v.strip()
+        flags = set(fields.get("flags", "").split())
+        info = {"cpu": fields.get("model name", info["cpu"]),
+                "family_model_stepping": [fields.get(k) for k in ("cpu family", "model", "stepping")],
+                "vector_isa": sorted(flags & {"avx2", "fma", "avx512f", "avx512_bf16", "avx512_vnni", "amx_tile"}),
+                "hypervisor": "hypervisor" in flags}
     except OSError:
         pass
+    for idx in sorted(Path("/sys/devices/system/cpu/cpu0/cache").glob("index*")):
+        try:
+            level, kind = (idx / "level").read_text().strip(), (idx / "type").read_text().strip()
+            if kind != "Instruction":
+                info[f"l{level}_cache"] = (idx / "size").read_text().strip()
+        except OSError:
+            pass
     try:
         rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, timeout=5).stdout.strip()
     except (OSError, subprocess.SubprocessError):
         rev = ""
     return {
-        "cpu": cpu,
+        **info,
+        "logical_cpus": os.cpu_count(),
         "cores_available": len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count(),
+        "process_nice": os.nice(0),
         "python": sys.version.split()[0],
         "platform": platform.platform(),
         "git_revision": rev,

@@ -4,7 +4,7 @@ ONNX Runtime's CPU provider, with a randomly initialised exported model.
     python bench/planner.py [--hidden-size N] [--threads 2] [--out bench/results/planner.json]
     nice -n -15 python bench/planner.py     # on a shared machine: ahead of other work, as the planner is on board
 
-Measured in the same run, interleaved repeat by repeat so both see the same machine load:
+Measured in the same run, alternating in blocks of --block repeats so all see the same machine load:
   - the planning step at K = 4096 and K = 1024 (H = 12, fusion: two image inputs);
   - a plain matrix multiply (one ONNX Runtime MatMul, square, same threads) of the same FLOPs
     as the step's model call. FLOPs: 2 per multiply-accumulate in the convolutions, linear
@@ -20,7 +20,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
 import sys
 import tempfile
 import time
@@ -30,22 +29,10 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from common import machine  # noqa: E402
 
 TARGETS = {"k4096_median_ms": 40.0, "k4096_p99_ms": 60.0, "k4096_matmul_ratio": 1.5, "k1024_median_ms": 12.0}
-
-
-def machine() -> dict:
-    cpu = platform.processor()
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    usable = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
-    return {"cpu": cpu, "logical_cpus": os.cpu_count(), "usable_cpus": usable, "platform": platform.platform(),
-            "python": platform.python_version(), "process_nice": os.nice(0)}
 
 
 def loadavg() -> list[float] | None:
@@ -110,6 +97,7 @@ def main(argv: list[str] | None = None) -> int:
                          "that plus spinning off and spinning never stopped; the default is the primary result")
     ap.add_argument("--repeats", type=int, default=200)
     ap.add_argument("--warmup", type=int, default=20)
+    ap.add_argument("--block", type=int, default=10, help="repeats per block; the step and the baselines alternate by block")
     ap.add_argument("--naive-repeats", type=int, default=3)
     ap.add_argument("--rollout-chunk", type=int, default=None)
     ap.add_argument("--out", type=Path, default=ROOT / "bench" / "results" / "planner.json")
@@ -169,18 +157,19 @@ def main(argv: list[str] | None = None) -> int:
                 step(), square(), recurrent()
             t_step, t_sq, t_rec, parts = [], [], [], []
             snap = cpu_snapshot()
-            for _ in range(args.repeats):  # interleaved: the same load on all three
-                t0 = time.perf_counter()
-                r = step()
-                t1 = time.perf_counter()
-                square()
-                t2 = time.perf_counter()
-                recurrent()
-                t3 = time.perf_counter()
-                t_step.append(t1 - t0)
-                t_sq.append(t2 - t1)
-                t_rec.append(t3 - t2)
-                parts.append(r.timings_ms)
+            # interleaved in blocks: the three see the same machine load, and a block of one does
+            # not start on the cache and clock state the other left behind more than once per block
+            for _ in range(-(-args.repeats // args.block)):
+                for _ in range(args.block):
+                    t0 = time.perf_counter()
+                    r = step()
+                    t_step.append(time.perf_counter() - t0)
+                    parts.append(r.timings_ms)
+                for fn, out in ((square, t_sq), (recurrent, t_rec)):
+                    for _ in range(args.block):
+                        t0 = time.perf_counter()
+                        fn()
+                        out.append(time.perf_counter() - t0)
             s_step, s_sq, s_rec = summary(t_step), summary(t_sq), summary(t_rec)
             load = foreign_load(snap, cpu_snapshot())
             res[f"k{k}"] = {
@@ -229,6 +218,7 @@ def main(argv: list[str] | None = None) -> int:
         "onnxruntime": ort.__version__,
         "numpy": np.__version__,
         "threads": {"intra_op": args.threads, "inter_op": 1},
+        "repeats": {"per_measurement": args.repeats, "block": args.block, "warmup": args.warmup, "naive": args.naive_repeats},
         "primary": "spinning_default: allow_spinning={}, stop_spinning_between_calls={} (the session's defaults)".format(*modes["default"]),
         "model": {**cfg.to_dict(), "rollout_chunk": chunk, "onnx_bytes": report.bytes},
         "parity_max_abs_diff": report.parity.max_abs_diff if report.parity else None,

@@ -36,6 +36,12 @@ def test_checker_and_contract_io(fusion):
     assert m.opset_import[0].version == 17
     # only standard ONNX ops (TensorRT and any ONNX Runtime build take it)
     assert all(n.domain in ("", "ai.onnx") for n in m.graph.node)
+    # the encoder runs once per call: all 8 convolutions sit in the main graph on the batch-1
+    # images, none in the per-chunk loop body (which holds the LSTM and the head)
+    loop = next(n for n in m.graph.node if n.op_type == "Loop")
+    body = next(a.g for a in loop.attribute if a.name == "body")
+    assert sum(n.op_type == "Conv" for n in m.graph.node) == 8
+    assert {n.op_type for n in body.node} >= {"LSTM", "Softmax"} and not any(n.op_type == "Conv" for n in body.node)
 
 
 def test_parity_k1_and_k4096(fusion):

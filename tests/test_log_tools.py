@@ -163,18 +163,25 @@ def test_summary_of_exploration_drives_matches_the_log(drives):
 
 
 def test_episode_return_equals_the_emulators_own_count(drives):
-    direct, steps = 0, 0
-    for tr in drives.truths:  # what the emulator knew at each step, never written to the log
+    log = DriveLog(drives.planned)
+    engaged = [s.get("state") == "engaged" for s in log.steps()]
+    # The episode starts when the policy drives: the steps while the daemon arms and engages
+    # the board do not count.
+    assert 0 < engaged.index(True) and all(engaged[engaged.index(True):])
+    direct, steps, last = 0, 0, None
+    for i, tr in enumerate(drives.truths):  # what the emulator knew at each step, never written to the log
+        if not engaged[i]:
+            continue
         y = 3 if tr.collided else tr.terrain_class
         direct += 3 - y
         steps += 1
+        last = i
         if tr.collided:
             break
     assert any(t.collided for t in drives.truths), "the planned drive was meant to run into the boulder"
-    log = DriveLog(drives.planned)
     r = episode_return(log, 4)
     log.close()
-    assert r["collided"] and r["collision_step"] == steps - 1
+    assert r["collided"] and r["collision_step"] == last
     assert r["return"] == direct
     assert r["steps_counted"] == steps and r["steps_total"] == PLANNED_STEPS
     assert r["max_return"] == 3 * steps and sum(r["class_counts"]) == steps and r["class_counts"][3] == 1
@@ -190,7 +197,8 @@ def test_episode_return_equals_the_emulators_own_count(drives):
     # Three classes: the same steps, the obstacle is class 2 and the emulator's 2 and 3 count as 2.
     r3 = episode_return(str(drives.planned), 3)
     assert r3["steps_counted"] == steps
-    assert r3["return"] == sum(2 - min(2, 3 if t.collided else t.terrain_class) for t in drives.truths[:steps])
+    counted = [t for i, t in enumerate(drives.truths[: last + 1]) if engaged[i]]
+    assert r3["return"] == sum(2 - min(2, 3 if t.collided else t.terrain_class) for t in counted)
     no_truth = drives.root / "no_truth"
     shutil.copytree(drives.planned, no_truth)
     (no_truth / "telemetry.tlog").unlink()

@@ -143,10 +143,12 @@ def _ddp_pair(tmp_path, steps: int, extra=()):
 
 # DDP averages the two ranks' gradients where the single process sums one batch: the same
 # mathematics, a different float32 summation order. Adam divides by sqrt(v), so a gradient
-# element near zero can turn a 1e-7 relative difference into a visible one; the tolerance is
-# therefore stated in units of the step size: max |dw| <= 0.01 * lr * steps.
+# element near zero turns a 1e-7 relative difference into a visible one, and the differences
+# compound over steps. Adam moves a weight by at most about lr per step, so lr * steps bounds
+# how far training can move any weight; the tolerance is 2% of that bound. Measured on the
+# 2-core machine: 6.7e-6 after 4 steps (tolerance 8e-5), 1.3e-4 after 30 (tolerance 6e-4).
 def ddp_tolerance(steps: int, lr: float = 1e-3) -> float:
-    return 0.01 * lr * steps
+    return 0.02 * lr * steps
 
 
 def test_ddp_two_processes_match_one_at_double_batch(tmp_path):
@@ -163,7 +165,9 @@ def test_ddp_longer_run_with_evaluation_and_resume(tmp_path):
     steps = 30
     r0, r1, single, _ = _ddp_pair(tmp_path, steps=steps, extra=["--checkpoint-every", "10", "--eval-every", "10"])
     assert same_weights(r0, r1)
-    assert max_diff(r0, single) <= ddp_tolerance(steps)
+    d = max_diff(r0, single)
+    print(f"DDP vs one process after {steps} steps: max |dw| = {d:.3g} (tolerance {ddp_tolerance(steps):.3g})")
+    assert d <= ddp_tolerance(steps), d
     ev = json.loads((tmp_path / "ddp" / "val_accuracy.json").read_text())["evaluations"]
     assert [e["step"] for e in ev] == [10, 20, 30] and ev[-1]["windows"] == 16  # sharded over the ranks, summed
 

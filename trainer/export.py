@@ -8,10 +8,10 @@ shape is the one the planner needs and nothing else:
   -> probs [K, H, C]
 
 Why chunks: ONNX Runtime's CPU LSTM splits its batch across the intra-op threads and runs the
-gates row by row; with all 4096 rows at once each thread's gate buffer spills out of L2 and the
-step is ~1.4x slower than with 1024-row chunks (bench/planner.py). The chunks run in an ONNX
-Loop, so K stays a dynamic dimension. Every op is a standard ONNX op (opset 17), so ONNX
-Runtime alone (or TensorRT through it) runs the file.
+gates row by row; with all 4096 rows in one LSTM each thread's gate buffer spills out of L2,
+and the LSTM took 1.35x (N = 96) to 1.45x (N = 128) longer than in 1024-row chunks on the
+2-core machine. The chunks run in an ONNX Loop, so K stays a dynamic dimension. Every op is a
+standard ONNX op (opset 17), so ONNX Runtime alone (or TensorRT through it) runs the file.
 
 The torch model stays the reference: every export is checked against it (parity_check).
 """

@@ -21,13 +21,15 @@ VARIANTS = ("fusion", "ground", "air")
 # The paper's convolutional block: (filters, kernel, stride), 'same' padding.
 CONV_LAYERS: tuple[tuple[int, int, int], ...] = ((32, 8, 4), (64, 4, 2), (64, 4, 2), (64, 3, 1))
 
-# LSTM hidden size. The planner scores K = 4096 rollouts of H = 12 steps per control step on
-# 2 CPU cores; each step costs a [K, N] x [N, 4N] recurrent matmul (8 K N^2 FLOPs) plus 5
-# transcendental gate evaluations per unit (O(K N)). Measured with ONNX Runtime on the bench
-# machine (bench/planner.py): N = 64 runs the step in ~16 ms but spends 2.5x the time of its
-# bare matmuls in the gates; N = 128 gets the gate work down to ~1.5x but needs ~40 ms, the
-# whole median budget. N = 96 keeps the step at ~25 ms median with room for the p99 (60 ms)
-# and for K = 1024 (< 12 ms), with half again the recurrent capacity of 64.
+# LSTM hidden size N. The planner scores K = 4096 rollouts of H = 12 steps per control step on
+# 2 CPU cores: per step a [K, N] x [N, 4N] recurrent matmul (8 K N^2 FLOPs, 94% of the call's
+# FLOPs at N = 96) plus 5 transcendental gate functions per unit (O(K N)). The budget is 40 ms
+# median / 60 ms p99 at K = 4096 and 12 ms at K = 1024. Measured with bench/planner.py (ONNX
+# Runtime 1.32, 2 threads, quiet machine): N = 96 runs the full step in 32 ms median, 44 ms p99,
+# 9.5 ms at K = 1024; N = 128 needs 46 ms median and 15 ms at K = 1024, over budget. The gate
+# work grows with N and the matmuls with N^2, so the larger N would use the FLOPs better (2.0x
+# vs 2.4x the time of a bare matmul of the same FLOPs) but does not fit the step; N = 64 fits
+# easily but has under half the recurrent weights, to save ~10 ms the budget does not need. Hence 96.
 DEFAULT_HIDDEN_SIZE = 96
 
 

@@ -498,7 +498,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         train_ds, val_ds, info = open_data(config.data, config)
         train(config, train_ds, val_ds, info)
-    except (FileNotFoundError, ValueError) as e:
+    except (OSError, ValueError, ImportError) as e:  # a bad dataset or run directory: say so, no traceback
         print(f"offroad train: {e}", file=sys.stderr)
         return 2
     finally:
