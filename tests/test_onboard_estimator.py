@@ -64,7 +64,12 @@ def test_accuracy_and_agreement_with_the_board():
 def test_ten_minutes_accuracy():
     est, rows = run(600, seed=1)
     pos, yaw, n = rtk_stats(rows)
+    samples = sum(c.samples for c in est.all_checks)
+    within = sum(c.within for c in est.all_checks)
+    print(f"10 min, RTK fixed: position RMSE {pos:.4f} m, heading RMSE {yaw:.3f} deg over {n} samples; "
+          f"within the board's covariance {within}/{samples} ({within / samples:.4f})")
     assert pos <= 0.05 and yaw <= 1.0
+    assert within / samples >= 0.99 and not any(c.disagreeing for c in est.all_checks)
 
 
 def test_gps_loss_and_stale_imu_are_reported():

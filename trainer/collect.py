@@ -24,6 +24,7 @@ import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
+from firmware_sim.explore import ExploreParams
 from firmware_sim.simulation import SimConfig
 from firmware_sim.vehicle import VehicleParams
 from firmware_sim.world import WorldError, load_world
@@ -44,6 +45,8 @@ class CollectConfig:
     episode_s: float = 300.0
     stuck_s: float = 3.0
     cruise_speed_mps: float = 2.0
+    hold_mean_s: float = ExploreParams.hold_mean_s  # exploration: how long a random steering is held
+    hold_std_s: float = ExploreParams.hold_std_s
 
 
 def ensure_map(world_name: str, folder: Path) -> Path:
@@ -74,7 +77,8 @@ def _worker(cfg: CollectConfig, worker: int, quota: int, map_dir: str, progress)
     world = load_world(cfg.world)
     seed = cfg.seed * 1000 + worker
     sim_cfg = SimConfig(world=cfg.world, seed=seed, drive="explore", on_collision="stop",
-                        vehicle=VehicleParams(cruise_speed_mps=cfg.cruise_speed_mps))
+                        vehicle=VehicleParams(cruise_speed_mps=cfg.cruise_speed_mps),
+                        explore=ExploreParams(hold_mean_s=cfg.hold_mean_s, hold_std_s=cfg.hold_std_s))
     out = Path(cfg.out) / "drives"
     recorded, episode = 0, 0
     stats = {"episodes": 0, "collisions": 0, "stuck": 0, "timeouts": 0}
@@ -182,12 +186,19 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--map", help="an aligned aerial map to use instead of making one")
     ap.add_argument("--episode-s", type=float, default=300.0)
     ap.add_argument("--cruise-speed", type=float, default=2.0)
+    ap.add_argument("--hold-mean-s", type=float, default=CollectConfig.hold_mean_s,
+                    help=f"mean time a random steering is held [{CollectConfig.hold_mean_s}]")
+    ap.add_argument("--hold-std-s", type=float, default=CollectConfig.hold_std_s,
+                    help=f"its standard deviation [{CollectConfig.hold_std_s}]")
     args = ap.parse_args(argv)
     if args.samples < 1 or args.workers < 1:
         print("offroad collect: --samples and --workers must be positive", file=sys.stderr)
         return 2
+    if args.hold_mean_s <= 0 or args.hold_std_s < 0:
+        print("offroad collect: --hold-mean-s must be positive and --hold-std-s not negative", file=sys.stderr)
+        return 2
     cfg = CollectConfig(args.world, args.seed, args.samples, args.out, args.workers, args.map, args.episode_s,
-                        cruise_speed_mps=args.cruise_speed)
+                        cruise_speed_mps=args.cruise_speed, hold_mean_s=args.hold_mean_s, hold_std_s=args.hold_std_s)
     try:
         summary = collect(cfg)
     except (WorldError, FileExistsError, OSError, RuntimeError) as e:

@@ -124,6 +124,8 @@ def build_graph(model: TerrainModel, config: ModelConfig, rollout_chunk: int = D
     hc = g.op("Gemm", [z, g.const("state_out_w", _f32(model.state_out.weight)), g.const("state_out_b", _f32(model.state_out.bias))],
               "state", transB=1)  # [B, 2N] -> h0, c0
     h0, c0 = g.op("Split", [hc, g.const("split_hc", np.array([n, n], np.int64))], "hc", n_out=2, axis=1)
+    if config.bounded_state:
+        h0, c0 = g.op("Tanh", [h0], "h0_bounded"), g.op("Tanh", [c0], "c0_bounded")
 
     # K, the number of chunks and the chunk size: n_chunks = ceil(K / chunk), kc = ceil(K / n_chunks)
     one = g.const("one", np.array([1], np.int64))

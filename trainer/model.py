@@ -58,6 +58,11 @@ class ModelConfig:
     hidden_size: int = DEFAULT_HIDDEN_SIZE
     state_fc_size: int = 256  # hidden layer between the image features and (h0, c0)
     dropout: float = 0.0  # on the image features and the state layer; 0 disables
+    # (h0, c0) through tanh, in the range an LSTM's own state keeps. Unbounded, the image
+    # features grow the initial state to |h0| ~ 5, |c0| ~ 8 within a few thousand steps: the
+    # gates saturate, the recurrent term drowns the steering input ~100:1 and the prediction
+    # stops depending on the actions, which is all the planner asks of it.
+    bounded_state: bool = True
     steer_max_rad: float = math.radians(30.0)  # action +1 = this much right steering
     control_period_s: float = 1.0 / 6.0  # one LSTM step = one control step
 
@@ -106,6 +111,8 @@ class ModelConfig:
         unknown = set(d) - known
         if unknown:
             raise ValueError(f"unknown model config keys: {sorted(unknown)}")
+        d = dict(d)
+        d.setdefault("bounded_state", False)  # configs written before it existed had none
         return cls(**d)
 
     def to_json(self) -> str:
@@ -160,6 +167,11 @@ class TerrainModel(nn.Module):
         self.state_fc = nn.Linear(features, config.state_fc_size)
         self.state_out = nn.Linear(config.state_fc_size, 2 * n)  # -> (h0, c0)
         self.lstm = nn.LSTM(input_size=1, hidden_size=n, batch_first=True)
+        # torch draws every LSTM weight from U(+-1/sqrt(N)), a scale meant for N inputs; the
+        # steering is one input, so its weights start at its own fan-in scale, U(+-1). At the
+        # smaller scale the action path is learnt so slowly at lr 1e-4 that a model trained for
+        # thousands of steps still predicts the same future for every steering sequence.
+        nn.init.uniform_(self.lstm.weight_ih_l0, -1.0, 1.0)
         self.head = nn.Linear(n, config.num_classes)
 
     def encode(self, ground: torch.Tensor | None, aerial: torch.Tensor | None) -> tuple[torch.Tensor, torch.Tensor]:
@@ -174,6 +186,8 @@ class TerrainModel(nn.Module):
         z = self.dropout(torch.cat(parts, dim=1) if len(parts) > 1 else parts[0])
         z = self.dropout(F.relu(self.state_fc(z)))
         h0, c0 = self.state_out(z).chunk(2, dim=1)
+        if self.config.bounded_state:
+            h0, c0 = torch.tanh(h0), torch.tanh(c0)
         return h0, c0
 
     def rollout(self, h0: torch.Tensor, c0: torch.Tensor, actions: torch.Tensor) -> torch.Tensor:
