@@ -144,3 +144,45 @@ def test_flop_count_is_dominated_by_the_recurrent_matmuls_at_k4096():
     assert f.lstm_recurrent > 0.9 * f.matmul_like
     naive = count_flops(cfg, 4096, encoder_batch=4096)
     assert naive.conv == 4096 * f.conv
+
+
+def test_initial_state_is_bounded_and_old_configs_keep_theirs():
+    m = TerrainModel(ModelConfig(variant="ground"))
+    with torch.no_grad():
+        m.state_out.weight.mul_(100.0)  # features as large as training grows them
+        h0, c0 = m.encode(images(m.config)[0], None)
+    assert h0.abs().max() < 1 and c0.abs().max() < 1
+    old = ModelConfig().to_dict()
+    del old["bounded_state"]  # a run configured before the bound existed
+    assert ModelConfig.from_dict(old).bounded_state is False
+
+
+def test_the_steering_changes_the_prediction_after_a_short_training():
+    """On the synthetic windows (labels depend on the images and the steering), 800 steps at the
+    paper's lr 1e-4 must teach the model to use the actions: accuracy with each window's own
+    actions beats accuracy with another window's. Measured (36x64 frames): 59.2% vs 44.6%; with
+    torch's default steering weights and an unbounded initial state, 51.8% vs 51.5%."""
+    import numpy as np
+    import torch.nn.functional as F
+
+    from trainer.batch import collate
+    from trainer.synthetic import open_synthetic
+
+    torch.manual_seed(0)
+    train, val, _ = open_synthetic(1024, seed=0, image_hw=(36, 64))  # small frames: the LSTM is what is tested
+    m = TerrainModel(ModelConfig(variant="ground", image_hw=(36, 64)))
+    opt = torch.optim.Adam(m.parameters(), lr=1e-4)
+    rng = np.random.default_rng(0)
+    for _ in range(800):
+        b = collate([train[int(i)] for i in rng.integers(0, len(train), 32)])
+        loss = F.cross_entropy(m(frames_to_input(b["ground"]), None, b["actions"]).reshape(-1, 4), b["labels"].reshape(-1))
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+    m.eval()
+    b = collate([val[i] for i in range(len(val))])
+    with torch.no_grad():
+        g = frames_to_input(b["ground"])
+        own = (m(g, None, b["actions"]).argmax(-1) == b["labels"]).float().mean().item()
+        other = (m(g, None, b["actions"].flip(0)).argmax(-1) == b["labels"]).float().mean().item()
+    assert own >= other + 0.07, (own, other)
