@@ -225,8 +225,17 @@ class Pilot:
         if scan is not None and (t - scan.time_usec) * 1e-6 <= self.cfg.stop.max_age_s:
             d = obstacle_ahead(scan, steer, self.cfg.geometry, self.cfg.stop)
             if d is not None:
-                throttle, reason = 0.0, "obstacle_stop"
-                self._event(ev.Kind.OBSTACLE_STOP, ev.WARNING, f"stopping: obstacle {d:.2f} m ahead", once=True)
+                # The best plan's path is blocked: steer the best-scored candidate whose path is
+                # clear, and brake only when none is (else the vehicle waits before the obstacle
+                # for as long as the model keeps preferring that way).
+                clear = next((float(a) for a in plan.alternatives
+                              if obstacle_ahead(scan, max(-1.0, min(1.0, float(a))), self.cfg.geometry, self.cfg.stop) is None), None)
+                if clear is None:
+                    throttle, reason = 0.0, "obstacle_stop"
+                    self._event(ev.Kind.OBSTACLE_STOP, ev.WARNING, f"stopping: obstacle {d:.2f} m ahead", once=True)
+                else:
+                    steer, reason = max(-1.0, min(1.0, clear)), "obstacle_avoid"
+                    self._clear(ev.Kind.OBSTACLE_STOP, "path clear")
             else:
                 self._clear(ev.Kind.OBSTACLE_STOP, "path clear")
         return StepResult(t, seq, steer, throttle, throttle <= 0.0, reason, plan.to_log(), plan.timings_ms)

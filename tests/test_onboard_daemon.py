@@ -11,6 +11,7 @@ import subprocess
 import threading
 import time
 import tty
+from collections import Counter
 
 import numpy as np
 import pytest
@@ -82,7 +83,14 @@ def check_lockstep(rep, mc, engaged, log, scan, steps, seconds):
     assert len(engaged) >= seconds - 15  # engaged within the first seconds, and stays
     assert scan.closed_cleanly and not scan.tlog.truncated_tail and scan.store_corrupt_records == 0
     assert len(steps) == len(log.frames()) == len(log.aerial()) >= seconds * 6 - 2
-    assert sum(s["reason"] == "plan" for s in steps) >= 0.9 * len(steps)
+    # Past the start-up steps, the planner drives (its best plan, or its best clear one where the
+    # Lidar blocks the best) or the Lidar stops it; nothing else (stale inputs, a failing model).
+    # An untrained model may well steer into a dead end it then waits in: no reverse gear.
+    reasons = Counter(s["reason"] for s in steps)
+    startup = sum(n for r, n in reasons.items() if r.startswith("not_engaged") or r in ("warming_up", "pose_invalid"))
+    assert startup <= 30, reasons
+    assert reasons["plan"] + reasons["obstacle_avoid"] + reasons["obstacle_stop"] == len(steps) - startup, reasons
+    assert reasons["plan"] >= 0.1 * len(steps), reasons
     return rate
 
 

@@ -162,3 +162,21 @@ def test_config_validation():
         HeldConfig(5, 3)
     with pytest.raises(ValueError):
         CemConfig(elite_fraction=0)
+
+
+
+def test_alternatives_are_the_best_sequences_first_actions(rig):
+    """What the pilot steers instead when the best path is blocked: the first actions of the
+    best-scored sequences, best first, each distinct, the best plan's own first."""
+    cfg, model, sess, g, a = rig
+    res = Planner(sess, PlannerConfig(k=256, seed=11, alternatives=32)).plan(g, a)
+    seqs = S.uniform(np.random.default_rng(11), 256, 12)
+    probs = sess.run(g, a, seqs)
+    order = np.argsort(-objective(probs), kind="stable")[:32]
+    expect = []
+    for s0 in seqs[order, 0]:
+        if round(float(s0), 2) not in {round(e, 2) for e in expect}:
+            expect.append(float(s0))
+    assert res.alternatives[0] == pytest.approx(res.action)
+    assert res.alternatives == pytest.approx(expect, abs=1e-6)
+    assert Planner(sess, PlannerConfig(k=16, alternatives=0)).plan(g, a).alternatives == []

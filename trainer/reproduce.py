@@ -45,8 +45,10 @@ PROFILES = {
     # The paper's sizes: ~75,000 samples (3.5 h of driving), >28,000 training steps at batch 32,
     # 30+ episodes of up to two minutes per model and world.
     "paper": Profile(samples=75_000, train_steps=28_000, eval_every=2_000, episodes=30, episode_s=120.0, k=1024, parity_windows=1000),
-    # Everything scaled down to fit 45 minutes on 2 cores. 9,000 samples over-fitted: ground's
-    # validation accuracy peaked at 1,500 steps and fell by 5 points by 2,500.
+    # Everything scaled down to fit 45 minutes on 2 cores (measured: 18 minutes). 9,000 samples
+    # over-fitted: ground's validation accuracy peaked at 1,500 steps and fell by 5 points by
+    # 2,500. 40,000 samples and 8,000 steps learn more (fusion 73.8% at 5,500 steps against
+    # 66.1% at 4,000 here) but take about an hour, most of it in the validation passes.
     "small": Profile(samples=20_000, train_steps=4_000, eval_every=500, episodes=10, episode_s=60.0, k=512, parity_windows=200),
 }
 

@@ -62,10 +62,13 @@ class PlannerConfig:
     # the plan can then only get worse by the model's own judgement. Off for the paper's planner.
     warm_start: bool = False
     top_n: int = 5  # best sequences kept in the result for the log
+    # First actions of the best this many sequences, best first: what the pilot steers instead
+    # when the Lidar finds the best one's path blocked (before it brakes).
+    alternatives: int = 64
     seed: int = 0
 
     def __post_init__(self) -> None:
         if self.sampler not in SAMPLERS:
             raise ValueError(f"sampler must be one of {SAMPLERS}, not {self.sampler!r}")
-        if self.k < 1 or self.top_n < 0:
-            raise ValueError("k must be >= 1 and top_n >= 0")
+        if self.k < 1 or self.top_n < 0 or self.alternatives < 0:
+            raise ValueError("k must be >= 1, top_n and alternatives >= 0")

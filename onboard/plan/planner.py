@@ -48,6 +48,8 @@ class PlanResult:
     k: int
     timings_ms: dict[str, float]
     iteration_scores: list[dict[str, float]] = field(default_factory=list)  # per call: best, mean, elite mean
+    # distinct first actions of the best sequences, best first (PlannerConfig.alternatives)
+    alternatives: list[float] = field(default_factory=list)
 
     def to_log(self) -> dict:
         return {"action": self.action, "score": self.score, "sequence": [round(float(v), 4) for v in self.sequence],
@@ -86,7 +88,7 @@ class Planner:
         result = PlanResult(
             action=float(best_seq[0]), sequence=best_seq, score=float(best_score),
             score_stats=self._stats(scores), top=self._top(scores, actions), calls=calls, k=cfg.k,
-            timings_ms=timings, iteration_scores=iters,
+            timings_ms=timings, iteration_scores=iters, alternatives=self._alternatives(scores, actions),
         )
         timings["stats_ms"] = (time.perf_counter() - t_stats) * 1e3
         timings["total_ms"] = (time.perf_counter() - t0) * 1e3
@@ -165,6 +167,20 @@ class Planner:
     def _stats(scores: np.ndarray) -> dict[str, float]:
         return {"min": float(scores.min()), "median": float(np.median(scores)), "mean": float(scores.mean()),
                 "max": float(scores.max()), "std": float(scores.std())}
+
+    def _alternatives(self, scores: np.ndarray, actions: np.ndarray) -> list[float]:
+        n = min(self.config.alternatives, scores.size)
+        if n == 0:
+            return []
+        idx = np.argpartition(-scores, n - 1)[:n]
+        idx = idx[np.lexsort((idx, -scores[idx]))]
+        seen, out = set(), []
+        for a in actions[idx, 0]:
+            key = round(float(a), 2)  # steering closer than 0.01 sweeps the same path
+            if key not in seen:
+                seen.add(key)
+                out.append(float(a))
+        return out
 
     def _top(self, scores: np.ndarray, actions: np.ndarray) -> list[tuple[float, list[float]]]:
         n = min(self.config.top_n, scores.size)
