@@ -56,6 +56,16 @@ def test_run_directory_with_an_in_memory_dataset(tmp_path):
     assert ck["step"] == 6 and {"model", "optimizer", "rng", "epoch", "batch_in_epoch"} <= ck.keys()
     run = load_run(tmp_path)
     assert same_weights(run.model.state_dict(), model.state_dict()) and run.dataset_hash == info.dataset_hash
+    # the steering's effect: mean total variation, own actions vs negated, per horizon step
+    from trainer.batch import collate
+    from trainer.model import frames_to_input
+
+    b = collate([val_ds[i] for i in range(len(val_ds))])
+    with torch.no_grad():
+        g, a = frames_to_input(b["ground"]), frames_to_input(b["aerial"])
+        p, q = model.eval()(g, a, b["actions"]).softmax(-1), model(g, a, -b["actions"]).softmax(-1)
+    tv = (0.5 * (p - q).abs().sum(-1)).mean(0).numpy()
+    assert np.allclose(val[-1]["action_sensitivity_tv"], tv, atol=1e-6) and tv.max() > 0
 
 
 def test_loss_goes_down(tmp_path):

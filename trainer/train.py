@@ -266,19 +266,27 @@ def pick_device(name: str) -> torch.device:
 
 @torch.no_grad()
 def evaluate(model: TerrainModel, val_ds, mc: ModelConfig, config: TrainConfig, rank: int, world: int) -> dict:
-    """Per-horizon accuracy and loss over the validation set, sharded over the processes."""
+    """Per-horizon accuracy and loss over the validation set, sharded over the processes, and how
+    much the prediction depends on the steering: the mean total variation between the class
+    distributions for each window's actions and for the same actions negated (0 = the model
+    ignores the actions, which makes every plan score alike)."""
     model.eval()
     n = len(val_ds) if not config.val_max_windows else min(len(val_ds), config.val_max_windows)
     idx = list(range(rank, n, world))
     hz = mc.horizon
-    sums = torch.zeros(4 * hz + 3, dtype=torch.float64)  # correct[H], turn_correct[H], straight_correct[H], spare[H]; loss, count, turn count
+    sums = torch.zeros(4 * hz + 3, dtype=torch.float64)  # correct[H], turn_correct[H], straight_correct[H], tv[H]; loss, count, turn count
     if idx:
         loader = DataLoader(val_ds, batch_size=config.batch_size, sampler=idx, collate_fn=collate,
                             num_workers=config.num_workers, generator=torch.Generator().manual_seed(0))
         dev = next(model.parameters()).device
         for batch in loader:
             g, a = _images(batch, mc, dev)
-            logits = model(g, a, batch["actions"].to(dev))
+            core = model.module if hasattr(model, "module") else model
+            h0, c0 = core.encode(g, a)
+            actions = batch["actions"].to(dev)
+            logits = core.rollout(h0, c0, actions)
+            flipped = core.rollout(h0, c0, -actions)
+            sums[3 * hz:4 * hz] += (0.5 * (logits.softmax(-1) - flipped.softmax(-1)).abs().sum(-1)).sum(0).double().cpu()
             y = batch["labels"].to(dev)
             ce = F.cross_entropy(logits.reshape(-1, mc.num_classes), y.reshape(-1), reduction="none").view(y.shape)
             correct = (logits.argmax(-1) == y).double().cpu()
@@ -297,6 +305,7 @@ def evaluate(model: TerrainModel, val_ds, mc: ModelConfig, config: TrainConfig, 
     out = {"windows": int(count), "val_loss": sums[-3].item() / max(count, 1),
            "horizon_accuracy": (sums[:hz] / max(count, 1)).tolist()}
     out["val_accuracy"] = float(np.mean(out["horizon_accuracy"]))
+    out["action_sensitivity_tv"] = (sums[3 * hz:4 * hz] / max(count, 1)).tolist()
     if turns > 0:
         out["turn_windows"] = int(turns)
         out["turn_horizon_accuracy"] = (sums[hz:2 * hz] / turns).tolist()
