@@ -90,8 +90,10 @@ def distance_along_path(points: np.ndarray, steer: float, geom: VehicleGeometry,
     return float(s[int(np.argmax(inside))]) if inside.any() else math.inf
 
 
-def obstacle_ahead(scan: LidarScan, steer: float, geom: VehicleGeometry, cfg: StopConfig) -> float | None:
+def obstacle_ahead(scan: LidarScan | np.ndarray, steer: float, geom: VehicleGeometry, cfg: StopConfig) -> float | None:
     """How far the vehicle can drive before reaching an obstacle, when that is within the stop
-    distance; else None."""
-    d = distance_along_path(points_in_vehicle_frame(scan, geom), steer, geom, cfg)
+    distance; else None. `scan`: a LidarScan, or its points_in_vehicle_frame when several
+    steerings are checked against one scan."""
+    pts = points_in_vehicle_frame(scan, geom) if isinstance(scan, LidarScan) else scan
+    d = distance_along_path(pts, steer, geom, cfg, max_m=cfg.stop_distance_m)  # no farther than it matters
     return d if d <= cfg.stop_distance_m else None

@@ -20,7 +20,7 @@ from onboard import events as ev
 from onboard.camera.source import Frame
 from onboard.camera.stack import FrameStacker
 from onboard.estimator.estimator import Estimator
-from onboard.obstacles import StopConfig, VehicleGeometry, obstacle_ahead, obstacle_distance
+from onboard.obstacles import StopConfig, VehicleGeometry, obstacle_ahead, obstacle_distance, points_in_vehicle_frame
 from protocol import ids
 from protocol.dialect import mavlink
 
@@ -223,18 +223,19 @@ class Pilot:
         reason = "plan"
         scan = self.last_scan
         if scan is not None and (t - scan.time_usec) * 1e-6 <= self.cfg.stop.max_age_s:
-            d = obstacle_ahead(scan, steer, self.cfg.geometry, self.cfg.stop)
+            pts = points_in_vehicle_frame(scan, self.cfg.geometry)  # once for every steering checked
+            d = obstacle_ahead(pts, steer, self.cfg.geometry, self.cfg.stop)
             if d is not None:
                 # The best plan's path is blocked: steer the best-scored candidate whose path is
                 # clear, and brake only when none is (else the vehicle waits before the obstacle
                 # for as long as the model keeps preferring that way).
-                clear = next((float(a) for a in plan.alternatives
-                              if obstacle_ahead(scan, max(-1.0, min(1.0, float(a))), self.cfg.geometry, self.cfg.stop) is None), None)
+                clear = next((a for a in plan.alternatives
+                              if a != steer and obstacle_ahead(pts, a, self.cfg.geometry, self.cfg.stop) is None), None)
                 if clear is None:
                     throttle, reason = 0.0, "obstacle_stop"
                     self._event(ev.Kind.OBSTACLE_STOP, ev.WARNING, f"stopping: obstacle {d:.2f} m ahead", once=True)
                 else:
-                    steer, reason = max(-1.0, min(1.0, clear)), "obstacle_avoid"
+                    steer, reason = clear, "obstacle_avoid"
                     self._clear(ev.Kind.OBSTACLE_STOP, "path clear")
             else:
                 self._clear(ev.Kind.OBSTACLE_STOP, "path clear")

@@ -92,7 +92,9 @@ def main(argv: list[str] | None = None) -> int:
             print("offroad demo: export failed", file=sys.stderr)
             return 1
         timings["train_s"] = round(time.monotonic() - t, 1)
-        train_info = json.loads((run / "val_accuracy.json").read_text())["evaluations"][-1]
+        from trainer.reproduce import last_evaluation
+
+        train_info = last_evaluation(run)
     from trainer.evaluate import EvalConfig, evaluate, plot_shares, plot_trajectories
 
     results = {}

@@ -212,7 +212,7 @@ def evaluate(cfg: EvalConfig, progress: bool = True) -> dict:
     from tqdm import tqdm
 
     info = check(cfg)
-    if cfg.policy == "model" and "aerial" in _inputs_of(cfg) and not cfg.map_dir:
+    if info["variant"] in ("fusion", "air") and not cfg.map_dir:  # the session checked the inputs match it
         from trainer.collect import ensure_map
 
         cfg = replace(cfg, map_dir=str(ensure_map(cfg.world, Path(cfg.logs_dir or "runs/maps").parent / f"map-{cfg.world}")))
@@ -245,14 +245,6 @@ def evaluate(cfg: EvalConfig, progress: bool = True) -> dict:
     episodes.sort(key=lambda e: e["episode"])
     return {"config": asdict(cfg), "model": info, "totals": totals(episodes, int(round(cfg.episode_s * 6))), "episodes": episodes,
             "wall_s": round(time.monotonic() - t0, 1)}
-
-
-def _inputs_of(cfg: EvalConfig) -> tuple[str, ...]:
-    if cfg.policy == "random":
-        return ()
-    import onnx
-
-    return tuple(i.name for i in onnx.load(cfg.model, load_external_data=False).graph.input if i.name != "actions")
 
 
 def totals(episodes: list[dict], max_steps: int = 720) -> dict:

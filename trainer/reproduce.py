@@ -23,6 +23,8 @@ from pathlib import Path
 
 import numpy as np
 
+from onboard.recorder.drivelog import write_json_atomic
+
 VARIANTS = ("fusion", "ground", "air")
 POLICIES = VARIANTS + ("random",)
 WORLDS = ("train", "test")
@@ -65,9 +67,7 @@ class Stage:
 
     def mark(self, name: str, info: dict | None = None) -> None:
         self.state["done"][name] = {"at_unix_s": time.time(), **(info or {})}
-        tmp = self.state_path.with_suffix(".tmp")
-        tmp.write_text(json.dumps(self.state, indent=2) + "\n")
-        tmp.replace(self.state_path)
+        write_json_atomic(self.state_path, self.state)
 
 
 def reproduce(out: Path, profile_name: str, seed: int = 1) -> Path:
@@ -163,7 +163,8 @@ def _majority_rate(out: Path) -> list[float]:
     return [float(np.bincount(labels[:, i]).max() / len(labels)) for i in range(h)]
 
 
-def _last_eval(run: Path) -> dict:
+def last_evaluation(run: Path) -> dict:
+    """The newest validation entry of a training run (val_accuracy.json)."""
     return json.loads((run / "val_accuracy.json").read_text())["evaluations"][-1]
 
 
@@ -176,7 +177,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     from trainer.evaluate import PAPER_TABLE_I, PAPER_TEST_SHARES, plot_shares
 
     results = {(p, w): json.loads((out / "eval" / f"{p}-{w}.json").read_text()) for p in POLICIES for w in WORLDS}
-    acc = {v: _last_eval(out / "runs" / v) for v in VARIANTS}
+    acc = {v: last_evaluation(out / "runs" / v) for v in VARIANTS}
     majority = _majority_rate(out)
     st = json.loads((out / "state.json").read_text())["done"]
     # Per-horizon accuracy, the three variants in one figure (the paper's Fig. 6).

@@ -281,11 +281,10 @@ def evaluate(model: TerrainModel, val_ds, mc: ModelConfig, config: TrainConfig, 
         dev = next(model.parameters()).device
         for batch in loader:
             g, a = _images(batch, mc, dev)
-            core = model.module if hasattr(model, "module") else model
-            h0, c0 = core.encode(g, a)
+            h0, c0 = model.encode(g, a)  # the images once, the two action sets from the same state
             actions = batch["actions"].to(dev)
-            logits = core.rollout(h0, c0, actions)
-            flipped = core.rollout(h0, c0, -actions)
+            logits = model.rollout(h0, c0, actions)
+            flipped = model.rollout(h0, c0, -actions)
             sums[3 * hz:4 * hz] += (0.5 * (logits.softmax(-1) - flipped.softmax(-1)).abs().sum(-1)).sum(0).double().cpu()
             y = batch["labels"].to(dev)
             ce = F.cross_entropy(logits.reshape(-1, mc.num_classes), y.reshape(-1), reduction="none").view(y.shape)

@@ -85,10 +85,11 @@ class Planner:
         best_score, best_seq = best
         self._previous = best_seq.copy()
         t_stats = time.perf_counter()
+        ranked = self._ranked(scores, max(cfg.top_n, cfg.alternatives))
         result = PlanResult(
             action=float(best_seq[0]), sequence=best_seq, score=float(best_score),
-            score_stats=self._stats(scores), top=self._top(scores, actions), calls=calls, k=cfg.k,
-            timings_ms=timings, iteration_scores=iters, alternatives=self._alternatives(scores, actions),
+            score_stats=self._stats(scores), top=self._top(scores, actions, ranked[:cfg.top_n]), calls=calls, k=cfg.k,
+            timings_ms=timings, iteration_scores=iters, alternatives=self._alternatives(actions, ranked[:cfg.alternatives]),
         )
         timings["stats_ms"] = (time.perf_counter() - t_stats) * 1e3
         timings["total_ms"] = (time.perf_counter() - t0) * 1e3
@@ -168,24 +169,25 @@ class Planner:
         return {"min": float(scores.min()), "median": float(np.median(scores)), "mean": float(scores.mean()),
                 "max": float(scores.max()), "std": float(scores.std())}
 
-    def _alternatives(self, scores: np.ndarray, actions: np.ndarray) -> list[float]:
-        n = min(self.config.alternatives, scores.size)
+    @staticmethod
+    def _ranked(scores: np.ndarray, n: int) -> np.ndarray:
+        """Indices of the n best scores, best first, ties by index."""
+        n = min(n, scores.size)
         if n == 0:
-            return []
+            return np.zeros(0, dtype=np.int64)
         idx = np.argpartition(-scores, n - 1)[:n]
-        idx = idx[np.lexsort((idx, -scores[idx]))]
+        return idx[np.lexsort((idx, -scores[idx]))]
+
+    @staticmethod
+    def _alternatives(actions: np.ndarray, ranked: np.ndarray) -> list[float]:
         seen, out = set(), []
-        for a in actions[idx, 0]:
+        for a in np.clip(actions[ranked, 0], -1.0, 1.0):
             key = round(float(a), 2)  # steering closer than 0.01 sweeps the same path
             if key not in seen:
                 seen.add(key)
                 out.append(float(a))
         return out
 
-    def _top(self, scores: np.ndarray, actions: np.ndarray) -> list[tuple[float, list[float]]]:
-        n = min(self.config.top_n, scores.size)
-        if n == 0:
-            return []
-        idx = np.argpartition(-scores, n - 1)[:n]
-        idx = idx[np.lexsort((idx, -scores[idx]))]  # best first, ties by index
-        return [(float(scores[i]), [round(float(v), 4) for v in actions[i]]) for i in idx]
+    @staticmethod
+    def _top(scores: np.ndarray, actions: np.ndarray, ranked: np.ndarray) -> list[tuple[float, list[float]]]:
+        return [(float(scores[i]), [round(float(v), 4) for v in actions[i]]) for i in ranked]
