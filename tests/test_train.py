@@ -56,6 +56,12 @@ def test_run_directory_with_an_in_memory_dataset(tmp_path):
     assert ck["step"] == 6 and {"model", "optimizer", "rng", "epoch", "batch_in_epoch"} <= ck.keys()
     run = load_run(tmp_path)
     assert same_weights(run.model.state_dict(), model.state_dict()) and run.dataset_hash == info.dataset_hash
+    # best.pt: the evaluation with the lowest validation loss, what export takes by default
+    best_step = min(val, key=lambda e: e["val_loss"])["step"]
+    assert json.loads((tmp_path / "val_accuracy.json").read_text())["best"]["step"] == best_step
+    best = load_run(tmp_path, "best")
+    assert best.step == best_step and best.checkpoint_path.name == "best.pt"
+    assert same_weights(best.model.state_dict(), model.state_dict()) == (best_step == 6)
     # the steering's effect: mean total variation, own actions vs negated, per horizon step
     from trainer.batch import collate
     from trainer.model import frames_to_input

@@ -384,7 +384,8 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="offroad export", description="export a training run's model to ONNX (docs/model.md)")
     ap.add_argument("run", type=Path, help="training run directory (written by offroad train)")
     ap.add_argument("--out", type=Path, required=True, help="the .onnx file to write")
-    ap.add_argument("--checkpoint", type=Path, default=None, help="a checkpoint file (default: the run's last)")
+    ap.add_argument("--checkpoint", default="best",
+                    help="'best' (the lowest validation loss, the default), 'last', or a checkpoint file")
     ap.add_argument("--parity-windows", type=int, default=1000, help="validation windows for the parity check")
     ap.add_argument("--data", default=None, help="dataset for the parity windows (default: the run's)")
     ap.add_argument("--rollout-chunk", type=int, default=DEFAULT_ROLLOUT_CHUNK, help="rows per LSTM call inside the graph")

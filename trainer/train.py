@@ -147,9 +147,23 @@ class RunInfo:
     step: int
 
 
+def best_checkpoint_path(run_dir: str | Path) -> Path:
+    """The checkpoint of the evaluation with the lowest validation loss (written as training goes)."""
+    return Path(run_dir) / "checkpoints" / "best.pt"
+
+
 def load_run(run_dir: str | Path, checkpoint: str | Path | None = None) -> RunInfo:
-    """The model of a run directory (its last checkpoint unless one is named), for export and evaluation."""
+    """The model of a run directory for export and evaluation: checkpoint "best" (the lowest
+    validation loss; the last where a run has none), "last", None (= "last") or a file."""
     run_dir = Path(run_dir)
+    if checkpoint == "best" and best_checkpoint_path(run_dir).exists():
+        checkpoint = best_checkpoint_path(run_dir)
+    elif checkpoint == "best":
+        print(f"train: {run_dir} has no best.pt (a run from before validation selected one); using its last checkpoint",
+              file=sys.stderr)
+        checkpoint = None
+    if checkpoint == "last":
+        checkpoint = None
     if checkpoint is not None:
         path, ck = Path(checkpoint), load_checkpoint(checkpoint)
     else:
@@ -207,9 +221,17 @@ class Metrics:
             self.tb.close()
 
 
+def best_evaluation_index(history: list[dict]) -> int:
+    """The evaluation whose checkpoint is best.pt: the lowest validation loss, the earliest on a tie."""
+    return min(range(len(history)), key=lambda i: (history[i]["val_loss"], i))
+
+
 def write_val_accuracy(run_dir: Path, history: list[dict]) -> None:
-    """val_accuracy.json (every evaluation) and val_accuracy.png (accuracy per horizon step)."""
-    _atomic_write(run_dir / "val_accuracy.json", lambda f: f.write(json.dumps({"evaluations": history}, indent=1).encode()))
+    """val_accuracy.json (every evaluation, and which one best.pt holds) and val_accuracy.png
+    (accuracy per horizon step at the last evaluation)."""
+    best = history[best_evaluation_index(history)]
+    doc = {"evaluations": history, "best": {"step": best["step"], "by": "val_loss", "checkpoint": "checkpoints/best.pt"}}
+    _atomic_write(run_dir / "val_accuracy.json", lambda f: f.write(json.dumps(doc, indent=1).encode()))
     try:
         import matplotlib
 
@@ -389,7 +411,7 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     if steps_per_epoch == 0:
         raise ValueError(f"{len(train_ds)} training windows are too few for batch {config.batch_size} x {world} processes")
 
-    def save_checkpoint() -> None:
+    def save_checkpoint(best: bool = False) -> None:
         states = [None] * world
         if world > 1:
             dist.all_gather_object(states, _rng_state())
@@ -400,9 +422,12 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
                   "model": model.state_dict(), "optimizer": optimizer.state_dict(), "rng": states,
                   "model_config": mc.to_dict(), "train_config": config.to_dict(), "dataset_hash": info.dataset_hash,
                   "class_names": list(mc.class_names), "val_history": val_history, "world_size": world}
-            _atomic_write(run_dir / "checkpoints" / f"step_{step:08d}.pt", lambda f: torch.save(ck, f))
-            for old in checkpoint_paths(run_dir)[:-config.keep_checkpoints]:
-                old.unlink(missing_ok=True)
+            if best:
+                _atomic_write(best_checkpoint_path(run_dir), lambda f: torch.save(ck, f))
+            else:
+                _atomic_write(run_dir / "checkpoints" / f"step_{step:08d}.pt", lambda f: torch.save(ck, f))
+                for old in checkpoint_paths(run_dir)[:-config.keep_checkpoints]:
+                    old.unlink(missing_ok=True)
         if world > 1:
             dist.barrier()
 
@@ -450,6 +475,10 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
                 ev = evaluate(model, val_ds, mc, config, rank, world)
                 ev |= {"step": step, "variant": mc.variant}
                 val_history.append(ev)
+                # Keep the model as of its lowest validation loss: a long run over-fits (9,000
+                # samples did within 2,500 steps) and export takes this one by default.
+                if best_evaluation_index(val_history) == len(val_history) - 1:
+                    save_checkpoint(best=True)
                 if main_proc:
                     row |= {"val_loss": ev["val_loss"], "val_accuracy": ev["val_accuracy"]}
                     write_val_accuracy(run_dir, val_history)
