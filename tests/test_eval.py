@@ -30,6 +30,12 @@ def test_random_and_model_episodes_and_their_returns_from_the_logs(tmp_path, mod
             assert ep["steps"] == 240 or ep["collided"]
             again = episode_return(ep["log"], 4)
             assert again["return"] == ep["return"] and again["steps_counted"] == ep["steps"], (again, ep["return"], ep["steps"])
+    # two processes share the episodes out and give the same ones (each is seeded and in lockstep)
+    out = run("eval", "--policy", "random", "--world", "test", "--episodes", "2", "--episode-s", "40", "--workers", "2",
+              "--json", str(tmp_path / "random2.json"), "--logs", str(tmp_path / "logs2"))
+    assert out.returncode == 0, out.stderr
+    one, two = (json.loads((tmp_path / f).read_text())["episodes"] for f in ("random.json", "random2.json"))
+    assert [(e["return"], e["steps"], e["collided"]) for e in one] == [(e["return"], e["steps"], e["collided"]) for e in two]
     assert (tmp_path / "plots" / "trajectories-random-test.png").stat().st_size > 10_000
     assert (tmp_path / "plots" / "shares-fusion-test.png").exists()
 

@@ -92,9 +92,9 @@ def main(argv: list[str] | None = None) -> int:
             print("offroad demo: export failed", file=sys.stderr)
             return 1
         timings["train_s"] = round(time.monotonic() - t, 1)
-        from trainer.reproduce import last_evaluation
+        from trainer.reproduce import exported_evaluation
 
-        train_info = last_evaluation(run)
+        train_info = exported_evaluation(run)
     from trainer.evaluate import EvalConfig, evaluate, plot_shares, plot_trajectories
 
     results = {}

@@ -76,6 +76,11 @@ class RandomPolicy:
         self.horizon = horizon
         self.rng = np.random.default_rng(seed)
 
+    def reset(self, seed: int) -> None:
+        """A stream per episode, as the planner's: an episode's actions do not depend on which
+        episodes the same process ran before it."""
+        self.rng = np.random.default_rng(seed)
+
     def plan(self, ground, aerial) -> PlanResult:
         seq = self.rng.uniform(-1.0, 1.0, self.horizon).astype(np.float32)
         return PlanResult(float(seq[0]), seq, 0.0, {}, [], 0, 1, {"total_ms": 0.0})
@@ -196,15 +201,15 @@ def _load_map(cfg: EvalConfig):
 
 
 def _worker(args) -> list[dict]:
-    cfg, episodes, threads, queue = args
+    """The episodes of one process; `done` (a queue's put, or a progress bar's update) after each."""
+    cfg, episodes, threads, done = args
     world = load_world(cfg.world)
     planner, inputs = _planner(cfg, threads, cfg.seed)
     amap = _load_map(cfg)
     out = []
     for ep in episodes:
         out.append(run_episode(cfg, ep, planner, inputs, amap, world))
-        if queue is not None:
-            queue.put(1)
+        done(1)
     return out
 
 
@@ -223,18 +228,13 @@ def evaluate(cfg: EvalConfig, progress: bool = True) -> dict:
     chunks = [list(range(w, cfg.episodes, workers)) for w in range(workers)]
     bar = tqdm(total=cfg.episodes, desc=f"eval {info['variant']} in {cfg.world}", unit="episode", disable=not progress)
     if workers == 1:
-        episodes = []
-        planner, inputs = _planner(cfg, threads, cfg.seed)
-        amap, world = _load_map(cfg), load_world(cfg.world)
-        for ep in chunks[0]:
-            episodes.append(run_episode(cfg, ep, planner, inputs, amap, world))
-            bar.update(1)
+        episodes = _worker((cfg, chunks[0], threads, bar.update))
     else:
         ctx = mp.get_context("spawn")
         with ctx.Manager() as manager:
             q = manager.Queue()
             with ctx.Pool(workers) as pool:
-                pending = pool.map_async(_worker, [(cfg, ch, threads, q) for ch in chunks])
+                pending = pool.map_async(_worker, [(cfg, ch, threads, q.put) for ch in chunks])
                 while not pending.ready() or not q.empty():
                     try:
                         bar.update(q.get(timeout=0.5))

@@ -2,6 +2,7 @@
 
     offroad reproduce --out runs/paper --profile paper     # 75,000 samples, 28,000 steps, 30 episodes
     offroad reproduce --out runs/small --profile small     # the same pipeline, sized for 45 minutes on 2 cores
+    offroad reproduce --out runs/smoke --profile smoke     # every stage in about a minute: a check, not a result
 
 Stages, each skipped when its output is already there (so an interrupted run continues):
 collect exploration drives in `train` -> self-supervised labels -> training windows -> train
@@ -40,7 +41,7 @@ class Profile:
     k: int
     parity_windows: int
     collect_workers: int = 2
-    eval_workers: int = 1
+    eval_workers: int = 2  # one per core; episodes are independent and in lockstep, so the count changes no number
 
 
 PROFILES = {
@@ -52,6 +53,8 @@ PROFILES = {
     # 2,500. 40,000 samples and 8,000 steps learn more (fusion 73.8% at 5,500 steps against
     # 66.1% at 4,000 here) but take about an hour, most of it in the validation passes.
     "small": Profile(samples=20_000, train_steps=4_000, eval_every=500, episodes=10, episode_s=60.0, k=512, parity_windows=200),
+    # Every stage and the report on minimal sizes, to check the pipeline (the test suite runs it).
+    "smoke": Profile(samples=900, train_steps=20, eval_every=10, episodes=1, episode_s=6.0, k=32, parity_windows=8, eval_workers=1),
 }
 
 
@@ -163,9 +166,12 @@ def _majority_rate(out: Path) -> list[float]:
     return [float(np.bincount(labels[:, i]).max() / len(labels)) for i in range(h)]
 
 
-def last_evaluation(run: Path) -> dict:
-    """The newest validation entry of a training run (val_accuracy.json)."""
-    return json.loads((run / "val_accuracy.json").read_text())["evaluations"][-1]
+def exported_evaluation(run: Path) -> dict:
+    """The validation entry of the checkpoint that export takes by default (best.pt: the lowest
+    validation loss; the newest entry for a run from before best.pt)."""
+    doc = json.loads((run / "val_accuracy.json").read_text())
+    by_step = {e["step"]: e for e in doc["evaluations"]}
+    return by_step.get(doc.get("best", {}).get("step"), doc["evaluations"][-1])
 
 
 def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
@@ -177,7 +183,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     from trainer.evaluate import PAPER_TABLE_I, PAPER_TEST_SHARES, plot_shares
 
     results = {(p, w): json.loads((out / "eval" / f"{p}-{w}.json").read_text()) for p in POLICIES for w in WORLDS}
-    acc = {v: last_evaluation(out / "runs" / v) for v in VARIANTS}
+    acc = {v: exported_evaluation(out / "runs" / v) for v in VARIANTS}
     majority = _majority_rate(out)
     st = json.loads((out / "state.json").read_text())["done"]
     # Per-horizon accuracy, the three variants in one figure (the paper's Fig. 6).
@@ -230,15 +236,17 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     lines += ["", f"Test world: fusion keeps {100 * fs['smooth']:.1f}% of steps on smooth terrain (paper {100 * PAPER_TEST_SHARES['fusion_smooth']:.0f}%), "
               f"{100 * fs['rough']:.2f}% on rough (paper {100 * PAPER_TEST_SHARES['fusion_rough']:.2f}%), against {100 * gs['rough']:.2f}% for "
               f"ground-only (paper {100 * PAPER_TEST_SHARES['ground_rough']:.2f}%): {ratio:.1f}x less rough (paper 6.1x).", ""]
-    lines += ["## Validation accuracy over the horizon", "", "| model | mean | step 1 | step 6 | step 12 | turning windows (mean) | above majority at every step |",
-              "|---|---|---|---|---|---|---|"]
+    lines += ["## Validation accuracy over the horizon", "",
+              "Each model as exported: the checkpoint of its lowest validation loss (training step in the last column).", "",
+              "| model | mean | step 1 | step 6 | step 12 | turning windows (mean) | above majority at every step | checkpoint |",
+              "|---|---|---|---|---|---|---|---|"]
     for v in VARIANTS:
         a = acc[v]["horizon_accuracy"]
         ta = acc[v].get("turn_horizon_accuracy") or [float("nan")]
         lines.append(f"| {v} | {100 * np.mean(a):.1f}% | {100 * a[0]:.1f}% | {100 * a[min(5, len(a) - 1)]:.1f}% | {100 * a[-1]:.1f}% | "
-                     f"{100 * np.nanmean(ta):.1f}% | {'yes' if all(x > m for x, m in zip(a, majority)) else 'no'} |")
+                     f"{100 * np.nanmean(ta):.1f}% | {'yes' if all(x > m for x, m in zip(a, majority)) else 'no'} | {acc[v]['step']:,} |")
     lines.append(f"| majority class | {100 * np.mean(majority):.1f}% | {100 * majority[0]:.1f}% | {100 * majority[min(5, len(majority) - 1)]:.1f}% | "
-                 f"{100 * majority[-1]:.1f}% | | |")
+                 f"{100 * majority[-1]:.1f}% | | | |")
     lines += ["", "![per-horizon accuracy](horizon_accuracy.png)", "", "![terrain shares, test](terrain_shares_test.png)",
               "![terrain shares, train](terrain_shares_train.png)", "", "![fusion in test](eval/trajectories-fusion-test.png)", ""]
     lines += ["Every number above comes from the files under this folder: `eval/*.json` (each episode, and a drive log per episode "

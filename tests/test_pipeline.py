@@ -1,0 +1,60 @@
+"""The whole pipeline as its users run it: `offroad reproduce` (every stage, the report, a rerun
+that continues where the state file says) and `offroad demo` (the README's main command), on
+minimal sizes. The full-size runs are the ones the closing numbers come from."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+
+from conftest import offroad_cmd
+
+from tools.log.summary import episode_return
+
+
+def run(*args, timeout=900):
+    return subprocess.run(offroad_cmd(*args), capture_output=True, text=True, timeout=timeout)
+
+
+def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
+    out = tmp_path / "smoke"
+    r = run("reproduce", "--out", str(out), "--profile", "smoke")
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    report = (out / "report.md").read_text()
+    assert "Table I" in report and "| test (paper) |" in report and "majority class" in report
+    for png in ("horizon_accuracy.png", "terrain_shares_test.png", "terrain_shares_train.png", "eval/trajectories-fusion-test.png"):
+        assert (out / png).read_bytes()[:4] == b"\x89PNG", png
+    for v in ("fusion", "ground", "air"):
+        assert (out / "models" / f"{v}.onnx").stat().st_size > 100_000
+        best = json.loads((out / "runs" / v / "val_accuracy.json").read_text())["best"]
+        assert best["step"] in (10, 20) and f"| {v} |" in report
+    # each episode's return recomputed from its drive log (the evaluation issue's point 4)
+    for f in (out / "eval").glob("*.json"):
+        for ep in json.loads(f.read_text())["episodes"]:
+            assert episode_return(ep["log"], 4)["return"] == ep["return"], (f, ep["episode"])
+    # a rerun does only what the state file lacks
+    state = json.loads((out / "state.json").read_text())
+    del state["done"]["eval-random-test"], state["done"]["report"]
+    (out / "state.json").write_text(json.dumps(state))
+    r = run("reproduce", "--out", str(out), "--profile", "smoke")
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert "[reproduce] train-fusion: done already" in r.stdout and "[reproduce] eval-random-test ..." in r.stdout
+    assert "[reproduce] eval-fusion-test: done already" in r.stdout and (out / "report.md").exists()
+    # and a folder that holds another profile's run is refused before any work
+    r = run("reproduce", "--out", str(out), "--profile", "small", timeout=60)
+    assert r.returncode == 2 and "holds a 'smoke' run" in r.stderr
+
+
+def test_demo_end_to_end(tmp_path):
+    out = tmp_path / "demo"
+    r = run("demo", "--out", str(out), "--samples", "900", "--train-steps", "20", "--episodes", "1", "--episode-s", "6", "--k", "32")
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    assert "5/5 writing the report" in r.stdout
+    summary = json.loads((out / "summary.json").read_text())
+    assert set(summary["returns"]) == {"fusion", "random"} and summary["max_return_per_episode"] == 3 * 36
+    assert len(summary["validation_accuracy"]["per_step"]) == 12
+    for png in ("trajectories.png", "terrain_shares.png"):
+        assert (out / png).read_bytes()[:4] == b"\x89PNG", png
+    assert "| fusion |" in (out / "report.md").read_text()
+    ep = json.loads((out / "eval" / "fusion.json").read_text())["episodes"][0]
+    assert episode_return(ep["log"], 4)["return"] == ep["return"]
