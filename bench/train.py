@@ -50,12 +50,13 @@ def main() -> int:
     with tempfile.TemporaryDirectory() as d:
         data = args.data
         if data is None:
+            from onboard.recorder.drivelog import find_drives
             from trainer.collect import CollectConfig, collect
             from trainer.label import LabelConfig, label_drives
 
             data = f"{d}/data"
             collect(CollectConfig(samples=3000, out=data), progress_bar=False)
-            label_drives(sorted(str(p) for p in Path(data, "drives").glob("w*")), LabelConfig(), progress=False)
+            label_drives([str(p) for p in find_drives(data)], LabelConfig(), progress=False)
         in_process = measure(data, Path(d) / "run0", args.steps, 0, args.variant)
         one_worker = measure(data, Path(d) / "run1", args.steps, 1, args.variant)
     result = {

@@ -57,6 +57,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.model:
         model = Path(args.model)
     else:
+        from onboard.recorder.drivelog import find_drives
         from trainer import export as ex_mod
         from trainer import train as tr_mod
         from trainer.label import LabelConfig, label_drives
@@ -71,7 +72,7 @@ def main(argv: list[str] | None = None) -> int:
         say(f"   {col['samples']} samples in {col['episodes']} episodes")
         say("2/5 labelling from the IMU and Lidar")
         t = time.monotonic()
-        rep = label_drives(sorted(str(p) for p in (data / "drives").glob("w*")), LabelConfig(), out / "labels")
+        rep = label_drives([str(p) for p in find_drives(data)], LabelConfig(), out / "labels")
         timings["label_s"] = round(time.monotonic() - t, 1)
         if rep.agreement:
             say(f"   labels agree with the emulator's truth on {100 * rep.agreement['non_obstacle_agreement']:.1f}% of steps")

@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from onboard.recorder.drivelog import DriveLog, DriveLogError
+from onboard.recorder.drivelog import DriveLog, DriveLogError, find_drives
 from onboard.recorder.store import KIND_AERIAL, StoreError
 from protocol.peripheral import CAMERA_META, KIND_CAMERA
 from trainer.batch import DatasetInfo
@@ -42,13 +42,6 @@ class DatasetConfig:
     turn_deg: float = 45.0  # a window "turns" when the heading changes this much over its horizon
     views: tuple[str, ...] = ("ground", "aerial")
     image_hw: tuple[int, int] = (72, 128)
-
-
-def _drive_folders(root: Path) -> list[Path]:
-    if (root / "meta.json").exists():
-        return [root]
-    found = sorted(p.parent for p in root.glob("*/meta.json")) + sorted(p.parent for p in root.glob("drives/*/meta.json"))
-    return sorted(set(found))
 
 
 def _hash(name: str) -> str:
@@ -177,8 +170,8 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
 
     cfg = cfg or DatasetConfig()
     root = Path(root)
-    folders = [f for f in _drive_folders(root) if (f / LABELS).exists()]
-    unlabelled = [str(f) for f in _drive_folders(root) if not (f / LABELS).exists()]
+    folders = [f for f in find_drives(root) if (f / LABELS).exists()]
+    unlabelled = [str(f) for f in find_drives(root) if not (f / LABELS).exists()]
     if not folders:
         raise DriveLogError(f"no labelled drive logs under {root} (run offroad label first)")
     classes = tuple(str(c) for c in np.load(folders[0] / LABELS)["classes"])

@@ -306,18 +306,9 @@ def _world_background(ax, world, map_dir: str | None) -> None:
     extent = (world.east_min_m, world.east_max_m, world.north_min_m, world.north_max_m)
     if map_dir:
         try:
-            import cv2
+            from tools.log.plots import map_background
 
-            from onboard.aerial import load_map
-
-            amap = load_map(map_dir).in_frame(world.home)
-            res = 0.25
-            h = int((world.north_max_m - world.north_min_m) / res)
-            w = int((world.east_max_m - world.east_min_m) / res)
-            # Pixel (col, row) of the plot -> NED -> map pixel, one warp.
-            m = np.array([[0.0, -res, world.north_max_m - res / 2], [res, 0.0, world.east_min_m + res / 2]])
-            full = np.vstack([amap.ned_to_pixel, [0, 0, 1]]) @ np.vstack([m, [0, 0, 1]])
-            img = cv2.warpAffine(amap.image[..., :3], full[:2], (w, h), flags=cv2.INTER_AREA | cv2.WARP_INVERSE_MAP)
+            img, extent, _ = map_background(map_dir, (world.home.lat_deg, world.home.lon_deg), extent, max_px=720)
             ax.imshow(img, extent=extent, interpolation="bilinear")
             return
         except Exception:

@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from onboard.obstacles import StopConfig, VehicleGeometry, distance_along_path, points_in_vehicle_frame
-from onboard.recorder.drivelog import DriveLog, DriveLogError, write_json_atomic
+from onboard.recorder.drivelog import DriveLog, DriveLogError, find_drives, write_json_atomic
 
 LABELS = "labels.npz"
 SIM_CLASSES = ("smooth", "medium", "rough", "obstacle")
@@ -329,10 +329,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--every-m", type=float, default=0.35)
     ap.add_argument("--report", default=None, help="folder for the report (JSON, PNG) [first drive's parent]")
     args = ap.parse_args(argv)
-    folders = []
-    for d in args.drives:
-        p = Path(d)
-        folders += sorted(str(q.parent) for q in p.glob("*/meta.json")) if not (p / "meta.json").exists() else [str(p)]
+    folders = [str(f) for d in args.drives for f in find_drives(d)]
     if not folders:
         print("offroad label: no drive logs found in " + " ".join(args.drives), file=sys.stderr)
         return 2

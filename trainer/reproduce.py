@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from onboard.recorder.drivelog import write_json_atomic
+from onboard.recorder.drivelog import find_drives, write_json_atomic
 
 VARIANTS = ("fusion", "ground", "air")
 POLICIES = VARIANTS + ("random",)
@@ -107,7 +107,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1) -> Path:
                                   map_dir=str(maps["train"])))
         st.mark("collect", {"samples": s["samples"], "episodes": s["episodes"], "wall_s": s["wall_s"]})
     if stage("label"):
-        rep = label_drives(sorted(str(p) for p in (data / "drives").glob("w*")), LabelConfig(), out / "labels")
+        rep = label_drives([str(p) for p in find_drives(data)], LabelConfig(), out / "labels")
         st.mark("label", {"agreement": rep.agreement, "samples": rep.samples})
     if stage("dataset"):
         tr, va, info = open_dataset(data)

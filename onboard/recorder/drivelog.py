@@ -50,6 +50,15 @@ def _versions() -> dict:
     return out
 
 
+def find_drives(root: str | Path) -> list[Path]:
+    """The drive logs at `root`: the folder itself when it is one, else those directly inside it
+    and inside its `drives/` (where `offroad collect` writes them), sorted."""
+    root = Path(root)
+    if (root / META).exists():
+        return [root]
+    return sorted({p.parent for pattern in (f"*/{META}", f"drives/*/{META}") for p in root.glob(pattern)})
+
+
 def write_json_atomic(path: Path, data: dict) -> None:
     tmp = path.with_suffix(path.suffix + ".tmp")
     tmp.write_text(json.dumps(data, indent=2, default=str) + "\n")
