@@ -35,7 +35,7 @@ def test_random_and_model_episodes_and_their_returns_from_the_logs(tmp_path, mod
               "--json", str(tmp_path / "random2.json"), "--logs", str(tmp_path / "logs2"))
     assert out.returncode == 0, out.stderr
     one, two = (json.loads((tmp_path / f).read_text())["episodes"] for f in ("random.json", "random2.json"))
-    assert [(e["return"], e["steps"], e["collided"]) for e in one] == [(e["return"], e["steps"], e["collided"]) for e in two]
+    assert [(e["return"], e["steps"], e["collided"], e["track"]) for e in one] == [(e["return"], e["steps"], e["collided"], e["track"]) for e in two]
     assert (tmp_path / "plots" / "trajectories-random-test.png").stat().st_size > 10_000
     assert (tmp_path / "plots" / "shares-fusion-test.png").exists()
 

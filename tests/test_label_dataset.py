@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 from conftest import offroad_cmd
 
+from onboard.recorder.drivelog import find_drives
 from protocol.tlog import TlogWriter, read_tlog
 from trainer.dataset import open_dataset
 from trainer.label import LabelConfig, LabelError, extract
@@ -33,7 +34,7 @@ def label(*drives, report=None):
 def test_collection_records_whole_episodes(data):
     summary = json.loads((data / "collect.json").read_text())
     assert summary["samples"] == 1500
-    drives = sorted((data / "drives").glob("w*"))
+    drives = find_drives(data)
     assert len(drives) == summary["episodes"] >= 1
     meta = json.loads((drives[0] / "meta.json").read_text())
     assert meta["source"] == "sim" and meta["policy"] == "explore" and "ended_unix_s" in meta
@@ -54,7 +55,7 @@ def test_labels_agree_with_the_truth(data, tmp_path):
 
 
 def test_a_log_without_60hz_imu_is_refused_with_the_reason(data, tmp_path):
-    src = sorted((data / "drives").glob("w*"))[0]
+    src = find_drives(data)[0]
     dst = tmp_path / "slow-imu"
     shutil.copytree(src, dst)
     keep, n = [], 0
@@ -72,7 +73,7 @@ def test_a_log_without_60hz_imu_is_refused_with_the_reason(data, tmp_path):
 
 
 def test_truncated_and_corrupt_drives(data, tmp_path):
-    drives = sorted((data / "drives").glob("w*"))
+    drives = find_drives(data)
     work = tmp_path / "drives"
     for d in drives:
         shutil.copytree(d, work / d.name)

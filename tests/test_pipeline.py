@@ -27,7 +27,8 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
     for v in ("fusion", "ground", "air"):
         assert (out / "models" / f"{v}.onnx").stat().st_size > 100_000
         best = json.loads((out / "runs" / v / "val_accuracy.json").read_text())["best"]
-        assert best["step"] in (10, 20) and f"| {v} |" in report
+        row = next(line for line in report.splitlines() if line.startswith(f"| {v} | ") and "%" in line)
+        assert row.endswith(f"| {best['step']:,} |"), row  # the report's accuracy is the exported checkpoint's
     # each episode's return recomputed from its drive log (the evaluation issue's point 4)
     for f in (out / "eval").glob("*.json"):
         for ep in json.loads(f.read_text())["episodes"]:

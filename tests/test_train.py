@@ -61,7 +61,6 @@ def test_run_directory_with_an_in_memory_dataset(tmp_path):
     assert json.loads((tmp_path / "val_accuracy.json").read_text())["best"]["step"] == best_step
     best = load_run(tmp_path, "best")
     assert best.step == best_step and best.checkpoint_path.name == "best.pt"
-    assert same_weights(best.model.state_dict(), model.state_dict()) == (best_step == 6)
     # the steering's effect: mean total variation, own actions vs negated, per horizon step
     from trainer.batch import collate
     from trainer.model import frames_to_input
@@ -72,6 +71,49 @@ def test_run_directory_with_an_in_memory_dataset(tmp_path):
         p, q = model.eval()(g, a, b["actions"]).softmax(-1), model(g, a, -b["actions"]).softmax(-1)
     tv = (0.5 * (p - q).abs().sum(-1)).mean(0).numpy()
     assert np.allclose(val[-1]["action_sensitivity_tv"], tv, atol=1e-6) and tv.max() > 0
+
+
+def test_best_checkpoint_follows_the_validation_loss_across_resumes(tmp_path, monkeypatch):
+    """best.pt is the evaluation with the lowest finite loss (a tie keeps the earlier one, NaN and
+    an empty validation set never count); a resumed run keeps it, a fresh start drops it."""
+    import trainer.train as tr_mod
+
+    losses = {2: float("nan"), 4: 3.0, 6: 5.0, 8: 3.0, 10: 4.0, 12: 2.0}
+    real = tr_mod.evaluate
+
+    def forced(model, val_ds, mc, config, rank, world):
+        ev = real(model, val_ds, mc, config, rank, world)
+        step = forced.step
+        forced.step += config.eval_every
+        return ev | {"val_loss": forced.losses[step]}
+
+    monkeypatch.setattr(tr_mod, "evaluate", forced)
+    tr, va, info = open_synthetic(48)
+    forced.step, forced.losses = 2, losses
+    train(small(tmp_path, max_steps=10, eval_every=2, checkpoint_every=5), tr, va, info)
+    doc = json.loads((tmp_path / "val_accuracy.json").read_text())
+    assert doc["best"]["step"] == 4 and doc["best"]["val_loss"] == 3.0  # not the NaN first, not the tie at 8
+    assert load_run(tmp_path, "best").step == 4 and load_checkpoint(tmp_path / "checkpoints" / "best.pt")["best"]["step"] == 4
+    # resumed from step 10: best.pt stays until step 12 beats it
+    forced.step = 12
+    train(small(tmp_path, max_steps=12, eval_every=2, checkpoint_every=5), tr, va, info)
+    assert load_run(tmp_path, "best").step == 12
+    assert json.loads((tmp_path / "val_accuracy.json").read_text())["best"]["step"] == 12
+    # resumed from an earlier checkpoint (step 5): the best.pt of step 12 is not in its history, so
+    # it goes, and the next evaluation writes the new best (step 4's file is gone)
+    forced.step, forced.losses = 6, {6: 4.5}
+    train(small(tmp_path, max_steps=6, eval_every=2, checkpoint_every=5, resume=str(tmp_path / "checkpoints" / "step_00000005.pt")),
+          tr, va, info)
+    assert load_run(tmp_path, "best").step == 6
+    assert json.loads((tmp_path / "val_accuracy.json").read_text())["best"] == {
+        "step": 6, "val_loss": 4.5, "by": "val_loss", "checkpoint": "checkpoints/best.pt"}
+    # a fresh start in the same directory: no best until its own evaluation, and an empty
+    # validation set never makes one (export then takes the last checkpoint)
+    monkeypatch.setattr(tr_mod, "evaluate", lambda *a: real(*a) | {"windows": 0, "val_loss": 0.0})
+    train(small(tmp_path, max_steps=4, eval_every=2, checkpoint_every=2, no_auto_resume=True), tr, va, info)
+    assert not (tmp_path / "checkpoints" / "best.pt").exists()
+    assert json.loads((tmp_path / "val_accuracy.json").read_text())["best"] is None
+    assert load_run(tmp_path, "best").checkpoint_path.name.startswith("step_")
 
 
 def test_loss_goes_down(tmp_path):

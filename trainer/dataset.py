@@ -170,8 +170,9 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
 
     cfg = cfg or DatasetConfig()
     root = Path(root)
-    folders = [f for f in find_drives(root) if (f / LABELS).exists()]
-    unlabelled = [str(f) for f in find_drives(root) if not (f / LABELS).exists()]
+    drives = find_drives(root)
+    folders = [f for f in drives if (f / LABELS).exists()]
+    unlabelled = [str(f) for f in drives if not (f / LABELS).exists()]
     if not folders:
         raise DriveLogError(f"no labelled drive logs under {root} (run offroad label first)")
     classes = tuple(str(c) for c in np.load(folders[0] / LABELS)["classes"])

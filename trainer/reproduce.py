@@ -41,7 +41,7 @@ class Profile:
     k: int
     parity_windows: int
     collect_workers: int = 2
-    eval_workers: int = 2  # one per core; episodes are independent and in lockstep, so the count changes no number
+    eval_workers: int = 2  # one per core: each episode is seeded by its number and runs in lockstep
 
 
 PROFILES = {
@@ -171,7 +171,7 @@ def exported_evaluation(run: Path) -> dict:
     validation loss; the newest entry for a run from before best.pt)."""
     doc = json.loads((run / "val_accuracy.json").read_text())
     by_step = {e["step"]: e for e in doc["evaluations"]}
-    return by_step.get(doc.get("best", {}).get("step"), doc["evaluations"][-1])
+    return by_step.get((doc.get("best") or {}).get("step"), doc["evaluations"][-1])
 
 
 def write_report(out: Path, profile_name: str, prof: Profile) -> Path:

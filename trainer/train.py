@@ -15,7 +15,9 @@ from __future__ import annotations
 import argparse
 import csv
 import dataclasses
+import io
 import json
+import math
 import os
 import random
 import sys
@@ -111,7 +113,12 @@ def checkpoint_paths(run_dir: str | Path) -> list[Path]:
 
 
 def load_checkpoint(path: str | Path) -> dict:
-    ck = torch.load(path, map_location="cpu", weights_only=False)
+    try:
+        ck = torch.load(path, map_location="cpu", weights_only=False)
+    except FileNotFoundError:
+        raise
+    except Exception as e:  # noqa: BLE001 - a torn or foreign file: one clear error type for the callers
+        raise ValueError(f"{path}: unreadable checkpoint ({type(e).__name__}: {e})") from e
     if not isinstance(ck, dict) or ck.get("format") != CHECKPOINT_FORMAT:
         raise ValueError(f"{path}: not an offroad checkpoint (format {ck.get('format') if isinstance(ck, dict) else '?'})")
     return ck
@@ -159,8 +166,9 @@ def load_run(run_dir: str | Path, checkpoint: str | Path | None = None) -> RunIn
     if checkpoint == "best" and best_checkpoint_path(run_dir).exists():
         checkpoint = best_checkpoint_path(run_dir)
     elif checkpoint == "best":
-        print(f"train: {run_dir} has no best.pt (a run from before validation selected one); using its last checkpoint",
-              file=sys.stderr)
+        if checkpoint_paths(run_dir):
+            print(f"train: {run_dir} has no best.pt (no validation pass has saved one); using its last checkpoint",
+                  file=sys.stderr)
         checkpoint = None
     if checkpoint == "last":
         checkpoint = None
@@ -221,16 +229,40 @@ class Metrics:
             self.tb.close()
 
 
-def best_evaluation_index(history: list[dict]) -> int:
-    """The evaluation whose checkpoint is best.pt: the lowest validation loss, the earliest on a tie."""
-    return min(range(len(history)), key=lambda i: (history[i]["val_loss"], i))
+def improves(ev: dict, best: dict | None) -> bool:
+    """Whether an evaluation replaces best.pt: a finite loss over some windows, lower than the
+    best one's (the earlier evaluation keeps a tie)."""
+    loss = ev["val_loss"]
+    return ev["windows"] > 0 and math.isfinite(loss) and (best is None or loss < best["val_loss"])
 
 
-def write_val_accuracy(run_dir: Path, history: list[dict]) -> None:
-    """val_accuracy.json (every evaluation, and which one best.pt holds) and val_accuracy.png
-    (accuracy per horizon step at the last evaluation)."""
-    best = history[best_evaluation_index(history)]
-    doc = {"evaluations": history, "best": {"step": best["step"], "by": "val_loss", "checkpoint": "checkpoints/best.pt"}}
+def _best_on_resume(run_dir: Path, ck: dict | None, step: int, dataset_hash: str) -> dict | None:
+    """What best.pt holds, checked against the checkpoint the run resumes from; a best.pt that
+    does not belong to this run's history (another run, a later step, a fresh start) is removed
+    so that the next evaluation writes one."""
+    path = best_checkpoint_path(run_dir)
+    best = None if ck is None else ck.get("best")
+    if not path.exists():
+        return None
+    try:
+        on_disk = load_checkpoint(path)
+    except ValueError:
+        on_disk = None
+    history = {} if ck is None else {e["step"]: e for e in ck.get("val_history", [])}
+    if on_disk is not None and ck is not None and on_disk["dataset_hash"] == dataset_hash and on_disk["step"] <= step:
+        s = on_disk["step"]
+        if best is not None and on_disk.get("best") == best:
+            return best
+        if best is None and "best" not in ck and s in history:  # a checkpoint from before the "best" entry
+            return {"step": s, "val_loss": history[s]["val_loss"]}
+    path.unlink()
+    return None
+
+
+def write_val_accuracy(run_dir: Path, history: list[dict], best: dict | None = None) -> None:
+    """val_accuracy.json (every evaluation, and the step and loss of the one best.pt holds) and
+    val_accuracy.png (accuracy per horizon step at the last evaluation)."""
+    doc = {"evaluations": history, "best": None if best is None else {**best, "by": "val_loss", "checkpoint": "checkpoints/best.pt"}}
     _atomic_write(run_dir / "val_accuracy.json", lambda f: f.write(json.dumps(doc, indent=1).encode()))
     try:
         import matplotlib
@@ -259,8 +291,6 @@ def write_val_accuracy(run_dir: Path, history: list[dict]) -> None:
 
 
 def _png(fig) -> bytes:
-    import io
-
     b = io.BytesIO()
     fig.savefig(b, format="png", dpi=100)
     return b.getvalue()
@@ -397,6 +427,11 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
         _set_rng_state(states[rank] if rank < len(states) else states[0])
         if main_proc:
             print(f"train: resumed from {path} at step {step}", file=sys.stderr)
+    best = _best_on_resume(run_dir, None if found is None else found[1], step, info.dataset_hash) if main_proc else None
+    if world > 1:
+        shared = [best]
+        dist.broadcast_object_list(shared, src=0)  # every rank must agree on when best.pt is written
+        best = shared[0]
     if main_proc:
         _atomic_write(run_dir / "config.json", lambda f: f.write(json.dumps(
             {"train": config.to_dict(), "model": mc.to_dict(), "dataset": info.to_dict(), "world_size": world}, indent=2).encode()))
@@ -411,7 +446,7 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     if steps_per_epoch == 0:
         raise ValueError(f"{len(train_ds)} training windows are too few for batch {config.batch_size} x {world} processes")
 
-    def save_checkpoint(best: bool = False) -> None:
+    def save_checkpoint(regular: bool, as_best: bool) -> None:
         states = [None] * world
         if world > 1:
             dist.all_gather_object(states, _rng_state())
@@ -421,11 +456,13 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
             ck = {"format": CHECKPOINT_FORMAT, "step": step, "epoch": epoch, "batch_in_epoch": batch_in_epoch,
                   "model": model.state_dict(), "optimizer": optimizer.state_dict(), "rng": states,
                   "model_config": mc.to_dict(), "train_config": config.to_dict(), "dataset_hash": info.dataset_hash,
-                  "class_names": list(mc.class_names), "val_history": val_history, "world_size": world}
-            if best:
-                _atomic_write(best_checkpoint_path(run_dir), lambda f: torch.save(ck, f))
-            else:
-                _atomic_write(run_dir / "checkpoints" / f"step_{step:08d}.pt", lambda f: torch.save(ck, f))
+                  "class_names": list(mc.class_names), "val_history": val_history, "best": best, "world_size": world}
+            buf = io.BytesIO()
+            torch.save(ck, buf)  # once, for one or both files
+            if as_best:
+                _atomic_write(best_checkpoint_path(run_dir), lambda f: f.write(buf.getbuffer()))
+            if regular:
+                _atomic_write(run_dir / "checkpoints" / f"step_{step:08d}.pt", lambda f: f.write(buf.getbuffer()))
                 for old in checkpoint_paths(run_dir)[:-config.keep_checkpoints]:
                     old.unlink(missing_ok=True)
         if world > 1:
@@ -471,24 +508,28 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
                 if progress is not None:
                     progress.update(1)
                     progress.set_postfix(loss=f"{loss.item():.3f}")
+            evaluated = new_best = False
             if step % config.eval_every == 0 or step == config.max_steps:
-                ev = evaluate(model, val_ds, mc, config, rank, world)
+                evaluated = True
+                ev = evaluate(model, val_ds, mc, config, rank, world)  # the same numbers on every rank (all_reduce)
                 ev |= {"step": step, "variant": mc.variant}
                 val_history.append(ev)
                 # Keep the model as of its lowest validation loss: a long run over-fits (9,000
                 # samples did within 2,500 steps) and export takes this one by default.
-                if best_evaluation_index(val_history) == len(val_history) - 1:
-                    save_checkpoint(best=True)
+                if improves(ev, best):
+                    best, new_best = {"step": step, "val_loss": ev["val_loss"]}, True
                 if main_proc:
                     row |= {"val_loss": ev["val_loss"], "val_accuracy": ev["val_accuracy"]}
-                    write_val_accuracy(run_dir, val_history)
             if main_proc:
                 now = time.time()
                 row["steps_per_s"] = round((step - steps_last) / max(now - t_last, 1e-9), 3)
                 t_last, steps_last = now, step
                 metrics.log(row)
-            if step % config.checkpoint_every == 0 or step == config.max_steps:
-                save_checkpoint()
+            regular = step % config.checkpoint_every == 0 or step == config.max_steps
+            if regular or new_best:
+                save_checkpoint(regular, new_best)
+            if main_proc and evaluated:
+                write_val_accuracy(run_dir, val_history, best)  # after best.pt, so the file names what is on disk
             if step >= config.max_steps:
                 break
             t_fetch = time.perf_counter()  # evaluation and checkpoints above are not the loader's wait
