@@ -367,6 +367,18 @@ def evaluate(model: TerrainModel, val_ds, mc: ModelConfig, config: TrainConfig, 
 
 # ---------------------------------------------------------------- training
 
+def flush_denormals() -> None:
+    """Treat denormal floats as zero on the CPU. As a run goes on, Adam's moments and the
+    gradients drift into denormal range, which x86 computes in microcode: by step 10,000 of the
+    paper profile a step took 3.4x longer (0.53 s against 0.16 s on one thread, same weights).
+    The mode is per thread and intra-op threads copy it when they start, so it is set at import
+    too, before the first parallel operation creates them."""
+    torch.set_flush_denormal(True)
+
+
+flush_denormals()
+
+
 def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     """Train (or resume) in config.run_dir. Runs under torchrun when WORLD_SIZE > 1. Returns the model."""
     # --- processes: torchrun sets WORLD_SIZE / RANK; gloo runs DDP on CPU
@@ -378,6 +390,7 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     main_proc = rank == 0
     if config.torch_threads:
         torch.set_num_threads(config.torch_threads)
+    flush_denormals()
 
     # --- the model's configuration comes from the dataset (classes, horizon, history)
     info = DatasetInfo.coerce(info)
