@@ -51,7 +51,8 @@ PROFILES = {
     # Everything scaled down to fit 45 minutes on 2 cores (measured: 18 minutes). 9,000 samples
     # over-fitted: ground's validation accuracy peaked at 1,500 steps and fell by 5 points by
     # 2,500. 40,000 samples and 8,000 steps learn more (fusion 73.8% at 5,500 steps against
-    # 66.1% at 4,000 here) but take about an hour, most of it in the validation passes.
+    # 66.1% at 4,000 here); that run took about an hour, but most of it was the slowdown that
+    # denormal floats caused before training flushed them (steps 3x slower late in a run).
     "small": Profile(samples=20_000, train_steps=4_000, eval_every=500, episodes=10, episode_s=60.0, k=512, parity_windows=200),
     # Every stage and the report on minimal sizes, to check the pipeline (the test suite runs it).
     "smoke": Profile(samples=900, train_steps=20, eval_every=10, episodes=1, episode_s=6.0, k=32, parity_windows=8, eval_workers=1),
