@@ -56,7 +56,7 @@ def main() -> int:
 
             data = f"{d}/data"
             collect(CollectConfig(samples=3000, out=data), progress_bar=False)
-            label_drives([str(p) for p in find_drives(data)], LabelConfig(), progress=False)
+            label_drives(find_drives(data), LabelConfig(), progress=False)
         in_process = measure(data, Path(d) / "run0", args.steps, 0, args.variant)
         one_worker = measure(data, Path(d) / "run1", args.steps, 1, args.variant)
     result = {

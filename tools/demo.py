@@ -72,7 +72,7 @@ def main(argv: list[str] | None = None) -> int:
         say(f"   {col['samples']} samples in {col['episodes']} episodes")
         say("2/5 labelling from the IMU and Lidar")
         t = time.monotonic()
-        rep = label_drives([str(p) for p in find_drives(data)], LabelConfig(), out / "labels")
+        rep = label_drives(find_drives(data), LabelConfig(), out / "labels")
         timings["label_s"] = round(time.monotonic() - t, 1)
         if rep.agreement:
             say(f"   labels agree with the emulator's truth on {100 * rep.agreement['non_obstacle_agreement']:.1f}% of steps")
@@ -93,7 +93,7 @@ def main(argv: list[str] | None = None) -> int:
             print("offroad demo: export failed", file=sys.stderr)
             return 1
         timings["train_s"] = round(time.monotonic() - t, 1)
-        from trainer.reproduce import exported_evaluation
+        from trainer.train import exported_evaluation
 
         train_info = exported_evaluation(run)
     from trainer.evaluate import EvalConfig, evaluate, plot_shares, plot_trajectories

@@ -249,14 +249,14 @@ def agreement(samples: list[DriveSamples], labels: list[np.ndarray], cfg: LabelC
     }
 
 
-def label_drives(folders: list[str], cfg: LabelConfig, report_dir: Path | None = None, progress: bool = True) -> LabelReport:
+def label_drives(folders: list[str | Path], cfg: LabelConfig, report_dir: Path | None = None, progress: bool = True) -> LabelReport:
     from tqdm import tqdm
 
     samples, names, skipped = [], [], []
     for f in tqdm(folders, desc="reading drives", unit="drive", disable=not progress):
         try:
             samples.append(extract(f, cfg))
-            names.append(f)
+            names.append(str(f))
         except (LabelError, DriveLogError, OSError, ValueError) as e:
             skipped.append({"drive": str(f), "reason": str(e)})
     if not samples:

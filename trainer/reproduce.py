@@ -108,7 +108,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1) -> Path:
                                   map_dir=str(maps["train"])))
         st.mark("collect", {"samples": s["samples"], "episodes": s["episodes"], "wall_s": s["wall_s"]})
     if stage("label"):
-        rep = label_drives([str(p) for p in find_drives(data)], LabelConfig(), out / "labels")
+        rep = label_drives(find_drives(data), LabelConfig(), out / "labels")
         st.mark("label", {"agreement": rep.agreement, "samples": rep.samples})
     if stage("dataset"):
         tr, va, info = open_dataset(data)
@@ -167,14 +167,6 @@ def _majority_rate(out: Path) -> list[float]:
     return [float(np.bincount(labels[:, i]).max() / len(labels)) for i in range(h)]
 
 
-def exported_evaluation(run: Path) -> dict:
-    """The validation entry of the checkpoint that export takes by default (best.pt: the lowest
-    validation loss; the newest entry for a run from before best.pt)."""
-    doc = json.loads((run / "val_accuracy.json").read_text())
-    by_step = {e["step"]: e for e in doc["evaluations"]}
-    return by_step.get((doc.get("best") or {}).get("step"), doc["evaluations"][-1])
-
-
 def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     import matplotlib
 
@@ -182,6 +174,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     import matplotlib.pyplot as plt
 
     from trainer.evaluate import PAPER_TABLE_I, PAPER_TEST_SHARES, plot_shares
+    from trainer.train import exported_evaluation
 
     results = {(p, w): json.loads((out / "eval" / f"{p}-{w}.json").read_text()) for p in POLICIES for w in WORLDS}
     acc = {v: exported_evaluation(out / "runs" / v) for v in VARIANTS}

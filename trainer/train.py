@@ -165,12 +165,10 @@ def load_run(run_dir: str | Path, checkpoint: str | Path | None = None) -> RunIn
     run_dir = Path(run_dir)
     if checkpoint == "best" and best_checkpoint_path(run_dir).exists():
         checkpoint = best_checkpoint_path(run_dir)
-    elif checkpoint == "best":
-        if checkpoint_paths(run_dir):
+    elif checkpoint in ("best", "last"):
+        if checkpoint == "best" and checkpoint_paths(run_dir):
             print(f"train: {run_dir} has no best.pt (no validation pass has saved one); using its last checkpoint",
                   file=sys.stderr)
-        checkpoint = None
-    if checkpoint == "last":
         checkpoint = None
     if checkpoint is not None:
         path, ck = Path(checkpoint), load_checkpoint(checkpoint)
@@ -288,6 +286,14 @@ def write_val_accuracy(run_dir: Path, history: list[dict], best: dict | None = N
     buf = _png(fig)
     plt.close(fig)
     _atomic_write(run_dir / "val_accuracy.png", lambda f: f.write(buf))
+
+
+def exported_evaluation(run: str | Path) -> dict:
+    """The validation entry of the checkpoint that export takes by default (best.pt: the lowest
+    validation loss; the newest entry for a run from before best.pt)."""
+    doc = json.loads((Path(run) / "val_accuracy.json").read_text())
+    by_step = {e["step"]: e for e in doc["evaluations"]}
+    return by_step.get((doc.get("best") or {}).get("step"), doc["evaluations"][-1])
 
 
 def _png(fig) -> bytes:
