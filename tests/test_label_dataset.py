@@ -106,6 +106,27 @@ def test_windows_split_by_drive_and_named_by_hash(data):
     assert np.abs(item["actions"]).max() <= 1.0
     again = open_dataset(data, progress=False)[2]
     assert again.dataset_hash == info.dataset_hash
+    # hidden: whether the window's path runs through tall grass or under canopy, from the truth
+    # the emulator sent (OFFROAD_TRUTH at or after each sample's time)
+    from onboard.recorder.drivelog import DriveLog
+
+    seen = set()
+    for ds in (train, val):
+        for d, dw in enumerate(ds.drives):
+            lab, log = np.load(dw.folder / "labels.npz"), DriveLog(dw.folder)
+            times = lab["time_us"][(lab["frame_index"] >= 0) & (lab["frame_index"] < len(log.frames()))]
+            msgs = [m for _, m in log.messages({"OFFROAD_TRUTH"})]
+            log.close()
+            tt = np.array([m.time_usec for m in msgs])
+            flags = np.array([m.flags for m in msgs])[np.clip(np.searchsorted(tt, times), 0, len(tt) - 1)]
+            bits = ((flags & 2) > 0) * 1 | ((flags & 4) > 0) * 2
+            for n in np.flatnonzero(ds.index[:, 0] == d)[::7]:
+                j = ds.index[n, 1]
+                want = int(np.bitwise_or.reduce(bits[j + 1 : j + 13]))
+                assert ds[int(n)]["hidden"] == want
+                seen.add(want)
+    print("hidden values seen", sorted(seen))
+    assert 0 in seen and len(seen) > 1
     # The labels name the dataset: relabelling with another class list is another dataset.
     assert label(data / "drives", "--classes", "smooth,medium,rough,obstacle").returncode == 0
     assert open_dataset(data, progress=False)[2].dataset_hash == info.dataset_hash

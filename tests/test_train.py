@@ -40,7 +40,9 @@ def max_diff(a: dict, b: dict) -> float:
 
 def test_run_directory_with_an_in_memory_dataset(tmp_path):
     tr, va, info = open_synthetic(48)
-    train_ds, val_ds = ListWindows([tr[i] for i in range(len(tr))]), ListWindows([va[i] for i in range(len(va))])
+    # what hides each validation window's path: none, grass, canopy, both, and unknown (-1)
+    hidden = [(-1, 0, 1, 2, 3)[i % 5] for i in range(len(va))]
+    train_ds, val_ds = ListWindows([tr[i] for i in range(len(tr))]), ListWindows([{**va[i], "hidden": hidden[i]} for i in range(len(va))])
     model = train(small(tmp_path, max_steps=6, keep_checkpoints=1), train_ds, val_ds, info.to_dict())  # info as a plain dict
     cfg = json.loads((tmp_path / "config.json").read_text())
     assert cfg["model"]["class_names"] == list(info.class_names) and cfg["dataset"]["dataset_hash"] == info.dataset_hash
@@ -71,6 +73,17 @@ def test_run_directory_with_an_in_memory_dataset(tmp_path):
         p, q = model.eval()(g, a, b["actions"]).softmax(-1), model(g, a, -b["actions"]).softmax(-1)
     tv = (0.5 * (p - q).abs().sum(-1)).mean(0).numpy()
     assert np.allclose(val[-1]["action_sensitivity_tv"], tv, atol=1e-6) and tv.max() > 0
+    # accuracy on the windows whose path a view cannot see, and on those neither view misses
+    correct = (p.argmax(-1) == b["labels"]).double().numpy()
+    h = np.array(hidden)
+    for name, sel in (("grass", (h >= 0) & (h & 1 > 0)), ("canopy", (h >= 0) & (h & 2 > 0)), ("clear", h == 0),
+                      ("turn", b["turn"].numpy()), ("straight", ~b["turn"].numpy())):
+        if not sel.any():
+            assert f"{name}_windows" not in val[-1], name
+            continue
+        assert val[-1][f"{name}_windows"] == sel.sum(), name
+        assert np.allclose(val[-1][f"{name}_horizon_accuracy"], correct[sel].mean(0), atol=1e-9), name
+    assert all(val[-1].get(f"{n}_windows") for n in ("grass", "canopy", "clear"))
 
 
 def test_best_checkpoint_follows_the_validation_loss_across_resumes(tmp_path, monkeypatch):

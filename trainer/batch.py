@@ -7,6 +7,9 @@ A dataset is any Sized, indexable object (a torch Dataset fits) whose items are 
     actions  float32 [H]             steering a_t .. a_{t+H-1} in [-1, 1]
     labels   int64  [H]              terrain class y_{t+1} .. y_{t+H}, 0 .. C-1
     turn     bool                    optional: the window turns by >= 45 deg over the horizon
+    hidden   int                     optional: its path runs through tall grass (bit 0: hidden from
+                                     the ground camera) or under canopy (bit 1: from the aerial
+                                     image), by the emulator's truth; -1 unknown
 
 and a DatasetInfo (or any object / mapping with those fields) gives the dataset hash and the
 class names. trainer.dataset.open_dataset(path) -> (train_ds, val_ds, info) is the entry point
@@ -23,6 +26,8 @@ import numpy as np
 import torch
 
 IMAGE_KEYS = ("ground", "aerial")
+HIDDEN_GRASS = 1  # bits of an item's `hidden`
+HIDDEN_CANOPY = 2
 
 
 class DatasetFormatError(ValueError):
@@ -94,7 +99,8 @@ def _tensor(x: Any) -> torch.Tensor:
 
 
 def collate(items: list[Mapping[str, Any]]) -> dict[str, torch.Tensor]:
-    """Stack items into a batch: images uint8 [B, M, 3, H, W], actions [B, H], labels [B, H], turn [B]."""
+    """Stack items into a batch: images uint8 [B, M, 3, H, W], actions [B, H], labels [B, H], turn [B],
+    hidden [B] (what hides the window's path, trainer/dataset.py; -1 unknown)."""
     out: dict[str, torch.Tensor] = {}
     for key in IMAGE_KEYS:
         if key in items[0]:
@@ -103,6 +109,8 @@ def collate(items: list[Mapping[str, Any]]) -> dict[str, torch.Tensor]:
     out["labels"] = torch.stack([_tensor(it["labels"]).long() for it in items])
     if "turn" in items[0]:
         out["turn"] = torch.tensor([bool(it["turn"]) for it in items])
+    if "hidden" in items[0]:
+        out["hidden"] = torch.tensor([int(it.get("hidden", -1)) for it in items], dtype=torch.int8)
     return out
 
 

@@ -11,6 +11,11 @@ The index is built once and cached in the dataset folder (windows.npz, dataset.j
 of the drives' labels, the configuration and the index names the dataset. Items are read at
 random from the drives' record stores (memory-mapped).
 
+Where the labels carry the emulator's truth flags, each window also says whether its path
+(samples j+1..j+H) runs through tall grass (hidden from the ground camera) or under canopy
+(hidden from the aerial image): `hidden`, bit 0 grass, bit 1 canopy, -1 unknown. Validation
+scores the models on those windows apart (the paper's "robust to visual obstructions").
+
     open_dataset("runs/data/train")  ->  (train_windows, val_windows, DatasetInfo)
 """
 
@@ -26,8 +31,9 @@ import numpy as np
 
 from onboard.recorder.drivelog import DriveLog, DriveLogError, find_drives
 from onboard.recorder.store import KIND_AERIAL, StoreError
+from protocol.dialect import mavlink as mav
 from protocol.peripheral import CAMERA_META, KIND_CAMERA
-from trainer.batch import DatasetInfo
+from trainer.batch import HIDDEN_CANOPY, HIDDEN_GRASS, DatasetInfo
 from trainer.label import LABELS
 
 INDEX = "windows.npz"
@@ -59,6 +65,7 @@ class DriveWindows:
     labels: np.ndarray  # [S] int64 (-1 unknown)
     yaw: np.ndarray  # [S] on-board heading at the sample (nan: unknown)
     starts: np.ndarray  # sample indices j of the valid windows
+    hidden: np.ndarray  # [S] int8 at the sample: bit 0 in tall grass, bit 1 under canopy (-1: no truth)
 
 
 def _scan_drive(folder: Path, cfg: DatasetConfig, classes: tuple[str, ...]) -> DriveWindows:
@@ -80,6 +87,7 @@ def _scan_drive(folder: Path, cfg: DatasetConfig, classes: tuple[str, ...]) -> D
     seqs = np.array([entries[c].seq for c in camera], dtype=np.int64)
     aerial = np.array([aer_by_seq.get(int(q), -1) if aer_ok.get(int(q), False) else -1 for q in seqs], dtype=np.int64)
     yaw = np.array([steps[int(q)]["pose"][2] if int(q) in steps and "pose" in steps[int(q)] else np.nan for q in seqs])
+    hidden = sample_hidden(lab["truth_flags"][keep]) if "truth_flags" in lab.files else np.full(len(camera), -1, np.int8)
     m, h = cfg.history, cfg.horizon
     s = len(camera)
     starts = []
@@ -97,7 +105,14 @@ def _scan_drive(folder: Path, cfg: DatasetConfig, classes: tuple[str, ...]) -> D
     log.close()
     name = folder.name
     return DriveWindows(folder, name, False, camera, aerial, actions, labels, yaw,
-                        np.array(starts, dtype=np.int64))
+                        np.array(starts, dtype=np.int64), hidden)
+
+
+def sample_hidden(truth_flags: np.ndarray) -> np.ndarray:
+    """OFFROAD_TRUTH flags per sample -> the sample's `hidden` bits."""
+    f = truth_flags.astype(np.int64)
+    return (((f & mav.OFFROAD_TRUTH_IN_TALL_GRASS) != 0) * HIDDEN_GRASS
+            | ((f & mav.OFFROAD_TRUTH_UNDER_CANOPY) != 0) * HIDDEN_CANOPY).astype(np.int8)
 
 
 def sampled_by_step(lab) -> bool:
@@ -153,6 +168,8 @@ class WindowSet:
             item["aerial"] = self._images(log, dw.aerial[j - m + 1 : j + 1])
         y0, y1 = dw.yaw[j], dw.yaw[min(j + h, len(dw.yaw) - 1)]
         item["turn"] = bool(np.isfinite(y0) and np.isfinite(y1) and abs(math.remainder(y1 - y0, 2 * math.pi)) >= math.radians(self.cfg.turn_deg))
+        path = dw.hidden[j + 1 : j + 1 + h]
+        item["hidden"] = -1 if (path < 0).any() else int(np.bitwise_or.reduce(path))
         return item
 
 
@@ -196,7 +213,7 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
         d.validation = val_windows < cfg.val_fraction * total and len(drives) > 1
         val_windows += len(d.starts) if d.validation else 0
     np.savez(root / INDEX, **{f"{k}_{i}": getattr(d, k) for i, d in enumerate(drives)
-                              for k in ("camera", "aerial", "actions", "labels", "yaw", "starts")})
+                              for k in ("camera", "aerial", "actions", "labels", "yaw", "starts", "hidden")})
     info = {
         "dataset_hash": digest,
         "class_names": list(classes),
@@ -223,8 +240,10 @@ def open_dataset(path: str | Path, cfg: DatasetConfig | None = None, progress: b
     idx = np.load(root / INDEX)
     drives = []
     for i, d in enumerate(info["drives"]):
-        drives.append(DriveWindows(Path(d["folder"]), d["name"], d["validation"], *(idx[f"{k}_{i}"] for k in
-                                   ("camera", "aerial", "actions", "labels", "yaw", "starts"))))
+        arrays = [idx[f"{k}_{i}"] for k in ("camera", "aerial", "actions", "labels", "yaw", "starts")]
+        # an index from before the hidden bits: its labels had no truth flags either
+        hidden = idx[f"hidden_{i}"] if f"hidden_{i}" in idx.files else np.full(len(arrays[0]), -1, np.int8)
+        drives.append(DriveWindows(Path(d["folder"]), d["name"], d["validation"], *arrays, hidden))
     train = WindowSet([d for d in drives if not d.validation], cfg)
     val = WindowSet([d for d in drives if d.validation], cfg)
     dinfo = DatasetInfo(info["dataset_hash"], tuple(info["class_names"]), cfg.horizon, cfg.history, cfg.image_hw, cfg.views)

@@ -68,6 +68,7 @@ class DriveSamples:
     steer: np.ndarray  # commanded steering at the sample (from SERVO_OUTPUT_RAW)
     truth: np.ndarray | None = None  # emulator's class at the sample, when the log has it
     truth_obstacle: np.ndarray | None = None  # emulator: obstacle within stopping distance, or collided
+    truth_flags: np.ndarray | None = None  # emulator: OFFROAD_TRUTH flags at the sample (tall grass, canopy)
 
 
 def _unwrap_u32(t: np.ndarray) -> np.ndarray:
@@ -111,7 +112,7 @@ def extract(folder: str | Path, cfg: LabelConfig) -> DriveSamples:
             servo_t.append(m.time_usec)
             servo_s.append((m.servo1_raw - 1500) / 500.0)
         else:
-            truth.append((m.time_usec, m.terrain_class, bool(m.flags & 1), m.obstacle_m))
+            truth.append((m.time_usec, m.terrain_class, bool(m.flags & 1), m.obstacle_m, m.flags))
     name = str(folder)
     if len(imu_t) < 2 * cfg.window:
         raise LabelError(f"{name}: {len(imu_t)} HIGHRES_IMU samples, too few to label")
@@ -182,6 +183,7 @@ def extract(folder: str | Path, cfg: LabelConfig) -> DriveSamples:
         j = np.clip(np.searchsorted(tt, times), 0, len(tt) - 1)
         out.truth = np.array([truth[i][1] for i in j], dtype=np.int64)
         out.truth_obstacle = np.array([truth[i][2] or truth[i][3] <= cfg.stop_distance_m or truth[i][1] == 3 for i in j])
+        out.truth_flags = np.array([truth[i][4] for i in j], dtype=np.uint8)
     log.close()
     return out
 
@@ -265,7 +267,7 @@ def label_drives(folders: list[str | Path], cfg: LabelConfig, report_dir: Path |
     for s, lab in zip(samples, labels):
         np.savez(Path(s.drive) / LABELS, time_us=s.time_us, frame_index=s.frame_index, label=lab, rms_mps2=s.rms_mps2,
                  speed_mps=s.speed_mps, steer=s.steer, obstacle=s.obstacle, classes=np.array(cfg.classes),
-                 **({"truth": s.truth} if s.truth is not None else {}))
+                 **({"truth": s.truth, "truth_flags": s.truth_flags} if s.truth is not None else {}))
         write_json_atomic(Path(s.drive) / "labels.json", {"config": asdict(cfg), "samples": int(len(lab))})
     all_lab = np.concatenate(labels)
     rep = LabelReport(len(samples), int(len(all_lab)), skipped,

@@ -48,12 +48,12 @@ PROFILES = {
     # The paper's sizes: ~75,000 samples (3.5 h of driving), >28,000 training steps at batch 32,
     # 30+ episodes of up to two minutes per model and world.
     "paper": Profile(samples=75_000, train_steps=28_000, eval_every=2_000, episodes=30, episode_s=120.0, k=1024, parity_windows=1000),
-    # Everything scaled down to fit 45 minutes on 2 cores (measured: 18 minutes). 9,000 samples
-    # over-fitted: ground's validation accuracy peaked at 1,500 steps and fell by 5 points by
-    # 2,500. 40,000 samples and 8,000 steps learn more (fusion 73.8% at 5,500 steps against
-    # 66.1% at 4,000 here); that run took about an hour, but most of it was the slowdown that
-    # denormal floats caused before training flushed them (steps 3x slower late in a run).
-    "small": Profile(samples=20_000, train_steps=4_000, eval_every=500, episodes=10, episode_s=60.0, k=512, parity_windows=200),
+    # Everything scaled down to fit 45 minutes on 2 cores: measured 32.6 minutes (collection 3,
+    # training 12 + 6 + 6, evaluation 5). At 20,000 samples and 4,000 steps the models were still
+    # learning (fusion 66% accuracy) and fusion drove worse than ground in `test`; 40,000 samples
+    # and 8,000 steps fit once training flushed denormal floats (steps had been 3x slower late in
+    # a run); 20 episodes per model and world (not 10) narrow the standard error of a mean return by 1.4x.
+    "small": Profile(samples=40_000, train_steps=8_000, eval_every=1_000, episodes=20, episode_s=60.0, k=512, parity_windows=200),
     # Every stage and the report on minimal sizes, to check the pipeline (the test suite runs it).
     "smoke": Profile(samples=900, train_steps=20, eval_every=10, episodes=1, episode_s=6.0, k=32, parity_windows=8, eval_workers=1),
 }
@@ -241,6 +241,15 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
                      f"{100 * np.nanmean(ta):.1f}% | {'yes' if all(x > m for x, m in zip(a, majority)) else 'no'} | {acc[v]['step']:,} |")
     lines.append(f"| majority class | {100 * np.mean(majority):.1f}% | {100 * majority[0]:.1f}% | {100 * majority[min(5, len(majority) - 1)]:.1f}% | "
                  f"{100 * majority[-1]:.1f}% | | | |")
+    if all(acc[v].get("grass_windows") or acc[v].get("canopy_windows") for v in VARIANTS):
+        lines += ["", "Where a view is blinded (the emulator's truth along each window's path): mean accuracy over the horizon.", "",
+                  "| model | path through tall grass (hidden from the ground camera) | path under canopy (hidden from the aerial image) "
+                  "| neither |", "|---|---|---|---|"]
+        for v in VARIANTS:
+            cells = [f"{100 * np.mean(acc[v][k + '_horizon_accuracy']):.1f}%" if acc[v].get(k + "_windows") else "-"
+                     for k in ("grass", "canopy", "clear")]
+            lines.append(f"| {v} | " + " | ".join(cells) + " |")
+        lines.append("| windows | " + " | ".join(f"{acc['fusion'].get(k + '_windows', 0):,}" for k in ("grass", "canopy", "clear")) + " |")
     lines += ["", "![per-horizon accuracy](horizon_accuracy.png)", "", "![terrain shares, test](terrain_shares_test.png)",
               "![terrain shares, train](terrain_shares_train.png)", "", "![fusion in test](eval/trajectories-fusion-test.png)", ""]
     lines += ["Every number above comes from the files under this folder: `eval/*.json` (each episode, and a drive log per episode "
@@ -250,7 +259,9 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     summary = {"profile": profile_name, "table_i": {w: {p: results[(p, w)]["totals"]["return_mean"] for p in POLICIES} for w in WORLDS},
                "test_shares": {p: results[(p, "test")]["totals"]["class_shares"] for p in POLICIES},
                "horizon_accuracy": {v: acc[v]["horizon_accuracy"] for v in VARIANTS},
-               "turn_horizon_accuracy": {v: acc[v].get("turn_horizon_accuracy") for v in VARIANTS}, "majority": majority,
+               "turn_horizon_accuracy": {v: acc[v].get("turn_horizon_accuracy") for v in VARIANTS},
+               "blinded_mean_accuracy": {v: {k: float(np.mean(acc[v][k + "_horizon_accuracy"])) for k in ("grass", "canopy", "clear")
+                                             if acc[v].get(k + "_windows")} for v in VARIANTS}, "majority": majority,
                "rough_ratio_ground_over_fusion": ratio}
     (out / "report.json").write_text(json.dumps(summary, indent=2) + "\n")
     return path

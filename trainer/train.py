@@ -34,7 +34,7 @@ import torch.nn.functional as F
 from torch.nn.parallel import DistributedDataParallel
 from torch.utils.data import DataLoader, DistributedSampler
 
-from trainer.batch import DatasetInfo, check_item, collate
+from trainer.batch import HIDDEN_CANOPY, HIDDEN_GRASS, DatasetInfo, check_item, collate
 from trainer.model import DEFAULT_HIDDEN_SIZE, ModelConfig, TerrainModel, frames_to_input, l2_penalty
 
 CHECKPOINT_FORMAT = 1
@@ -322,17 +322,32 @@ def pick_device(name: str) -> torch.device:
     return dev
 
 
+# validation subsets scored apart: name -> which windows of a batch belong to it
+SUBSETS = {
+    "turn": lambda b: b["turn"] if "turn" in b else None,
+    "straight": lambda b: ~b["turn"] if "turn" in b else None,
+    "grass": lambda b: (b["hidden"] >= 0) & ((b["hidden"] & HIDDEN_GRASS) != 0) if "hidden" in b else None,
+    "canopy": lambda b: (b["hidden"] >= 0) & ((b["hidden"] & HIDDEN_CANOPY) != 0) if "hidden" in b else None,
+    "clear": lambda b: b["hidden"] == 0 if "hidden" in b else None,
+}
+
+
 @torch.no_grad()
 def evaluate(model: TerrainModel, val_ds, mc: ModelConfig, config: TrainConfig, rank: int, world: int) -> dict:
-    """Per-horizon accuracy and loss over the validation set, sharded over the processes, and how
-    much the prediction depends on the steering: the mean total variation between the class
-    distributions for each window's actions and for the same actions negated (0 = the model
-    ignores the actions, which makes every plan score alike)."""
+    """Per-horizon accuracy and loss over the validation set, sharded over the processes; the
+    same accuracy on the SUBSETS (turning windows; paths through tall grass or under canopy, where
+    the dataset knows); and how much the prediction depends on the steering: the mean total
+    variation between the class distributions for each window's actions and for the same actions
+    negated (0 = the model ignores the actions, which makes every plan score alike)."""
     model.eval()
     n = len(val_ds) if not config.val_max_windows else min(len(val_ds), config.val_max_windows)
     idx = list(range(rank, n, world))
     hz = mc.horizon
-    sums = torch.zeros(4 * hz + 3, dtype=torch.float64)  # correct[H], turn_correct[H], straight_correct[H], tv[H]; loss, count, turn count
+    # rows: correct per horizon step over all windows, then over each subset; the TV per step;
+    # then (loss sum, 0...), (window count, 0...), (each subset's window count, 0...)
+    names = list(SUBSETS)
+    k_all, k_tv, k_loss, k_count, k_sub = 0, 1 + len(names), 2 + len(names), 3 + len(names), 4 + len(names)
+    sums = torch.zeros(k_sub + len(names), hz, dtype=torch.float64)
     if idx:
         loader = DataLoader(val_ds, batch_size=config.batch_size, sampler=idx, collate_fn=collate,
                             num_workers=config.num_workers, generator=torch.Generator().manual_seed(0))
@@ -343,31 +358,31 @@ def evaluate(model: TerrainModel, val_ds, mc: ModelConfig, config: TrainConfig, 
             actions = batch["actions"].to(dev)
             logits = model.rollout(h0, c0, actions)
             flipped = model.rollout(h0, c0, -actions)
-            sums[3 * hz:4 * hz] += (0.5 * (logits.softmax(-1) - flipped.softmax(-1)).abs().sum(-1)).sum(0).double().cpu()
+            sums[k_tv] += (0.5 * (logits.softmax(-1) - flipped.softmax(-1)).abs().sum(-1)).sum(0).double().cpu()
             y = batch["labels"].to(dev)
             ce = F.cross_entropy(logits.reshape(-1, mc.num_classes), y.reshape(-1), reduction="none").view(y.shape)
             correct = (logits.argmax(-1) == y).double().cpu()
-            ce = ce.cpu()
-            sums[:hz] += correct.sum(0)
-            if "turn" in batch:
-                t = batch["turn"].double()[:, None]
-                sums[hz:2 * hz] += (correct * t).sum(0)
-                sums[2 * hz:3 * hz] += (correct * (1 - t)).sum(0)
-                sums[-1] += t.sum()
-            sums[-3] += ce.sum(1).sum()
-            sums[-2] += y.shape[0]
+            sums[k_all] += correct.sum(0)
+            for i, name in enumerate(names):
+                m = SUBSETS[name](batch)
+                if m is not None:
+                    m = m.double()[:, None]
+                    sums[1 + i] += (correct * m).sum(0)
+                    sums[k_sub + i, 0] += m.sum()
+            sums[k_loss, 0] += ce.cpu().sum()
+            sums[k_count, 0] += y.shape[0]
     if world > 1:
         dist.all_reduce(sums)
-    count, turns = sums[-2].item(), sums[-1].item()
-    out = {"windows": int(count), "val_loss": sums[-3].item() / max(count, 1),
-           "horizon_accuracy": (sums[:hz] / max(count, 1)).tolist()}
+    count = sums[k_count, 0].item()
+    out = {"windows": int(count), "val_loss": sums[k_loss, 0].item() / max(count, 1),
+           "horizon_accuracy": (sums[k_all] / max(count, 1)).tolist()}
     out["val_accuracy"] = float(np.mean(out["horizon_accuracy"]))
-    out["action_sensitivity_tv"] = (sums[3 * hz:4 * hz] / max(count, 1)).tolist()
-    if turns > 0:
-        out["turn_windows"] = int(turns)
-        out["turn_horizon_accuracy"] = (sums[hz:2 * hz] / turns).tolist()
-        if count - turns > 0:
-            out["straight_horizon_accuracy"] = (sums[2 * hz:3 * hz] / (count - turns)).tolist()
+    out["action_sensitivity_tv"] = (sums[k_tv] / max(count, 1)).tolist()
+    for i, name in enumerate(names):
+        c = sums[k_sub + i, 0].item()
+        if c > 0:
+            out[f"{name}_windows"] = int(c)
+            out[f"{name}_horizon_accuracy"] = (sums[1 + i] / c).tolist()
     return out
 
 
