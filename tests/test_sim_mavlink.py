@@ -99,7 +99,11 @@ def engage(c: Client) -> None:
     c.arm()
     c.drive(0.5, 0, 0)
     c.engage()
-    c.drive(0.5, 0, 0)
+    # the board's HEARTBEAT is 1 Hz: wait up to 3 s of driving for one that reports the new mode
+    for _ in range(6):
+        c.drive(0.5, 0, 0)
+        if c.last("HEARTBEAT").custom_mode == 15:
+            break
     assert c.last("HEARTBEAT").custom_mode == 15, c.texts()
 
 
