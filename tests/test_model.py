@@ -115,12 +115,37 @@ def test_dropout_only_in_training():
     assert torch.equal(m(g, None, act), m(g, None, act))
 
 
+def test_view_dropout_zeroes_one_whole_view_on_its_share_of_training_samples():
+    torch.manual_seed(3)
+    cfg = ModelConfig(variant="fusion", view_dropout=0.4)
+    m = TerrainModel(cfg)
+    b = 4000
+    ground, aerial = torch.ones(b, 7), torch.full((b, 5), 2.0)
+    g, a = m._drop_views([ground, aerial])
+    g_off, a_off = (g == 0).all(1), (a == 0).all(1)
+    assert not (g_off & a_off).any()  # never both views
+    assert ((g == 0).any(1) == g_off).all() and ((a == 0).any(1) == a_off).all()  # a view goes whole or not at all
+    assert torch.equal(g[~g_off], ground[~g_off]) and torch.equal(a[~a_off], aerial[~a_off])  # the rest untouched
+    assert 0.35 < (g_off | a_off).float().mean() < 0.45
+    assert 0.15 < g_off.float().mean() < 0.25 and 0.15 < a_off.float().mean() < 0.25
+    gi, ai = images(cfg, 64)
+    act = torch.zeros(64, 12)
+    m.train()
+    assert not torch.equal(m(gi, ai, act), m(gi, ai, act))
+    m.eval()  # inference sees both views always
+    assert torch.equal(m(gi, ai, act), m(gi, ai, act))
+    assert ModelConfig.from_dict({k: v for k, v in cfg.to_dict().items() if k != "view_dropout"}).view_dropout == 0.0
+    with pytest.raises(ValueError, match="both views"):
+        ModelConfig(variant="ground", view_dropout=0.2)
+
+
 def test_config_validation_and_round_trip():
     cfg = ModelConfig(variant="air", horizon=16, class_names=("smooth", "rough", "obstacle"), dropout=0.2)
     assert ModelConfig.from_dict(cfg.to_dict()) == cfg
     assert cfg.steer_max_rad == pytest.approx(math.radians(30))
     assert cfg.control_period_s == pytest.approx(1 / 6)
-    for bad in ({"variant": "both"}, {"class_names": ("a",)}, {"class_names": ("a", "a")}, {"horizon": 0}, {"dropout": 1.0}):
+    for bad in ({"variant": "both"}, {"class_names": ("a",)}, {"class_names": ("a", "a")}, {"horizon": 0}, {"dropout": 1.0},
+                {"view_dropout": -0.1}):
         with pytest.raises(ValueError):
             ModelConfig(**bad)
     with pytest.raises(ValueError, match="unknown"):

@@ -58,6 +58,11 @@ class ModelConfig:
     hidden_size: int = DEFAULT_HIDDEN_SIZE
     state_fc_size: int = 256  # hidden layer between the image features and (h0, c0)
     dropout: float = 0.0  # on the image features and the state layer; 0 disables
+    # fusion only: the share of training samples whose ground or aerial features (one of the
+    # two, at random) are zeroed. A fusion model trained without it leans on the ground view
+    # and learns the aerial one only as far as it helps beside it, so where tall grass or
+    # canopy hides the path from one view it predicts worse than the other view's model alone.
+    view_dropout: float = 0.0
     # (h0, c0) through tanh, in the range an LSTM's own state keeps. Unbounded, the image
     # features grow the initial state to |h0| ~ 5, |c0| ~ 8 within a few thousand steps: the
     # gates saturate, the recurrent term drowns the steering input ~100:1 and the prediction
@@ -77,6 +82,10 @@ class ModelConfig:
             raise ValueError("horizon, history, hidden_size and state_fc_size must be positive")
         if not 0.0 <= self.dropout < 1.0:
             raise ValueError(f"dropout must be in [0, 1), not {self.dropout}")
+        if not 0.0 <= self.view_dropout < 1.0:
+            raise ValueError(f"view_dropout must be in [0, 1), not {self.view_dropout}")
+        if self.view_dropout > 0.0 and self.variant != "fusion":
+            raise ValueError(f"view_dropout needs both views: the {self.variant!r} variant has one")
         if len(self.image_hw) != 2 or min(self.image_hw) < 1:
             raise ValueError(f"image_hw must be (height, width), not {self.image_hw}")
         # tuples survive a JSON round trip as lists; keep the dataclass hashable and comparable
@@ -183,12 +192,21 @@ class TerrainModel(nn.Module):
             if x is None:
                 raise ValueError(f"variant {self.config.variant!r} needs the {name} images")
             parts.append(branch(x))
+        if self.training and self.config.view_dropout > 0.0:
+            parts = self._drop_views(parts)
         z = self.dropout(torch.cat(parts, dim=1) if len(parts) > 1 else parts[0])
         z = self.dropout(F.relu(self.state_fc(z)))
         h0, c0 = self.state_out(z).chunk(2, dim=1)
         if self.config.bounded_state:
             h0, c0 = torch.tanh(h0), torch.tanh(c0)
         return h0, c0
+
+    def _drop_views(self, parts: list[torch.Tensor]) -> list[torch.Tensor]:
+        """Zero one view's features, chosen at random, on a view_dropout share of the batch."""
+        b = parts[0].shape[0]
+        dropped = torch.rand(b, device=parts[0].device) < self.config.view_dropout
+        which = torch.randint(0, len(parts), (b,), device=parts[0].device)
+        return [p * (~(dropped & (which == i))).to(p.dtype).unsqueeze(1) for i, p in enumerate(parts)]
 
     def rollout(self, h0: torch.Tensor, c0: torch.Tensor, actions: torch.Tensor) -> torch.Tensor:
         """(h0, c0) [B, N] (or [1, N], shared by every sequence) and actions [B, H] -> logits [B, H, C]."""

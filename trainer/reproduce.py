@@ -42,12 +42,14 @@ class Profile:
     parity_windows: int
     collect_workers: int = 2
     eval_workers: int = 2  # one per core: each episode is seeded by its number and runs in lockstep
+    view_dropout: float = 0.0  # the fusion model's (trainer.model.ModelConfig.view_dropout)
 
 
 PROFILES = {
     # The paper's sizes: ~75,000 samples (3.5 h of driving), >28,000 training steps at batch 32,
     # 30+ episodes of up to two minutes per model and world.
-    "paper": Profile(samples=75_000, train_steps=28_000, eval_every=2_000, episodes=30, episode_s=120.0, k=1024, parity_windows=1000),
+    "paper": Profile(samples=75_000, train_steps=28_000, eval_every=2_000, episodes=30, episode_s=120.0, k=1024, parity_windows=1000,
+                     view_dropout=0.3),
     # Everything scaled down to fit 45 minutes on 2 cores: measured 32.6 minutes (collection 3,
     # training 12 + 6 + 6, evaluation 5). At 20,000 samples and 4,000 steps the models were still
     # learning (fusion 66% accuracy) and fusion drove worse than ground in `test`; 40,000 samples
@@ -119,7 +121,8 @@ def reproduce(out: Path, profile_name: str, seed: int = 1) -> Path:
         name = f"train-{v}"
         if stage(name):
             code = tr_mod.main(["--data", str(data), "--run-dir", str(out / "runs" / v), "--variant", v, "--max-steps", str(prof.train_steps),
-                                "--eval-every", str(prof.eval_every), "--checkpoint-every", str(prof.eval_every), "--seed", str(seed)])
+                                "--eval-every", str(prof.eval_every), "--checkpoint-every", str(prof.eval_every), "--seed", str(seed)]
+                               + (["--view-dropout", str(prof.view_dropout)] if v == "fusion" and prof.view_dropout else []))
             if code != 0:
                 raise RuntimeError(f"training {v} failed (exit {code})")
             st.mark(name)

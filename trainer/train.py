@@ -47,6 +47,7 @@ class TrainConfig:
     variant: str = "fusion"  # fusion | ground | air
     hidden_size: int = DEFAULT_HIDDEN_SIZE
     dropout: float = 0.0
+    view_dropout: float = 0.0  # fusion: share of samples with one view's features zeroed
     batch_size: int = 32  # per process; the global batch is batch_size x processes
     lr: float = 1e-4
     l2: float = 1e-6  # lambda of the L2 weight penalty (added to the loss)
@@ -419,7 +420,8 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     horizon = info.horizon or int(np.asarray(first["actions"]).shape[0])
     history = info.history or int(np.asarray(first.get("ground", first.get("aerial"))).shape[0])
     mc = ModelConfig(variant=config.variant, class_names=info.class_names, horizon=horizon, history=history,
-                     image_hw=info.image_hw, hidden_size=config.hidden_size, dropout=config.dropout)
+                     image_hw=info.image_hw, hidden_size=config.hidden_size, dropout=config.dropout,
+                     view_dropout=config.view_dropout)
     views = [v for v in ("ground", "aerial") if getattr(mc, "uses_" + v)]
     if config.check_items:
         for ds in (train_ds, val_ds):
