@@ -14,8 +14,10 @@ from pymavlink import mavutil  # noqa: E402
 url, steps = sys.argv[1], int(sys.argv[2])
 m = mavutil.mavlink_connection(url, source_system=1, source_component=191, dialect="common")
 mav = mavutil.mavlink
-# Announce ourselves until the board answers (it may not be listening yet).
-while m.recv_match(blocking=True, timeout=0.5) is None:
+# Announce ourselves until the board answers. The board is listening (the test starts us once
+# its links are open), so one heartbeat does; a second one, sent by a short retry on a loaded
+# machine, would reach the log and shift every later sequence number of this run.
+while m.recv_match(blocking=True, timeout=5.0) is None:
     m.mav.heartbeat_send(mav.MAV_TYPE_ONBOARD_CONTROLLER, mav.MAV_AUTOPILOT_INVALID, 0, 0, 0)
 answered = 0
 while answered < steps:
