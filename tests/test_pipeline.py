@@ -29,6 +29,9 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
         best = json.loads((out / "runs" / v / "val_accuracy.json").read_text())["best"]
         row = next(line for line in report.splitlines() if line.startswith(f"| {v} | ") and "%" in line)
         assert row.endswith(f"| {best['step']:,} |"), row  # the report's accuracy is the exported checkpoint's
+        cfg = json.loads((out / "runs" / v / "config.json").read_text())
+        assert cfg["model"]["view_dropout"] == (0.3 if v == "fusion" else 0.0)  # the profile's, fusion only
+    assert "fusion trained with view dropout 0.3" in report
     # each episode's return recomputed from its drive log (the evaluation issue's point 4)
     for f in (out / "eval").glob("*.json"):
         for ep in json.loads(f.read_text())["episodes"]:

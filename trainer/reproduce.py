@@ -57,7 +57,8 @@ PROFILES = {
     # a run); 20 episodes per model and world (not 10) narrow the standard error of a mean return by 1.4x.
     "small": Profile(samples=40_000, train_steps=8_000, eval_every=1_000, episodes=20, episode_s=60.0, k=512, parity_windows=200),
     # Every stage and the report on minimal sizes, to check the pipeline (the test suite runs it).
-    "smoke": Profile(samples=900, train_steps=20, eval_every=10, episodes=1, episode_s=6.0, k=32, parity_windows=8, eval_workers=1),
+    "smoke": Profile(samples=900, train_steps=20, eval_every=10, episodes=1, episode_s=6.0, k=32, parity_windows=8, eval_workers=1,
+                     view_dropout=0.3),
 }
 
 
@@ -204,7 +205,8 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     # Table I and the rates.
     lines = [f"# Reproduction of the paper's simulation results ({profile_name} profile)", ""]
     lines += [f"Profile: {prof.samples:,} exploration samples, {prof.train_steps:,} training steps at batch 32, {prof.episodes} episodes "
-              f"of up to {prof.episode_s:g} s per model and world, K = {prof.k} sequences per planning step.", ""]
+              f"of up to {prof.episode_s:g} s per model and world, K = {prof.k} sequences per planning step"
+              + (f"; fusion trained with view dropout {prof.view_dropout:g}." if prof.view_dropout else "."), ""]
     lab = st.get("label", {}).get("agreement") or {}
     if lab:
         lines += [f"Self-supervised labels: {100 * lab['non_obstacle_agreement']:.1f}% agreement with the emulator's truth on "
