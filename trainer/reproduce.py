@@ -49,7 +49,7 @@ PROFILES = {
     # The paper's sizes: ~75,000 samples (3.5 h of driving), >28,000 training steps at batch 32,
     # 30+ episodes of up to two minutes per model and world.
     "paper": Profile(samples=75_000, train_steps=28_000, eval_every=2_000, episodes=30, episode_s=120.0, k=1024, parity_windows=1000,
-                     view_dropout=0.3),  # fusion 80.2% mean validation accuracy at 75,000 samples, 77.9% without
+                     view_dropout=0.3),  # fusion 80.7% mean validation accuracy at 75,000 samples, 77.9% without
     # Everything scaled down to fit 45 minutes on 2 cores: measured 32.6 minutes (collection 3,
     # training 12 + 6 + 6, evaluation 5). At 20,000 samples and 4,000 steps the models were still
     # learning (fusion 66% accuracy) and fusion drove worse than ground in `test`; 40,000 samples
