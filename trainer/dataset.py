@@ -37,6 +37,7 @@ from trainer.batch import HIDDEN_CANOPY, HIDDEN_GRASS, DatasetInfo
 from trainer.label import LABELS
 
 INDEX = "windows.npz"
+INDEX_ARRAYS = ("camera", "aerial", "actions", "labels", "yaw", "starts", "hidden")  # per drive, DriveWindows' fields
 INFO = "dataset.json"
 
 
@@ -213,7 +214,7 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
         d.validation = val_windows < cfg.val_fraction * total and len(drives) > 1
         val_windows += len(d.starts) if d.validation else 0
     np.savez(root / INDEX, **{f"{k}_{i}": getattr(d, k) for i, d in enumerate(drives)
-                              for k in ("camera", "aerial", "actions", "labels", "yaw", "starts", "hidden")})
+                              for k in INDEX_ARRAYS})
     info = {
         "dataset_hash": digest,
         "class_names": list(classes),
@@ -240,7 +241,7 @@ def open_dataset(path: str | Path, cfg: DatasetConfig | None = None, progress: b
     idx = np.load(root / INDEX)
     drives = []
     for i, d in enumerate(info["drives"]):
-        arrays = [idx[f"{k}_{i}"] for k in ("camera", "aerial", "actions", "labels", "yaw", "starts")]
+        arrays = [idx[f"{k}_{i}"] for k in INDEX_ARRAYS[:-1]]
         # an index from before the hidden bits: its labels had no truth flags either
         hidden = idx[f"hidden_{i}"] if f"hidden_{i}" in idx.files else np.full(len(arrays[0]), -1, np.int8)
         drives.append(DriveWindows(Path(d["folder"]), d["name"], d["validation"], *arrays, hidden))
