@@ -34,10 +34,18 @@ def offroad_cmd(*args: str) -> list[str]:
     return [sys.executable, "-m", "tools.cli", *args]
 
 
-@pytest.fixture(scope="module")
-def model_and_map(tmp_path_factory):
-    """A randomly initialised fusion model that follows the contract, and the train world's map."""
-    from onboard_fixtures import export_random_model, make_map
+@pytest.fixture(scope="session")
+def train_map(tmp_path_factory):
+    """The train world's aerial map (its survey aligned by `offroad align`), made once: every test
+    only reads it."""
+    from onboard_fixtures import make_map
 
-    d = tmp_path_factory.mktemp("onboard")
-    return export_random_model(d / "fusion.onnx"), make_map("train", d)
+    return make_map("train", tmp_path_factory.mktemp("train_map"))
+
+
+@pytest.fixture(scope="session")
+def model_and_map(tmp_path_factory, train_map):
+    """A randomly initialised fusion model that follows the contract, and the train world's map."""
+    from onboard_fixtures import export_random_model
+
+    return export_random_model(tmp_path_factory.mktemp("onboard") / "fusion.onnx"), train_map

@@ -18,9 +18,10 @@ from trainer.label import LabelConfig, LabelError, extract
 
 
 @pytest.fixture(scope="module")
-def data(tmp_path_factory):
+def data(tmp_path_factory, train_map):
     root = tmp_path_factory.mktemp("data")
-    out = subprocess.run(offroad_cmd("collect", "--world", "train", "--seed", "2", "--samples", "1500", "--out", str(root / "col")),
+    out = subprocess.run(offroad_cmd("collect", "--world", "train", "--seed", "2", "--samples", "1500", "--map", str(train_map),
+                                     "--out", str(root / "col")),
                          capture_output=True, text=True, timeout=600)
     assert out.returncode == 0, out.stderr
     return root / "col"

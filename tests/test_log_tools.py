@@ -92,7 +92,7 @@ def _cut_off_copy(src: Path, dst: Path) -> dict:
 
 
 @pytest.fixture(scope="module")
-def drives(tmp_path_factory):
+def drives(tmp_path_factory, train_map):
     import torch
 
     from trainer import collect, label
@@ -101,18 +101,18 @@ def drives(tmp_path_factory):
 
     root = tmp_path_factory.mktemp("log_tools")
     col = root / "collect"
-    assert collect.main(["--world", "train", "--seed", "1", "--samples", "600", "--out", str(col)]) == 0
+    assert collect.main(["--world", "train", "--seed", "1", "--samples", "600", "--map", str(train_map), "--out", str(col)]) == 0
     assert label.main([str(col / "drives")]) == 0
     explore = sorted(p for p in (col / "drives").iterdir() if (p / "meta.json").exists())
     torch.manual_seed(0)
     cfg = ModelConfig()
     export_onnx(TerrainModel(cfg).eval(), cfg, root / "model.onnx", parity_ks=(1, 16))
     planned = root / "planned"
-    truths = _planned_drive(planned, col / "map", root / "model.onnx")
+    truths = _planned_drive(planned, train_map, root / "model.onnx")
     assert label.main([str(planned)]) == 0
     cut = root / "cut"
     expect_cut = _cut_off_copy(planned, cut)
-    return SimpleNamespace(root=root, explore=explore, planned=planned, truths=truths, map=col / "map", cut=cut, expect_cut=expect_cut)
+    return SimpleNamespace(root=root, explore=explore, planned=planned, truths=truths, map=train_map, cut=cut, expect_cut=expect_cut)
 
 
 def _summary(folder):

@@ -197,9 +197,10 @@ def test_the_steering_changes_the_prediction_after_a_short_training():
     train, val, _ = open_synthetic(1024, seed=0, image_hw=(36, 64))  # small frames: the LSTM is what is tested
     m = TerrainModel(ModelConfig(variant="ground", image_hw=(36, 64)))
     opt = torch.optim.Adam(m.parameters(), lr=1e-4)
+    windows = [train[i] for i in range(len(train))]  # rendered once: drawing them is most of the time
     rng = np.random.default_rng(0)
     for _ in range(800):
-        b = collate([train[int(i)] for i in rng.integers(0, len(train), 32)])
+        b = collate([windows[int(i)] for i in rng.integers(0, len(train), 32)])
         loss = F.cross_entropy(m(frames_to_input(b["ground"]), None, b["actions"]).reshape(-1, 4), b["labels"].reshape(-1))
         opt.zero_grad()
         loss.backward()
