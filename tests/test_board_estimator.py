@@ -25,12 +25,14 @@ def texts(tlog):
     return [r.msg.text for r in read_tlog(tlog) if r.msg is not None and r.msg.get_type() == "STATUSTEXT"]
 
 
-def test_ten_minutes_of_exploration_rtk_fixed_accuracy(tmp_path):
-    tlog = sim_run(tmp_path, 600)
+@pytest.mark.parametrize("seconds", [pytest.param(600, marks=pytest.mark.slow), 180])
+def test_ten_minutes_of_exploration_rtk_fixed_accuracy(tmp_path, seconds):
+    """Ten minutes (the on-board issue's point 3; `pytest -m slow`), three in the default run."""
+    tlog = sim_run(tmp_path, seconds)
     rep = analyse(str(tlog))
     fixed = rep["by_fix"]["rtk_fixed"]
     print(json.dumps(fixed))
-    assert fixed["samples"] > 10000  # most of the ten minutes is RTK fixed
+    assert fixed["samples"] > seconds * 50 / 3  # most of the drive is RTK fixed (10,000 samples in ten minutes)
     assert fixed["pos_rmse_m"] <= 0.05
     assert fixed["heading_rmse_deg"] <= 1.0
 

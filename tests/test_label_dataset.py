@@ -73,6 +73,40 @@ def test_a_log_without_60hz_imu_is_refused_with_the_reason(data, tmp_path):
         extract(dst, LabelConfig())
 
 
+def test_truth_labels_are_the_emulators_and_need_its_truth(data, tmp_path):
+    """--source truth (how the paper's simulation experiments were labelled): each sample's label
+    is the class of the OFFROAD_TRUTH message at or after its time, the obstacle class where that
+    message says collided or an obstacle within stopping distance; a drive without the emulator's
+    truth (as from the field) is skipped with the reason, the rest labelled."""
+    from onboard.recorder.drivelog import DriveLog
+
+    src = find_drives(data)[0]
+    work = tmp_path / "drives"
+    shutil.copytree(src, work / "sim")
+    shutil.copytree(src, work / "field")
+    with TlogWriter(work / "field" / "telemetry.tlog") as w:
+        for r in read_tlog(src / "telemetry.tlog"):
+            if r.msg is None or r.msg.get_type() != "OFFROAD_TRUTH":
+                w.write(r.unix_us, r.frame)
+    out = label(work, "--source", "truth", report=tmp_path / "rep")
+    assert out.returncode == 0, out.stderr
+    rep = json.loads((tmp_path / "rep" / "labels_report.json").read_text())
+    assert rep["source"] == "truth" and rep["drives"] == 1
+    assert any(s["drive"].endswith("field") and "no emulator truth" in s["reason"] for s in rep["skipped"]), rep["skipped"]
+    assert rep["agreement"]["non_obstacle_agreement"] >= 0.85  # still the IMU labels' agreement
+    lab = np.load(work / "sim" / "labels.npz")
+    log = DriveLog(work / "sim")
+    msgs = [m for _, m in log.messages({"OFFROAD_TRUTH"})]
+    log.close()
+    j = np.clip(np.searchsorted(np.array([m.time_usec for m in msgs]), lab["time_us"]), 0, len(msgs) - 1)
+    stop_m = LabelConfig().stop_distance_m
+    want = np.array([3 if (m.flags & 1) or m.obstacle_m <= stop_m or m.terrain_class == 3 else m.terrain_class for m in msgs])[j]
+    assert np.array_equal(lab["label"], want)
+    assert len(np.unique(want)) >= 3 and rep["class_counts"]["unknown"] == 0
+    with pytest.raises(LabelError, match="no emulator truth"):
+        extract(work / "field", LabelConfig(source="truth"))
+
+
 def test_truncated_and_corrupt_drives(data, tmp_path):
     drives = find_drives(data)
     work = tmp_path / "drives"

@@ -47,6 +47,8 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
     # and a folder that holds another profile's run is refused before any work
     r = run("reproduce", "--out", str(out), "--profile", "small", timeout=60)
     assert r.returncode == 2 and "holds a 'smoke' run" in r.stderr
+    r = run("reproduce", "--out", str(out), "--profile", "smoke", "--labels", "truth", timeout=60)
+    assert r.returncode == 2 and "labelled by 'imu'" in r.stderr
 
 
 def test_demo_end_to_end(tmp_path):

@@ -12,7 +12,13 @@ For each sample (each control step in simulation, or every 0.35 m travelled in t
 No truth is used. Where the log holds the emulator's truth (OFFROAD_TRUTH), `offroad label`
 reports the agreement (confusion matrix) and RMS vs speed by class (the paper's Fig. 8) as PNG.
 
-    offroad label DRIVE [DRIVE ...] [--classes smooth,medium,rough,obstacle] [--report DIR]
+`--source truth` writes the emulator's truth as the labels instead (the true class under the
+vehicle; the obstacle class for a collision or an obstacle within stopping distance), as the
+paper's simulation experiments did ("the ground-truth terrain and collision labels were queried
+directly from the simulator"); the IMU labels are still computed for the report's agreement.
+A drive without truth (a field drive) cannot be labelled that way and is skipped with the reason.
+
+    offroad label DRIVE [DRIVE ...] [--classes smooth,medium,rough,obstacle] [--source imu|truth] [--report DIR]
 """
 
 from __future__ import annotations
@@ -31,6 +37,7 @@ from onboard.recorder.drivelog import DriveLog, DriveLogError, find_drives, writ
 
 LABELS = "labels.npz"
 SIM_CLASSES = ("smooth", "medium", "rough", "obstacle")
+LABEL_SOURCES = ("imu", "truth")
 
 
 class LabelError(ValueError):
@@ -53,6 +60,13 @@ class LabelConfig:
     obstacle_margin_m: float = 0.15
     collision_accel_mps2: float = 20.0  # a deceleration beyond any brake's is a collision
     seed: int = 0
+    source: str = "imu"  # the labels written: "imu" (self-supervised) or "truth" (the emulator's, simulation only)
+
+    def __post_init__(self) -> None:
+        if self.source not in LABEL_SOURCES:
+            raise ValueError(f"label source must be one of {LABEL_SOURCES}, not {self.source!r}")
+        if self.source == "truth" and len(self.classes) != len(SIM_CLASSES):
+            raise ValueError(f"the emulator's truth has the classes {SIM_CLASSES}, not {tuple(self.classes)}")
 
 
 @dataclass
@@ -185,6 +199,8 @@ def extract(folder: str | Path, cfg: LabelConfig) -> DriveSamples:
         out.truth_obstacle = np.array([truth[i][2] or truth[i][3] <= cfg.stop_distance_m or truth[i][1] == 3 for i in j])
         out.truth_flags = np.array([truth[i][4] for i in j], dtype=np.uint8)
     log.close()
+    if cfg.source == "truth" and out.truth is None:
+        raise LabelError("the log has no emulator truth (OFFROAD_TRUTH): --source truth is for simulated drives")
     return out
 
 
@@ -195,7 +211,8 @@ class LabelReport:
     skipped: list = field(default_factory=list)
     class_counts: dict = field(default_factory=dict)
     cluster_energy: list = field(default_factory=list)
-    agreement: dict | None = None
+    agreement: dict | None = None  # of the IMU labels with the emulator's truth, whatever the source
+    source: str = "imu"  # what class_counts and labels.npz hold
 
 
 def fit_and_label(samples: list[DriveSamples], cfg: LabelConfig) -> tuple[list[np.ndarray], list[float]]:
@@ -251,6 +268,13 @@ def agreement(samples: list[DriveSamples], labels: list[np.ndarray], cfg: LabelC
     }
 
 
+def truth_labels(s: DriveSamples, cfg: LabelConfig) -> np.ndarray:
+    """The emulator's truth as labels: the true class, the obstacle class where truth_obstacle."""
+    lab = np.clip(s.truth, 0, len(cfg.classes) - 1).astype(np.int64)
+    lab[s.truth_obstacle] = len(cfg.classes) - 1
+    return lab
+
+
 def label_drives(folders: list[str | Path], cfg: LabelConfig, report_dir: Path | None = None, progress: bool = True) -> LabelReport:
     from tqdm import tqdm
 
@@ -264,15 +288,16 @@ def label_drives(folders: list[str | Path], cfg: LabelConfig, report_dir: Path |
     if not samples:
         raise LabelError("no drive could be labelled: " + "; ".join(s["reason"] for s in skipped))
     labels, energy = fit_and_label(samples, cfg)
-    for s, lab in zip(samples, labels):
+    written = [truth_labels(s, cfg) for s in samples] if cfg.source == "truth" else labels
+    for s, lab in zip(samples, written):
         np.savez(Path(s.drive) / LABELS, time_us=s.time_us, frame_index=s.frame_index, label=lab, rms_mps2=s.rms_mps2,
                  speed_mps=s.speed_mps, steer=s.steer, obstacle=s.obstacle, classes=np.array(cfg.classes),
                  **({"truth": s.truth, "truth_flags": s.truth_flags} if s.truth is not None else {}))
         write_json_atomic(Path(s.drive) / "labels.json", {"config": asdict(cfg), "samples": int(len(lab))})
-    all_lab = np.concatenate(labels)
+    all_lab = np.concatenate(written)
     rep = LabelReport(len(samples), int(len(all_lab)), skipped,
                       {name: int(np.sum(all_lab == i)) for i, name in enumerate(cfg.classes)} | {"unknown": int(np.sum(all_lab < 0))},
-                      energy, agreement(samples, labels, cfg))
+                      energy, agreement(samples, labels, cfg), cfg.source)
     if report_dir is not None:
         report_dir.mkdir(parents=True, exist_ok=True)
         write_json_atomic(report_dir / "labels_report.json", asdict(rep))
@@ -329,13 +354,16 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--classes", default=",".join(SIM_CLASSES), help="class names, smoothest first, obstacle last")
     ap.add_argument("--sample", choices=("step", "distance"), default="step", help="every control step (sim) or every --every-m")
     ap.add_argument("--every-m", type=float, default=0.35)
+    ap.add_argument("--source", choices=LABEL_SOURCES, default="imu",
+                    help="labels from the IMU and Lidar (self-supervised) or the emulator's truth (simulated drives only) [imu]")
     ap.add_argument("--report", default=None, help="folder for the report (JSON, PNG) [first drive's parent]")
     args = ap.parse_args(argv)
     folders = [str(f) for d in args.drives for f in find_drives(d)]
     if not folders:
         print("offroad label: no drive logs found in " + " ".join(args.drives), file=sys.stderr)
         return 2
-    cfg = LabelConfig(classes=tuple(c.strip() for c in args.classes.split(",")), sample=args.sample, every_m=args.every_m)
+    cfg = LabelConfig(classes=tuple(c.strip() for c in args.classes.split(",")), sample=args.sample, every_m=args.every_m,
+                      source=args.source)
     report_dir = Path(args.report) if args.report else Path(folders[0]).parent / "labels_report"
     try:
         rep = label_drives(folders, cfg, report_dir)

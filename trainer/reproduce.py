@@ -19,7 +19,7 @@ import json
 import shutil
 import sys
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -43,6 +43,7 @@ class Profile:
     collect_workers: int = 2
     eval_workers: int = 2  # one per core: each episode is seeded by its number and runs in lockstep
     view_dropout: float = 0.0  # the fusion model's (trainer.model.ModelConfig.view_dropout)
+    label_source: str = "imu"  # trainer.label.LabelConfig.source: the IMU's self-supervised labels, or the emulator's truth
 
 
 PROFILES = {
@@ -77,17 +78,24 @@ class Stage:
         write_json_atomic(self.state_path, self.state)
 
 
-def reproduce(out: Path, profile_name: str, seed: int = 1) -> Path:
+def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | None = None) -> Path:
     from trainer.collect import CollectConfig, collect, ensure_map
     from trainer.dataset import open_dataset
     from trainer.label import LabelConfig, label_drives
 
     prof = PROFILES[profile_name]
+    if label_source is not None:
+        prof = replace(prof, label_source=label_source)
     out.mkdir(parents=True, exist_ok=True)
     st = Stage(out, print)
     saved = out / "profile.json"
-    if saved.exists() and json.loads(saved.read_text())["name"] != profile_name:
-        raise ValueError(f"{out} holds a '{json.loads(saved.read_text())['name']}' run: use another --out for '{profile_name}'")
+    if saved.exists():
+        before = json.loads(saved.read_text())
+        if before["name"] != profile_name:
+            raise ValueError(f"{out} holds a '{before['name']}' run: use another --out for '{profile_name}'")
+        if before.get("label_source", "imu") != prof.label_source:
+            raise ValueError(f"{out} holds a run labelled by '{before.get('label_source', 'imu')}': use another --out for "
+                             f"--labels {prof.label_source}")
     saved.write_text(json.dumps({"name": profile_name, **asdict(prof)}, indent=2) + "\n")
     t0 = time.monotonic()
     data = out / "data"
@@ -111,7 +119,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1) -> Path:
                                   map_dir=str(maps["train"])))
         st.mark("collect", {"samples": s["samples"], "episodes": s["episodes"], "wall_s": s["wall_s"]})
     if stage("label"):
-        rep = label_drives(find_drives(data), LabelConfig(), out / "labels")
+        rep = label_drives(find_drives(data), LabelConfig(source=prof.label_source), out / "labels")
         st.mark("label", {"agreement": rep.agreement, "samples": rep.samples})
     if stage("dataset"):
         tr, va, info = open_dataset(data)
@@ -208,7 +216,11 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
               f"of up to {prof.episode_s:g} s per model and world, K = {prof.k} sequences per planning step"
               + (f"; fusion trained with view dropout {prof.view_dropout:g}." if prof.view_dropout else "."), ""]
     lab = st.get("label", {}).get("agreement") or {}
-    if lab:
+    if prof.label_source == "truth":
+        lines += ["Trained on the emulator's truth as labels (as the paper's simulation experiments were)"
+                  + (f"; the self-supervised labels of the same drives agree with it on {100 * lab['non_obstacle_agreement']:.1f}% of "
+                     f"non-obstacle steps, obstacle recall {100 * lab['obstacle_recall']:.1f}%." if lab else "."), ""]
+    elif lab:
         lines += [f"Self-supervised labels: {100 * lab['non_obstacle_agreement']:.1f}% agreement with the emulator's truth on "
                   f"non-obstacle steps, obstacle recall {100 * lab['obstacle_recall']:.1f}%.", ""]
     lines += ["## Table I: average on-policy return (± std)", "", "| world | " + " | ".join(POLICIES) + " |",
@@ -277,6 +289,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", required=True, help="the run's folder (rerun with the same folder to continue)")
     ap.add_argument("--profile", choices=tuple(PROFILES), default="small")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--labels", choices=("imu", "truth"), default=None,
+                    help="train on the IMU's self-supervised labels or the emulator's truth [the profile's: imu]")
     args = ap.parse_args(argv)
     out = Path(args.out)
     from trainer.evaluate import EvalError, ensure_writable
@@ -287,7 +301,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"offroad reproduce: {e}", file=sys.stderr)
         return 2
     try:
-        report = reproduce(out, args.profile, args.seed)
+        report = reproduce(out, args.profile, args.seed, args.labels)
     except (ValueError, RuntimeError) as e:
         print(f"offroad reproduce: {e}", file=sys.stderr)
         return 2
