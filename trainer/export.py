@@ -12,6 +12,9 @@ gates row by row; with all 4096 rows in one LSTM each thread's gate buffer spill
 and the LSTM took 1.35x (N = 96) to 1.45x (N = 128) longer than in 1024-row chunks on the
 2-core machine. The chunks run in an ONNX Loop, so K stays a dynamic dimension. Every op is a
 standard ONNX op (opset 17), so ONNX Runtime alone (or TensorRT through it) runs the file.
+Why the LSTM op: the same cell unrolled into standard ops (per step Gemm, Split, Sigmoid, Tanh,
+Mul, Add on whole [rows, N] tensors) was slower at every chunk size, on the intra-op threads or
+with the rows split over the threads (bench/lstm_cell.py: 1.11x the LSTM op at best, K = 4096).
 
 The torch model stays the reference: every export is checked against it (parity_check).
 """
