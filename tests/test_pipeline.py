@@ -29,6 +29,8 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
         best = json.loads((out / "runs" / v / "val_accuracy.json").read_text())["best"]
         row = next(line for line in report.splitlines() if line.startswith(f"| {v} | ") and "%" in line)
         assert row.endswith(f"| {best['step']:,} |"), row  # the report's accuracy is the exported checkpoint's
+        recall = json.loads((out / "report.json").read_text())["class_recall"][v]
+        assert len(recall) == 4 and (recall[-1] is None or f"| {100 * recall[-1]:.1f}% | {best['step']:,} |" in row), row
         cfg = json.loads((out / "runs" / v / "config.json").read_text())
         assert cfg["model"]["view_dropout"] == (0.3 if v == "fusion" else 0.0)  # the profile's, fusion only
     assert "fusion trained with view dropout 0.3" in report

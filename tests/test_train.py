@@ -73,6 +73,13 @@ def test_run_directory_with_an_in_memory_dataset(tmp_path):
         p, q = model.eval()(g, a, b["actions"]).softmax(-1), model(g, a, -b["actions"]).softmax(-1)
     tv = (0.5 * (p - q).abs().sum(-1)).mean(0).numpy()
     assert np.allclose(val[-1]["action_sensitivity_tv"], tv, atol=1e-6) and tv.max() > 0
+    # per class over every step: true rows, predicted columns; recall and precision from them
+    y, pred = b["labels"].numpy().ravel(), p.argmax(-1).numpy().ravel()
+    conf = np.array([[np.sum((y == t) & (pred == c)) for c in range(4)] for t in range(4)])
+    assert val[-1]["confusion_truth_rows_pred_cols"] == conf.tolist()
+    for c in range(4):
+        want = conf[c, c] / conf[c].sum() if conf[c].sum() else None
+        assert val[-1]["class_recall"][c] == pytest.approx(want) if want is not None else val[-1]["class_recall"][c] is None
     # accuracy on the windows whose path a view cannot see, and on those neither view misses
     correct = (p.argmax(-1) == b["labels"]).double().numpy()
     h = np.array(hidden)

@@ -249,15 +249,17 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
               f"ground-only (paper {100 * PAPER_TEST_SHARES['ground_rough']:.2f}%): {ratio:.1f}x less rough (paper 6.1x).", ""]
     lines += ["## Validation accuracy over the horizon", "",
               "Each model as exported: the checkpoint of its lowest validation loss (training step in the last column).", "",
-              "| model | mean | step 1 | step 6 | step 12 | turning windows (mean) | above majority at every step | checkpoint |",
-              "|---|---|---|---|---|---|---|---|"]
+              "| model | mean | step 1 | step 6 | step 12 | turning windows (mean) | above majority at every step | obstacle recall | checkpoint |",
+              "|---|---|---|---|---|---|---|---|---|"]
     for v in VARIANTS:
         a = acc[v]["horizon_accuracy"]
         ta = acc[v].get("turn_horizon_accuracy") or [float("nan")]
+        recall = (acc[v].get("class_recall") or [None])[-1]  # the obstacle class is the last
         lines.append(f"| {v} | {100 * np.mean(a):.1f}% | {100 * a[0]:.1f}% | {100 * a[min(5, len(a) - 1)]:.1f}% | {100 * a[-1]:.1f}% | "
-                     f"{100 * np.nanmean(ta):.1f}% | {'yes' if all(x > m for x, m in zip(a, majority)) else 'no'} | {acc[v]['step']:,} |")
+                     f"{100 * np.nanmean(ta):.1f}% | {'yes' if all(x > m for x, m in zip(a, majority)) else 'no'} | "
+                     f"{'-' if recall is None else f'{100 * recall:.1f}%'} | {acc[v]['step']:,} |")
     lines.append(f"| majority class | {100 * np.mean(majority):.1f}% | {100 * majority[0]:.1f}% | {100 * majority[min(5, len(majority) - 1)]:.1f}% | "
-                 f"{100 * majority[-1]:.1f}% | | | |")
+                 f"{100 * majority[-1]:.1f}% | | | | |")
     if all(acc[v].get("grass_windows") or acc[v].get("canopy_windows") for v in VARIANTS):
         lines += ["", "Where a view is blinded (the emulator's truth along each window's path): mean accuracy over the horizon.", "",
                   "| model | path through tall grass (hidden from the ground camera) | path under canopy (hidden from the aerial image) "
@@ -277,6 +279,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
                "test_shares": {p: results[(p, "test")]["totals"]["class_shares"] for p in POLICIES},
                "horizon_accuracy": {v: acc[v]["horizon_accuracy"] for v in VARIANTS},
                "turn_horizon_accuracy": {v: acc[v].get("turn_horizon_accuracy") for v in VARIANTS},
+               "class_recall": {v: acc[v].get("class_recall") for v in VARIANTS},
                "blinded_mean_accuracy": {v: {k: float(np.mean(acc[v][k + "_horizon_accuracy"])) for k in ("grass", "canopy", "clear")
                                              if acc[v].get(k + "_windows")} for v in VARIANTS}, "majority": majority,
                "rough_ratio_ground_over_fusion": ratio}

@@ -349,6 +349,7 @@ def evaluate(model: TerrainModel, val_ds, mc: ModelConfig, config: TrainConfig, 
     names = list(SUBSETS)
     k_all, k_tv, k_loss, k_count, k_sub = 0, 1 + len(names), 2 + len(names), 3 + len(names), 4 + len(names)
     sums = torch.zeros(k_sub + len(names), hz, dtype=torch.float64)
+    confusion = torch.zeros(mc.num_classes, mc.num_classes, dtype=torch.float64)  # true rows, predicted columns, all steps
     if idx:
         loader = DataLoader(val_ds, batch_size=config.batch_size, sampler=idx, collate_fn=collate,
                             num_workers=config.num_workers, generator=torch.Generator().manual_seed(0))
@@ -362,7 +363,9 @@ def evaluate(model: TerrainModel, val_ds, mc: ModelConfig, config: TrainConfig, 
             sums[k_tv] += (0.5 * (logits.softmax(-1) - flipped.softmax(-1)).abs().sum(-1)).sum(0).double().cpu()
             y = batch["labels"].to(dev)
             ce = F.cross_entropy(logits.reshape(-1, mc.num_classes), y.reshape(-1), reduction="none").view(y.shape)
-            correct = (logits.argmax(-1) == y).double().cpu()
+            pred = logits.argmax(-1)
+            correct = (pred == y).double().cpu()
+            confusion += torch.bincount((y * mc.num_classes + pred).reshape(-1).cpu(), minlength=mc.num_classes**2).view_as(confusion)
             sums[k_all] += correct.sum(0)
             for i, name in enumerate(names):
                 m = SUBSETS[name](batch)
@@ -374,11 +377,18 @@ def evaluate(model: TerrainModel, val_ds, mc: ModelConfig, config: TrainConfig, 
             sums[k_count, 0] += y.shape[0]
     if world > 1:
         dist.all_reduce(sums)
+        dist.all_reduce(confusion)
     count = sums[k_count, 0].item()
     out = {"windows": int(count), "val_loss": sums[k_loss, 0].item() / max(count, 1),
            "horizon_accuracy": (sums[k_all] / max(count, 1)).tolist()}
     out["val_accuracy"] = float(np.mean(out["horizon_accuracy"]))
     out["action_sensitivity_tv"] = (sums[k_tv] / max(count, 1)).tolist()
+    # per class over every horizon step: a model that misses the obstacle class drives into it
+    # however accurate it is on the terrain
+    out["confusion_truth_rows_pred_cols"] = confusion.long().tolist()
+    rows, cols = confusion.sum(1), confusion.sum(0)
+    out["class_recall"] = [float(confusion[c, c] / rows[c]) if rows[c] > 0 else None for c in range(mc.num_classes)]
+    out["class_precision"] = [float(confusion[c, c] / cols[c]) if cols[c] > 0 else None for c in range(mc.num_classes)]
     for i, name in enumerate(names):
         c = sums[k_sub + i, 0].item()
         if c > 0:
