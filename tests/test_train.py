@@ -143,6 +143,24 @@ def test_loss_goes_down(tmp_path):
     assert np.mean(losses[-6:]) < np.mean(losses[:6]) - 0.5
 
 
+def test_class_weights_weigh_the_training_loss_only(tmp_path):
+    """--class-weights 1,1,1,1 is the unweighted loss exactly; another weighting trains other
+    weights from the same start; a wrong count or a non-positive weight is refused with the reason."""
+    tr, va, info = open_synthetic(12)
+    runs = {}
+    for name, w in (("plain", None), ("ones", "1,1,1,1"), ("obstacle", "1,1,1,8")):
+        train(small(tmp_path / name, max_steps=3, eval_every=3, checkpoint_every=3, class_weights=w), tr, va, info)
+        runs[name] = load_checkpoint(checkpoint_paths(tmp_path / name)[-1])
+    assert same_weights(runs["plain"]["model"], runs["ones"]["model"])
+    assert not same_weights(runs["plain"]["model"], runs["obstacle"]["model"])
+    assert runs["obstacle"]["train_config"]["class_weights"] == "1,1,1,8"
+    val = [json.loads((tmp_path / n / "val_accuracy.json").read_text())["evaluations"][-1]["val_loss"] for n in ("plain", "ones")]
+    assert val[0] == val[1]  # the validation loss is unweighted whatever the training's weights
+    for bad, why in (("1,1,1", "needs 4 positive weights"), ("1,1,0,1", "needs 4 positive weights"), ("a,b,c,d", "numbers")):
+        with pytest.raises(ValueError, match=why):
+            train(small(tmp_path / "bad", class_weights=bad), tr, va, info)
+
+
 def test_resume_gives_the_uninterrupted_result(tmp_path):
     """Across an epoch boundary (9 batches per epoch here) and with dropout (RNG state restored)."""
     tr, va, info = open_synthetic(48)

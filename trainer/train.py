@@ -48,6 +48,9 @@ class TrainConfig:
     hidden_size: int = DEFAULT_HIDDEN_SIZE
     dropout: float = 0.0
     view_dropout: float = 0.0  # fusion: share of samples with one view's features zeroed
+    # per-class weights of the training loss, comma-separated in class order ("1,1,1,4"); unset: the
+    # paper's unweighted cross-entropy. The validation loss stays unweighted.
+    class_weights: str | None = None
     batch_size: int = 32  # per process; the global batch is batch_size x processes
     lr: float = 1e-4
     l2: float = 1e-6  # lambda of the L2 weight penalty (added to the loss)
@@ -411,6 +414,19 @@ def flush_denormals() -> None:
 flush_denormals()
 
 
+def parse_class_weights(text: str | None, class_names: tuple[str, ...]) -> torch.Tensor | None:
+    """"1,1,1,4" -> a tensor of one positive weight per class, or None (unweighted)."""
+    if not text:
+        return None
+    try:
+        w = [float(v) for v in text.split(",")]
+    except ValueError:
+        raise ValueError(f"--class-weights must be numbers separated by commas, not {text!r}") from None
+    if len(w) != len(class_names) or not all(math.isfinite(v) and v > 0 for v in w):
+        raise ValueError(f"--class-weights needs {len(class_names)} positive weights, one per class {class_names}, not {text!r}")
+    return torch.tensor(w, dtype=torch.float32)
+
+
 def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     """Train (or resume) in config.run_dir. Runs under torchrun when WORLD_SIZE > 1. Returns the model."""
     # --- processes: torchrun sets WORLD_SIZE / RANK; gloo runs DDP on CPU
@@ -432,6 +448,7 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     mc = ModelConfig(variant=config.variant, class_names=info.class_names, horizon=horizon, history=history,
                      image_hw=info.image_hw, hidden_size=config.hidden_size, dropout=config.dropout,
                      view_dropout=config.view_dropout)
+    weights = parse_class_weights(config.class_weights, mc.class_names)
     views = [v for v in ("ground", "aerial") if getattr(mc, "uses_" + v)]
     if config.check_items:
         for ds in (train_ds, val_ds):
@@ -535,7 +552,8 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
             g, a = _images(batch, mc, device)
             logits = net(g, a, batch["actions"].to(device))  # [B, H, C]
             y = batch["labels"].to(device)
-            ce = F.cross_entropy(logits.reshape(-1, mc.num_classes), y.reshape(-1), reduction="none").view(y.shape)
+            ce = F.cross_entropy(logits.reshape(-1, mc.num_classes), y.reshape(-1), reduction="none",
+                                 weight=None if weights is None else weights.to(device)).view(y.shape)
             loss = ce.sum(1).mean() + config.l2 * l2_penalty(model)  # the paper's Eq. 4, averaged over the batch
             optimizer.zero_grad(set_to_none=True)
             loss.backward()
