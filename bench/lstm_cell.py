@@ -24,34 +24,14 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import machine  # noqa: E402
 
+from trainer.export import _Graph as Graph  # noqa: E402  (the export's graph builder: same names, same ops)
+
 N, H, C = 96, 12, 4
 CHUNKS = (256, 1024, 4096)
-
-
-class Graph:
-    def __init__(self, prefix: str = ""):
-        self.nodes, self.inits, self.i, self.prefix = [], [], 0, prefix
-
-    def name(self, base: str) -> str:
-        self.i += 1
-        return f"{self.prefix}{base}_{self.i}"
-
-    def const(self, base: str, value) -> str:
-        from onnx import numpy_helper
-
-        n = self.name(base)
-        self.inits.append(numpy_helper.from_array(np.asarray(value), n))
-        return n
-
-    def op(self, op_type: str, inputs: list[str], n_out: int = 1, **attrs):
-        from onnx import helper
-
-        outs = [self.name(op_type) for _ in range(n_out)]
-        self.nodes.append(helper.make_node(op_type, inputs, outs, name=self.name(op_type + "_node"), **attrs))
-        return outs[0] if n_out == 1 else outs
 
 
 def weights(seed: int = 0) -> dict:
