@@ -16,6 +16,7 @@ east = east_min + (j + 0.5) * res) at `GROUND_RES_M`, finer than the world's cla
 
 from __future__ import annotations
 
+import json
 import math
 import weakref
 from dataclasses import dataclass
@@ -23,6 +24,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from firmware_sim import cache
 from firmware_sim.world import ROUGH, SMOOTH, World
 
 GROUND_RES_M = 0.05
@@ -97,15 +99,49 @@ _CACHE: dict[int, tuple[weakref.ref, Appearance]] = {}
 
 
 def appearance_for(world: World) -> Appearance:
-    """The world's appearance, built once per world object."""
+    """The world's appearance, built once per world object (and read from the disk cache,
+    firmware_sim/cache.py, where another process built it before)."""
     hit = _CACHE.get(id(world))
     if hit is not None and hit[0]() is world:
         return hit[1]
-    app = build_appearance(world)
+    app = cached_appearance(world)
     for k in [k for k, (ref, _) in _CACHE.items() if ref() is None]:
         del _CACHE[k]
     _CACHE[id(world)] = (weakref.ref(world), app)
     return app
+
+
+def world_digest(world: World) -> str:
+    """A key over everything of a world that its rasters are drawn from."""
+    return cache.key(json.dumps(world.spec, sort_keys=True), world.terrain, world.grass, world.canopy,
+                     repr((world.resolution_m, world.north_min_m, world.east_min_m, world.obstacles, world.landmarks)))
+
+
+def appearance_digest(world: World, res_m: float, sun: Sun) -> str:
+    return cache.key(cache.source_of(__name__, "firmware_sim.world"), world_digest(world), repr((res_m, sun)))
+
+
+_LOOK_FIELDS = 10  # rgb, crown_rgb, phase, crown_base_m, crown_centre_m, crown_half_height_m
+_RASTERS = ("detail_amp", "detail", "grass", "leaf", "bark", "stone")
+
+
+def cached_appearance(world: World) -> Appearance:
+    """build_appearance(world) with the defaults, through the disk cache."""
+    res_m, sun = ground_resolution_m(world), Sun()
+    names = tuple(f"ground{i}" for i in range(MIP_LEVELS)) + _RASTERS + ("looks",)
+
+    def build() -> dict[str, np.ndarray]:
+        app = build_appearance(world, res_m, sun)
+        arrays = {f"ground{i}": g for i, g in enumerate(app.ground)} | {n: getattr(app, n) for n in _RASTERS}
+        arrays["looks"] = np.array([[*lk.rgb, *lk.crown_rgb, lk.phase, lk.crown_base_m, lk.crown_centre_m, lk.crown_half_height_m]
+                                    for lk in app.looks], dtype=np.float64).reshape(-1, _LOOK_FIELDS)
+        return arrays
+
+    a = cache.cached_arrays("appearance", appearance_digest(world, res_m, sun), names, build)
+    looks = [Look((float(r[0]), float(r[1]), float(r[2])), (float(r[3]), float(r[4]), float(r[5])), *(float(v) for v in r[6:]))
+             for r in a["looks"]]
+    return Appearance(world=world, res_m=res_m, north_min_m=world.north_min_m, east_min_m=world.east_min_m,
+                      ground=[a[f"ground{i}"] for i in range(MIP_LEVELS)], looks=looks, sun=sun, **{n: a[n] for n in _RASTERS})
 
 
 # ------------------------------------------------------------------------------------------

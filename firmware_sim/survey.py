@@ -29,7 +29,15 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from firmware_sim.appearance import GRASS_HEIGHT_SCALE_M, GROUND_RES_M, Appearance, appearance_for, ground_resolution_m
+from firmware_sim import cache
+from firmware_sim.appearance import (
+    GRASS_HEIGHT_SCALE_M,
+    GROUND_RES_M,
+    Appearance,
+    appearance_digest,
+    appearance_for,
+    ground_resolution_m,
+)
 from firmware_sim.world import World
 
 SURVEY_IMAGE = "SURVEY.png"
@@ -115,11 +123,25 @@ def ortho_for(world: World) -> Ortho:
     hit = _ORTHO.get(id(world))
     if hit is not None and hit[0]() is world:
         return hit[1]
-    o = build_ortho(world, appearance_for(world))
+    o = cached_ortho(world)
     for k in [k for k, (ref, _) in _ORTHO.items() if ref() is None]:
         del _ORTHO[k]
     _ORTHO[id(world)] = (weakref.ref(world), o)
     return o
+
+
+def cached_ortho(world: World) -> Ortho:
+    """build_ortho of the world's appearance, through the disk cache (firmware_sim/cache.py)."""
+    app = appearance_for(world)
+    digest = cache.key(cache.source_of(__name__), appearance_digest(world, app.res_m, app.sun))
+
+    def build() -> dict[str, np.ndarray]:
+        o = build_ortho(world, app)
+        return {"rgb": o.rgb, "half": o.half, "origin_m": np.array([o.res_m, o.north_min_m, o.east_min_m])}
+
+    a = cache.cached_arrays("ortho", digest, ("rgb", "half", "origin_m"), build)
+    res_m, north_min_m, east_min_m = (float(v) for v in a["origin_m"])
+    return Ortho(a["rgb"], a["half"], res_m, north_min_m, east_min_m)
 
 
 def build_ortho(world: World, app: Appearance) -> Ortho:

@@ -1,6 +1,8 @@
 import os
+import shutil
 import socket
 import sys
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -9,6 +11,17 @@ import pytest
 os.environ.setdefault("MAVLINK20", "1")
 
 REPO = Path(__file__).resolve().parents[1]
+
+
+def pytest_configure(config):
+    # The emulator's raster cache (firmware_sim/cache.py) in a folder of this run's own, inherited
+    # by every process a test starts: the suite neither reads nor fills the user's cache, and each
+    # world's rasters are built once per run.
+    os.environ["OFFROAD_CACHE_DIR"] = config._offroad_cache = tempfile.mkdtemp(prefix="offroad-cache-")
+
+
+def pytest_unconfigure(config):
+    shutil.rmtree(getattr(config, "_offroad_cache", ""), ignore_errors=True)
 
 
 def free_port(kind: int = socket.SOCK_DGRAM) -> int:
