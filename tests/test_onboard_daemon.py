@@ -121,7 +121,7 @@ def test_kill9_of_the_daemon_brakes_and_keeps_its_log(tmp_path, model_and_map):
             steps = [f for f in (tmp_path / "drives").glob("*")]
             if steps:
                 try:
-                    if sum(s["reason"] == "plan" for s in DriveLog(steps[0]).steps()) > 30:
+                    if sum(s["reason"] == "plan" for s in DriveLog(steps[0]).steps()) > 15:
                         break
                 except Exception:
                     pass
@@ -290,7 +290,7 @@ def test_a_camera_that_stops_brakes_without_a_failsafe(tmp_path, model_and_map):
             time.sleep(0.5)
             drives = list((tmp_path / "drives").glob("*"))
             try:
-                if drives and sum(s["reason"] == "plan" for s in DriveLog(drives[0]).steps()) > 30:
+                if drives and sum(s["reason"] == "plan" for s in DriveLog(drives[0]).steps()) > 15:
                     break
             except Exception:
                 pass
