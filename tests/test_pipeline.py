@@ -18,7 +18,8 @@ def run(*args, timeout=900):
 
 def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
     out = tmp_path / "smoke"
-    r = run("reproduce", "--out", str(out), "--profile", "smoke")
+    weighted = ("--class-weights", "1,1,1,2")
+    r = run("reproduce", "--out", str(out), "--profile", "smoke", *weighted)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     report = (out / "report.md").read_text()
     assert "Table I" in report and "| test (paper) |" in report and "majority class" in report
@@ -33,7 +34,8 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
         assert len(recall) == 4 and (recall[-1] is None or f"| {100 * recall[-1]:.1f}% | {best['step']:,} |" in row), row
         cfg = json.loads((out / "runs" / v / "config.json").read_text())
         assert cfg["model"]["view_dropout"] == (0.3 if v == "fusion" else 0.0)  # the profile's, fusion only
-    assert "fusion trained with view dropout 0.3" in report
+        assert cfg["train"]["class_weights"] == "1,1,1,2"  # all three
+    assert "fusion trained with view dropout 0.3; all three trained with class weights 1,1,1,2" in report
     # each episode's return recomputed from its drive log (the evaluation issue's point 4)
     for f in (out / "eval").glob("*.json"):
         for ep in json.loads(f.read_text())["episodes"]:
@@ -42,15 +44,19 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
     state = json.loads((out / "state.json").read_text())
     del state["done"]["eval-random-test"], state["done"]["report"]
     (out / "state.json").write_text(json.dumps(state))
-    r = run("reproduce", "--out", str(out), "--profile", "smoke")
+    r = run("reproduce", "--out", str(out), "--profile", "smoke", *weighted)
     assert r.returncode == 0, r.stderr[-3000:]
     assert "[reproduce] train-fusion: done already" in r.stdout and "[reproduce] eval-random-test ..." in r.stdout
     assert "[reproduce] eval-fusion-test: done already" in r.stdout and (out / "report.md").exists()
     # and a folder that holds another profile's run is refused before any work
     r = run("reproduce", "--out", str(out), "--profile", "small", timeout=60)
     assert r.returncode == 2 and "holds a 'smoke' run" in r.stderr
-    r = run("reproduce", "--out", str(out), "--profile", "smoke", "--labels", "truth", timeout=60)
+    r = run("reproduce", "--out", str(out), "--profile", "smoke", "--labels", "truth", *weighted, timeout=60)
     assert r.returncode == 2 and "labelled by 'imu'" in r.stderr
+    r = run("reproduce", "--out", str(out), "--profile", "smoke", timeout=60)
+    assert r.returncode == 2 and "trained with class weights 1,1,1,2" in r.stderr
+    r = run("reproduce", "--out", str(tmp_path / "new"), "--profile", "smoke", "--class-weights", "1,1,4", timeout=60)
+    assert r.returncode == 2 and "needs 4 positive weights" in r.stderr and not (tmp_path / "new" / "data").exists()
 
 
 def test_demo_end_to_end(tmp_path):

@@ -24,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
+from firmware_sim.world import CLASS_NAMES
 from onboard.recorder.drivelog import find_drives, write_json_atomic
 
 VARIANTS = ("fusion", "ground", "air")
@@ -44,6 +45,7 @@ class Profile:
     eval_workers: int = 2  # one per core: each episode is seeded by its number and runs in lockstep
     view_dropout: float = 0.0  # the fusion model's (trainer.model.ModelConfig.view_dropout)
     label_source: str = "imu"  # trainer.label.LabelConfig.source: the IMU's self-supervised labels, or the emulator's truth
+    class_weights: str | None = None  # trainer.train.TrainConfig.class_weights, for all three models ("1,1,1,4")
 
 
 PROFILES = {
@@ -78,14 +80,18 @@ class Stage:
         write_json_atomic(self.state_path, self.state)
 
 
-def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | None = None) -> Path:
+def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | None = None, class_weights: str | None = None) -> Path:
     from trainer.collect import CollectConfig, collect, ensure_map
     from trainer.dataset import open_dataset
     from trainer.label import LabelConfig, label_drives
+    from trainer.train import parse_class_weights
 
     prof = PROFILES[profile_name]
     if label_source is not None:
         prof = replace(prof, label_source=label_source)
+    if class_weights is not None:
+        parse_class_weights(class_weights, CLASS_NAMES)  # refused here, not after the collection
+        prof = replace(prof, class_weights=class_weights)
     out.mkdir(parents=True, exist_ok=True)
     st = Stage(out, print)
     saved = out / "profile.json"
@@ -96,6 +102,9 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
         if before.get("label_source", "imu") != prof.label_source:
             raise ValueError(f"{out} holds a run labelled by '{before.get('label_source', 'imu')}': use another --out for "
                              f"--labels {prof.label_source}")
+        if before.get("class_weights") != prof.class_weights:
+            raise ValueError(f"{out} holds a run trained with class weights {before.get('class_weights') or 'none'}: use another --out "
+                             f"for --class-weights {prof.class_weights or 'none'}")
     saved.write_text(json.dumps({"name": profile_name, **asdict(prof)}, indent=2) + "\n")
     t0 = time.monotonic()
     data = out / "data"
@@ -131,7 +140,8 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
         if stage(name):
             code = tr_mod.main(["--data", str(data), "--run-dir", str(out / "runs" / v), "--variant", v, "--max-steps", str(prof.train_steps),
                                 "--eval-every", str(prof.eval_every), "--checkpoint-every", str(prof.eval_every), "--seed", str(seed)]
-                               + (["--view-dropout", str(prof.view_dropout)] if v == "fusion" and prof.view_dropout else []))
+                               + (["--view-dropout", str(prof.view_dropout)] if v == "fusion" and prof.view_dropout else [])
+                               + (["--class-weights", prof.class_weights] if prof.class_weights else []))
             if code != 0:
                 raise RuntimeError(f"training {v} failed (exit {code})")
             st.mark(name)
@@ -214,7 +224,9 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     lines = [f"# Reproduction of the paper's simulation results ({profile_name} profile)", ""]
     lines += [f"Profile: {prof.samples:,} exploration samples, {prof.train_steps:,} training steps at batch 32, {prof.episodes} episodes "
               f"of up to {prof.episode_s:g} s per model and world, K = {prof.k} sequences per planning step"
-              + (f"; fusion trained with view dropout {prof.view_dropout:g}." if prof.view_dropout else "."), ""]
+              + (f"; fusion trained with view dropout {prof.view_dropout:g}" if prof.view_dropout else "")
+              + (f"; all three trained with class weights {prof.class_weights} ({', '.join(CLASS_NAMES)})" if prof.class_weights else "")
+              + ".", ""]
     lab = st.get("label", {}).get("agreement") or {}
     if prof.label_source == "truth":
         lines += ["Trained on the emulator's truth as labels (as the paper's simulation experiments were)"
@@ -294,6 +306,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--labels", choices=("imu", "truth"), default=None,
                     help="train on the IMU's self-supervised labels or the emulator's truth [the profile's: imu]")
+    ap.add_argument("--class-weights", default=None,
+                    help="per-class weights of the training loss for all three models, e.g. 1,1,1,4 (offroad train --class-weights) [none]")
     args = ap.parse_args(argv)
     out = Path(args.out)
     from trainer.evaluate import EvalError, ensure_writable
@@ -304,7 +318,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"offroad reproduce: {e}", file=sys.stderr)
         return 2
     try:
-        report = reproduce(out, args.profile, args.seed, args.labels)
+        report = reproduce(out, args.profile, args.seed, args.labels, args.class_weights)
     except (ValueError, RuntimeError) as e:
         print(f"offroad reproduce: {e}", file=sys.stderr)
         return 2
