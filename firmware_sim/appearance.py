@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+import firmware_sim.world
 from firmware_sim import cache
 from firmware_sim.world import ROUGH, SMOOTH, World
 
@@ -117,18 +118,25 @@ def world_digest(world: World) -> str:
                      repr((world.resolution_m, world.north_min_m, world.east_min_m, world.obstacles, world.landmarks)))
 
 
-def appearance_digest(world: World, res_m: float, sun: Sun) -> str:
-    return cache.key(cache.source_of(__name__, "firmware_sim.world"), world_digest(world), repr((res_m, sun)))
+# What draws the appearance: this module and the world's (its class constants). A helper moved
+# into another module must join this list, or its changes would not make new cache entries.
+_CODE = cache.code_digest(__file__, firmware_sim.world.__file__)
+
+
+def appearance_digest(world: World, res_m: float, sun: Sun) -> str | None:
+    return None if _CODE is None else cache.key(_CODE, world_digest(world), repr((res_m, sun)))
 
 
 _LOOK_FIELDS = 10  # rgb, crown_rgb, phase, crown_base_m, crown_centre_m, crown_half_height_m
-_RASTERS = ("detail_amp", "detail", "grass", "leaf", "bark", "stone")
+_RASTERS = {"detail_amp": ("u1", (None, None)), "detail": ("f4", (None, None)), "grass": ("u1", (None, None, 2)),
+            "leaf": ("f4", (None, None)), "bark": ("f4", (None, None)), "stone": ("f4", (None, None))}
 
 
 def cached_appearance(world: World) -> Appearance:
     """build_appearance(world) with the defaults, through the disk cache."""
     res_m, sun = ground_resolution_m(world), Sun()
-    names = tuple(f"ground{i}" for i in range(MIP_LEVELS)) + _RASTERS + ("looks",)
+    layout = ({f"ground{i}": ("u1", (None, None, 4)) for i in range(MIP_LEVELS)} | _RASTERS
+              | {"looks": ("f8", (len(world.obstacles), _LOOK_FIELDS))})
 
     def build() -> dict[str, np.ndarray]:
         app = build_appearance(world, res_m, sun)
@@ -137,7 +145,7 @@ def cached_appearance(world: World) -> Appearance:
                                     for lk in app.looks], dtype=np.float64).reshape(-1, _LOOK_FIELDS)
         return arrays
 
-    a = cache.cached_arrays("appearance", appearance_digest(world, res_m, sun), names, build)
+    a = cache.cached_arrays("appearance", lambda: appearance_digest(world, res_m, sun), layout, build)
     looks = [Look((float(r[0]), float(r[1]), float(r[2])), (float(r[3]), float(r[4]), float(r[5])), *(float(v) for v in r[6:]))
              for r in a["looks"]]
     return Appearance(world=world, res_m=res_m, north_min_m=world.north_min_m, east_min_m=world.east_min_m,

@@ -1,22 +1,25 @@
 """A disk cache for the rasters the emulator derives from a world and would otherwise rebuild
 in every process it starts (the appearance and the orthophoto: seconds each, the same bytes
-every time).
+every time on one machine).
 
 Entries are content-addressed: the key hashes what a raster is made from (the world's own
-rasters and objects, the builder's parameters, the source of the modules that build it, the
-numpy and OpenCV versions), so a change to any of them makes a new entry and an old one is never
-read by mistake. An entry is written to a temporary file and renamed into place, so processes
-starting together (collection or evaluation workers) share it safely. An entry that does not
-read back (cut off, corrupt, other arrays) is rebuilt and rewritten, with a warning.
+rasters and objects, the builder's parameters, the source of the modules that build it as they
+were when the process imported them, the numpy and OpenCV versions and the CPU architecture), so
+a change to any of them makes a new entry and an old one is not read by mistake. An entry is
+written to a temporary file and renamed into place, so processes starting together (collection
+or evaluation workers) share it safely. An entry that does not read back (cut off, corrupt,
+other arrays) is rebuilt and rewritten, with a warning; a cache that cannot be written costs the
+time, never the run.
 
     OFFROAD_CACHE_DIR=/path   where entries live (default: $XDG_CACHE_HOME/offroad or ~/.cache/offroad)
-    OFFROAD_CACHE_DIR=off     no cache: build every time
+    OFFROAD_CACHE_DIR=off     no cache: build every time (also "", "0", "none")
 """
 
 from __future__ import annotations
 
 import hashlib
 import os
+import platform
 import sys
 import tempfile
 from collections.abc import Callable
@@ -26,22 +29,41 @@ import cv2
 import numpy as np
 
 ENV = "OFFROAD_CACHE_DIR"
-FORMAT = b"offroad-raster-cache 1"
+OFF = ("", "off", "0", "none")
+FORMAT = b"offroad-raster-cache 2"
 
 
 def cache_dir() -> Path | None:
-    """The cache folder, or None where the cache is off."""
+    """The cache folder, or None where the cache is off (or there is no home to put it in)."""
     value = os.environ.get(ENV)
     if value is not None:
-        return None if value.strip().lower() in ("", "off", "0", "none") else Path(value)
-    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+        return None if value.strip().lower() in OFF else Path(value).expanduser()
+    base = os.environ.get("XDG_CACHE_HOME")
+    if not base:
+        try:
+            base = str(Path.home() / ".cache")
+        except RuntimeError:  # no HOME and no passwd entry (a container under an arbitrary uid)
+            return None
     return Path(base) / "offroad"
+
+
+def code_digest(*files: str) -> bytes | None:
+    """A digest of source files, to be taken when their module is imported: the code a process
+    runs, not what is on disk by the time it builds. None where a file cannot be read (the
+    cache is then not used for what they build)."""
+    h = hashlib.sha256()
+    try:
+        for f in files:
+            h.update(Path(f).read_bytes())
+    except OSError:
+        return None
+    return h.digest()
 
 
 def key(*parts: bytes | str | np.ndarray) -> str:
     """A hex digest over the parts, in order (arrays by dtype, shape and bytes)."""
     h = hashlib.sha256(FORMAT)
-    h.update(f"numpy {np.__version__} opencv {cv2.__version__}".encode())
+    h.update(f"numpy {np.__version__} opencv {cv2.__version__} {platform.machine()}".encode())
     for p in parts:
         if isinstance(p, np.ndarray):
             h.update(f"{p.dtype.str}{p.shape}".encode())
@@ -53,26 +75,21 @@ def key(*parts: bytes | str | np.ndarray) -> str:
     return h.hexdigest()
 
 
-def source_of(*modules: str) -> bytes:
-    """The source text of the named modules (their builders' code goes into a key)."""
-    out = b""
-    for name in modules:
-        out += Path(sys.modules[name].__file__).read_bytes()
-    return out
+Layout = dict[str, tuple[str, tuple[int | None, ...]]]  # array name -> (dtype, shape; None: any length)
 
 
-def cached_arrays(kind: str, digest: str, names: tuple[str, ...], build: Callable[[], dict[str, np.ndarray]]) -> dict[str, np.ndarray]:
-    """The arrays `names` stored under (kind, digest), or build() stored there and returned."""
+def cached_arrays(kind: str, digest: Callable[[], str | None], layout: Layout,
+                  build: Callable[[], dict[str, np.ndarray]]) -> dict[str, np.ndarray]:
+    """The arrays of `layout` stored under (kind, digest()), or build() stored there and returned.
+    digest() is only taken where the cache is on; None from it means build without the cache."""
     folder = cache_dir()
-    if folder is None:
+    d = digest() if folder is not None else None
+    if d is None:
         return build()
-    path = folder / f"{kind}-{digest[:32]}.npz"
-    if path.exists():
-        stored = _read(path)
-        if stored is not None and set(stored) == set(names):
-            return stored
-        if stored is not None:
-            print(f"offroad cache: {path} holds {sorted(stored)}, not {sorted(names)}; rebuilding it", file=sys.stderr)
+    path = folder / f"{kind}-{d[:32]}.npz"
+    stored = _read(path, layout)
+    if stored is not None:
+        return stored
     arrays = build()
     try:
         folder.mkdir(parents=True, exist_ok=True)
@@ -85,15 +102,25 @@ def cached_arrays(kind: str, digest: str, names: tuple[str, ...], build: Callabl
         finally:
             if os.path.exists(tmp):
                 os.unlink(tmp)
-    except OSError as e:  # a read-only or full disk costs the time, not the run
+    except OSError as e:
         print(f"offroad cache: cannot write {path} ({e}); going on without it", file=sys.stderr)
     return arrays
 
 
-def _read(path: Path) -> dict[str, np.ndarray] | None:
+def _read(path: Path, layout: Layout) -> dict[str, np.ndarray] | None:
     try:
         with np.load(path, allow_pickle=False) as z:
-            return {name: z[name] for name in z.files}
-    except Exception as e:  # a cut-off or corrupt entry: rebuild it
+            arrays = {name: z[name] for name in z.files}
+    except FileNotFoundError:
+        return None
+    except Exception as e:  # cut off, corrupt or unreadable: rebuild it
         print(f"offroad cache: {path} does not read back ({e}); rebuilding it", file=sys.stderr)
         return None
+    def fits(a: np.ndarray, dtype: str, shape: tuple[int | None, ...]) -> bool:
+        return a.dtype == np.dtype(dtype) and a.ndim == len(shape) and all(w is None or n == w for n, w in zip(a.shape, shape))
+
+    if set(arrays) != set(layout) or not all(fits(arrays[n], *layout[n]) for n in layout):
+        found = {n: f"{a.dtype}{a.shape}" for n, a in arrays.items()}
+        print(f"offroad cache: {path} holds {found}, not {layout}; rebuilding it", file=sys.stderr)
+        return None
+    return arrays

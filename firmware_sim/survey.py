@@ -130,16 +130,22 @@ def ortho_for(world: World) -> Ortho:
     return o
 
 
+_CODE = cache.code_digest(__file__)  # what draws the orthophoto from the appearance
+
+
 def cached_ortho(world: World) -> Ortho:
     """build_ortho of the world's appearance, through the disk cache (firmware_sim/cache.py)."""
     app = appearance_for(world)
-    digest = cache.key(cache.source_of(__name__), appearance_digest(world, app.res_m, app.sun))
+
+    def digest() -> str | None:
+        of_app = appearance_digest(world, app.res_m, app.sun)
+        return None if _CODE is None or of_app is None else cache.key(_CODE, of_app)
 
     def build() -> dict[str, np.ndarray]:
         o = build_ortho(world, app)
         return {"rgb": o.rgb, "half": o.half, "origin_m": np.array([o.res_m, o.north_min_m, o.east_min_m])}
 
-    a = cache.cached_arrays("ortho", digest, ("rgb", "half", "origin_m"), build)
+    a = cache.cached_arrays("ortho", digest, {"rgb": ("u1", (None, None, 3)), "half": ("u1", (None, None, 3)), "origin_m": ("f8", (3,))}, build)
     res_m, north_min_m, east_min_m = (float(v) for v in a["origin_m"])
     return Ortho(a["rgb"], a["half"], res_m, north_min_m, east_min_m)
 

@@ -16,8 +16,11 @@ REPO = Path(__file__).resolve().parents[1]
 def pytest_configure(config):
     # The emulator's raster cache (firmware_sim/cache.py) in a folder of this run's own, inherited
     # by every process a test starts: the suite neither reads nor fills the user's cache, and each
-    # world's rasters are built once per run.
-    os.environ["OFFROAD_CACHE_DIR"] = config._offroad_cache = tempfile.mkdtemp(prefix="offroad-cache-")
+    # world's rasters are built once per run. OFFROAD_CACHE_DIR=off runs it without a cache.
+    from firmware_sim.cache import ENV, OFF
+
+    if os.environ.get(ENV, "on").strip().lower() not in OFF:
+        os.environ[ENV] = config._offroad_cache = tempfile.mkdtemp(prefix="offroad-cache-")
 
 
 def pytest_unconfigure(config):
