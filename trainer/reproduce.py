@@ -196,7 +196,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     import matplotlib.pyplot as plt
 
     from trainer.evaluate import PAPER_TABLE_I, PAPER_TEST_SHARES, plot_shares
-    from trainer.train import exported_evaluation
+    from trainer.train import BLINDED_SUBSETS, exported_evaluation
 
     results = {(p, w): json.loads((out / "eval" / f"{p}-{w}.json").read_text()) for p in POLICIES for w in WORLDS}
     acc = {v: exported_evaluation(out / "runs" / v) for v in VARIANTS}
@@ -278,9 +278,9 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
                   "| neither |", "|---|---|---|---|"]
         for v in VARIANTS:
             cells = [f"{100 * np.mean(acc[v][k + '_horizon_accuracy']):.1f}%" if acc[v].get(k + "_windows") else "-"
-                     for k in ("grass", "canopy", "clear")]
+                     for k in BLINDED_SUBSETS]
             lines.append(f"| {v} | " + " | ".join(cells) + " |")
-        lines.append("| windows | " + " | ".join(f"{acc['fusion'].get(k + '_windows', 0):,}" for k in ("grass", "canopy", "clear")) + " |")
+        lines.append("| windows | " + " | ".join(f"{acc['fusion'].get(k + '_windows', 0):,}" for k in BLINDED_SUBSETS) + " |")
     lines += ["", "![per-horizon accuracy](horizon_accuracy.png)", "", "![terrain shares, test](terrain_shares_test.png)",
               "![terrain shares, train](terrain_shares_train.png)", "", "![fusion in test](eval/trajectories-fusion-test.png)", ""]
     lines += ["Every number above comes from the files under this folder: `eval/*.json` (each episode, and a drive log per episode "
@@ -292,7 +292,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
                "horizon_accuracy": {v: acc[v]["horizon_accuracy"] for v in VARIANTS},
                "turn_horizon_accuracy": {v: acc[v].get("turn_horizon_accuracy") for v in VARIANTS},
                "class_recall": {v: acc[v].get("class_recall") for v in VARIANTS},
-               "blinded_mean_accuracy": {v: {k: float(np.mean(acc[v][k + "_horizon_accuracy"])) for k in ("grass", "canopy", "clear")
+               "blinded_mean_accuracy": {v: {k: float(np.mean(acc[v][k + "_horizon_accuracy"])) for k in BLINDED_SUBSETS
                                              if acc[v].get(k + "_windows")} for v in VARIANTS}, "majority": majority,
                "rough_ratio_ground_over_fusion": ratio}
     (out / "report.json").write_text(json.dumps(summary, indent=2) + "\n")

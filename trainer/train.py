@@ -334,6 +334,7 @@ SUBSETS = {
     "canopy": lambda b: (b["hidden"] >= 0) & ((b["hidden"] & HIDDEN_CANOPY) != 0) if "hidden" in b else None,
     "clear": lambda b: b["hidden"] == 0 if "hidden" in b else None,
 }
+BLINDED_SUBSETS = ("grass", "canopy", "clear")  # a path hidden from the ground camera, from the aerial image, from neither
 
 
 @torch.no_grad()
@@ -449,6 +450,8 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
                      image_hw=info.image_hw, hidden_size=config.hidden_size, dropout=config.dropout,
                      view_dropout=config.view_dropout)
     weights = parse_class_weights(config.class_weights, mc.class_names)
+    if weights is not None:
+        weights = weights.to(device)
     views = [v for v in ("ground", "aerial") if getattr(mc, "uses_" + v)]
     if config.check_items:
         for ds in (train_ds, val_ds):
@@ -553,7 +556,7 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
             logits = net(g, a, batch["actions"].to(device))  # [B, H, C]
             y = batch["labels"].to(device)
             ce = F.cross_entropy(logits.reshape(-1, mc.num_classes), y.reshape(-1), reduction="none",
-                                 weight=None if weights is None else weights.to(device)).view(y.shape)
+                                 weight=weights).view(y.shape)
             loss = ce.sum(1).mean() + config.l2 * l2_penalty(model)  # the paper's Eq. 4, averaged over the batch
             optimizer.zero_grad(set_to_none=True)
             loss.backward()
