@@ -36,6 +36,7 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--k", type=int, default=4096, help="sequences scored per step [4096]")
     ap.add_argument("--sampler", default="uniform", choices=("uniform", "held", "cem", "mppi"))
     ap.add_argument("--seed", type=int, default=0, help="the planner's random stream")
+    ap.add_argument("--class-costs", help="the planner's cost per class, e.g. 0,1,2,9 [the SPEC's: the class index]")
     ap.add_argument("--providers", default="cpu", help="ONNX Runtime providers in order of preference: tensorrt,cuda,cpu [cpu]")
     ap.add_argument("--threads", type=int, default=2, help="intra-op threads of the model [2]")
     ap.add_argument("--trt-cache", default="", help="TensorRT engine cache folder (engines take minutes to build on a Jetson)")
@@ -56,6 +57,7 @@ def load_model(args):
     """(planner, model inputs, metadata) or raises a ModelError with a clear reason."""
     from onboard.infer import InferConfig, ModelExpectation, ModelSession, TensorRTOptions
     from onboard.plan import Planner, PlannerConfig
+    from onboard.plan.config import parse_class_costs
 
     expect = ModelExpectation(
         class_names=tuple(args.classes.split(",")) if args.classes else None,
@@ -65,7 +67,7 @@ def load_model(args):
     trt = TensorRTOptions(fp16=not args.trt_fp32, engine_cache_dir=args.trt_cache, k_opt=args.k, k_max=max(args.k, 4096))
     session = ModelSession(InferConfig(args.model, expect=expect, providers=providers, intra_op_threads=args.threads,
                                        warmup_k=args.k, tensorrt=trt))
-    planner = Planner(session, PlannerConfig(k=args.k, sampler=args.sampler, seed=args.seed))
+    planner = Planner(session, PlannerConfig(k=args.k, sampler=args.sampler, seed=args.seed, class_costs=parse_class_costs(args.class_costs)))
     return planner, session.info.image_inputs, session.describe()
 
 

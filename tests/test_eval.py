@@ -40,7 +40,7 @@ def test_random_and_model_episodes_and_their_returns_from_the_logs(tmp_path, mod
     assert (tmp_path / "plots" / "shares-fusion-test.png").exists()
 
 
-@pytest.mark.parametrize("case", ["classes", "horizon", "world", "unwritable"])
+@pytest.mark.parametrize("case", ["classes", "horizon", "world", "unwritable", "costs"])
 def test_refused_before_any_work(tmp_path, model_and_map, case):
     from onboard_fixtures import export_random_model
 
@@ -52,6 +52,8 @@ def test_refused_before_any_work(tmp_path, model_and_map, case):
         args[1] = str(export_random_model(tmp_path / "h16.onnx", horizon=16))
     elif case == "world":
         args[3] = "mars"
+    elif case == "costs":
+        args += ["--class-costs", "0,1,9"]
     else:
         blocker = tmp_path / "a-file"  # a folder that cannot be made, even by root
         blocker.write_text("")
@@ -60,5 +62,6 @@ def test_refused_before_any_work(tmp_path, model_and_map, case):
     out = run("eval", *args, timeout=120)
     assert out.returncode == 2, out.stdout + out.stderr
     assert time.monotonic() - t0 < 60  # said before the episodes
-    expected = {"classes": "class", "horizon": "horizon", "world": "unknown world 'mars'", "unwritable": "cannot write"}[case]
+    expected = {"classes": "class", "horizon": "horizon", "world": "unknown world 'mars'", "unwritable": "cannot write",
+                "costs": "--class-costs needs 4 costs"}[case]
     assert expected in out.stderr and "Traceback" not in out.stderr, out.stderr

@@ -42,6 +42,22 @@ def test_objective_is_minus_expected_class_sum():
     assert np.allclose(objective(p), [0.0, -5.25])
 
 
+def test_class_costs_weigh_the_objective_and_must_fit_the_model(rig):
+    p = np.zeros((2, 1, 4), np.float32)
+    p[0, 0] = [0.0, 0.0, 1.0, 0.0]  # surely rough: 2 under either cost
+    p[1, 0] = [0.7, 0.0, 0.0, 0.3]  # likely smooth, maybe an obstacle: 0.9, or 2.7 at cost 9
+    assert np.allclose(objective(p), [-2.0, -0.9]) and np.allclose(objective(p, np.array([0, 1, 2, 9])), [-2.0, -2.7])
+    cfg, model, sess, g, a = rig
+    costs = (0.0, 1.0, 2.0, 9.0)
+    res = Planner(sess, PlannerConfig(k=256, seed=11, class_costs=costs)).plan(g, a)
+    seqs = S.uniform(np.random.default_rng(11), 256, 12)
+    assert np.array_equal(res.sequence, seqs[int(np.argmax(objective(sess.run(g, a, seqs), np.array(costs))))])
+    with pytest.raises(ValueError, match="3 class costs for the model's 4 classes"):
+        Planner(sess, PlannerConfig(class_costs=(0.0, 1.0, 2.0)))
+    with pytest.raises(ValueError, match="finite and >= 0"):
+        PlannerConfig(class_costs=(0.0, 1.0, -2.0, 3.0))
+
+
 def test_picks_the_argmax_of_a_brute_force_computation(rig):
     cfg, model, sess, g, a = rig
     k = 256

@@ -62,6 +62,7 @@ class EvalConfig:
     workers: int = 1
     k: int = 1024
     sampler: str = "uniform"
+    class_costs: tuple[float, ...] | None = None  # the planner's cost per class (onboard.plan.PlannerConfig); None: the SPEC's
     horizon: int = 12  # the model must have this horizon
     map_dir: str | None = None
     logs_dir: str | None = None  # one drive log per episode here (None: no logs)
@@ -108,6 +109,16 @@ def check(cfg: EvalConfig) -> dict:
         except ModelError as e:
             raise EvalError(f"{e} (the emulator's classes are {', '.join(CLASS_NAMES)}; the evaluation's horizon is {cfg.horizon})") from e
         info = {"variant": s.info.variant, "class_names": list(s.info.class_names), "horizon": s.info.horizon, "path": cfg.model}
+        from onboard.plan import PlannerConfig
+
+        try:
+            PlannerConfig(class_costs=cfg.class_costs)
+        except ValueError as e:
+            raise EvalError(str(e)) from e
+        if cfg.class_costs is not None and len(cfg.class_costs) != len(CLASS_NAMES):
+            raise EvalError(f"--class-costs needs {len(CLASS_NAMES)} costs, one per class ({', '.join(CLASS_NAMES)})")
+        if cfg.class_costs is not None:
+            info["class_costs"] = list(cfg.class_costs)
     for folder in filter(None, [cfg.logs_dir]):
         ensure_writable(Path(folder))
     return info
@@ -131,7 +142,7 @@ def _planner(cfg: EvalConfig, threads: int, seed: int):
     from onboard.plan import Planner, PlannerConfig
 
     s = ModelSession(InferConfig(cfg.model, intra_op_threads=threads, warmup_k=cfg.k))
-    return Planner(s, PlannerConfig(k=cfg.k, sampler=cfg.sampler, seed=seed)), s.info.image_inputs
+    return Planner(s, PlannerConfig(k=cfg.k, sampler=cfg.sampler, seed=seed, class_costs=cfg.class_costs)), s.info.image_inputs
 
 
 def run_episode(cfg: EvalConfig, episode: int, planner, inputs, amap, world) -> dict:
@@ -351,6 +362,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--k", type=int, default=1024, help="sequences per planning step [1024]")
     ap.add_argument("--sampler", default="uniform")
+    ap.add_argument("--class-costs", help="the planner's cost per class, e.g. 0,1,2,9 [the SPEC's 0,1,2,3]")
     ap.add_argument("--horizon", type=int, default=12, help="the horizon the model must have [12]")
     ap.add_argument("--map", help="the world's aligned aerial map (made if not given)")
     ap.add_argument("--json", required=True, help="results here (per episode and in total)")
@@ -359,10 +371,17 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-logs", action="store_true")
     args = ap.parse_args(argv)
     out = Path(args.json)
+    from onboard.plan.config import parse_class_costs
+
+    try:
+        costs = parse_class_costs(args.class_costs)
+    except ValueError as e:
+        print(f"offroad eval: {e}", file=sys.stderr)
+        return 2
     logs = None if args.no_logs else (args.logs or str(out.with_suffix("")) + "-episodes")
     cfg = EvalConfig(model=args.model, policy="random" if args.policy else "model", world=args.world, episodes=args.episodes,
                      episode_s=args.episode_s, seed=args.seed, workers=args.workers, k=args.k, sampler=args.sampler,
-                     horizon=args.horizon, map_dir=args.map, logs_dir=logs)
+                     class_costs=costs, horizon=args.horizon, map_dir=args.map, logs_dir=logs)
     try:
         ensure_writable(out.parent)
         if args.plots:

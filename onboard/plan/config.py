@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 SAMPLERS = ("uniform", "held", "cem", "mppi")
@@ -66,9 +67,25 @@ class PlannerConfig:
     # when the Lidar finds the best one's path blocked (before it brakes).
     alternatives: int = 64
     seed: int = 0
+    # The cost of each class in the objective, in class order. None: the class index itself
+    # (0, 1, ..., C-1), the paper's and the SPEC's objective; e.g. (0, 1, 2, 9) makes a predicted
+    # obstacle three times as costly as there.
+    class_costs: tuple[float, ...] | None = None
 
     def __post_init__(self) -> None:
         if self.sampler not in SAMPLERS:
             raise ValueError(f"sampler must be one of {SAMPLERS}, not {self.sampler!r}")
         if self.k < 1 or self.top_n < 0 or self.alternatives < 0:
             raise ValueError("k must be >= 1, top_n and alternatives >= 0")
+        if self.class_costs is not None and not all(math.isfinite(c) and c >= 0 for c in self.class_costs):
+            raise ValueError(f"class costs must be finite and >= 0, not {self.class_costs}")
+
+
+def parse_class_costs(text: str | None) -> tuple[float, ...] | None:
+    """"0,1,2,9" -> (0.0, 1.0, 2.0, 9.0); empty or None -> None (the SPEC's costs)."""
+    if not text:
+        return None
+    try:
+        return tuple(float(v) for v in text.split(","))
+    except ValueError:
+        raise ValueError(f"--class-costs must be numbers separated by commas, not {text!r}") from None

@@ -1,7 +1,8 @@
 """Batched K-shooting MPC over the terrain model (the paper's planning step, SPEC "Planner").
 
 Per control step: draw K steering sequences [K, H], score all of them in ONE model call,
-score = -sum_i sum_c c * p(y_{t+i} = c) (0 is the smoothest class, so higher is smoother),
+score = -sum_i sum_c c * p(y_{t+i} = c) (0 is the smoothest class, so higher is smoother; the
+costs c per class can be set, PlannerConfig.class_costs),
 apply the first action of the best. CEM and MPPI, when configured, repeat the call a few
 times with the sampling distribution refitted to the scores.
 """
@@ -30,10 +31,12 @@ class Scorer(Protocol):
     def run(self, ground: np.ndarray | None, aerial: np.ndarray | None, actions: np.ndarray) -> np.ndarray: ...
 
 
-def objective(probs: np.ndarray) -> np.ndarray:
-    """probs [K, H, C] -> score [K] = -sum_i sum_c c * p(y_{t+i} = c)."""
+def objective(probs: np.ndarray, costs: np.ndarray | None = None) -> np.ndarray:
+    """probs [K, H, C] -> score [K] = -sum_i sum_c cost(c) * p(y_{t+i} = c), cost(c) = c unless
+    `costs` [C] says otherwise."""
     k, h, c = probs.shape
-    expected = probs.reshape(k * h, c) @ np.arange(c, dtype=probs.dtype)  # E[class] per step
+    w = np.arange(c, dtype=probs.dtype) if costs is None else np.asarray(costs, dtype=probs.dtype)
+    expected = probs.reshape(k * h, c) @ w  # expected cost per step
     return -expected.reshape(k, h).sum(axis=1)
 
 
@@ -62,6 +65,12 @@ class Planner:
         self.scorer = scorer
         self.config = config
         self.horizon = int(scorer.horizon)
+        self.costs = None
+        if config.class_costs is not None:
+            names = tuple(scorer.class_names)
+            if len(config.class_costs) != len(names):
+                raise ValueError(f"{len(config.class_costs)} class costs for the model's {len(names)} classes {names}")
+            self.costs = np.asarray(config.class_costs, dtype=np.float32)
         self.rng = np.random.default_rng(config.seed)
         self._previous: np.ndarray | None = None
 
@@ -99,7 +108,7 @@ class Planner:
         t0 = time.perf_counter()
         probs = self.scorer.run(ground, aerial, actions)
         t1 = time.perf_counter()
-        scores = objective(probs)
+        scores = objective(probs, self.costs)
         t2 = time.perf_counter()
         timings["infer_ms"] += (t1 - t0) * 1e3
         timings["score_ms"] += (t2 - t1) * 1e3
