@@ -25,9 +25,12 @@ def test_random_and_model_episodes_and_their_returns_from_the_logs(tmp_path, mod
         assert out.returncode == 0, out.stderr
         res = json.loads((tmp_path / f"{name}.json").read_text())
         assert res["totals"]["episodes"] == 2 and res["totals"]["max_return_per_episode"] == 3 * 120
+        kinds = res["totals"]["collisions_with"]
+        assert sum(kinds.values()) == res["totals"]["collisions"] and set(kinds) <= {"tree", "bush", "boulder", "edge"}
         for ep in res["episodes"]:
             assert ep["engaged"] and 0 < ep["steps"] <= 120
             assert ep["steps"] == 120 or ep["collided"]
+            assert (ep["collided_with"] is None) == (not ep["collided"])
             again = episode_return(ep["log"], 4)
             assert again["return"] == ep["return"] and again["steps_counted"] == ep["steps"], (again, ep["return"], ep["steps"])
     # two processes share the episodes out and give the same ones (each is seeded and in lockstep)

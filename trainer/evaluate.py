@@ -23,6 +23,7 @@ import multiprocessing as mp
 import os
 import sys
 import time
+from collections import Counter
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
@@ -190,12 +191,14 @@ def run_episode(cfg: EvalConfig, episode: int, planner, inputs, amap, world) -> 
             collided = True
             break
     distance = ro.sim.vehicle.s.odometer_m - (odo0 or 0.0)
+    hit = ro.sim.vehicle.s.collided_with
+    collided_with = None if not collided else "edge" if hit == -2 else ro.sim.world.obstacles[hit].kind if hit >= 0 else "unknown"
     if rec is not None:
         rec.close({"return": int(ret), "steps": steps, "collided": collided})
     shares = counts / max(1, steps)
     return {
         "episode": episode, "seed": seed, "start": [round(v, 3) for v in start], "engaged": steps > 0,
-        "return": int(ret), "steps": steps, "collided": collided, "distance_m": round(distance, 2),
+        "return": int(ret), "steps": steps, "collided": collided, "collided_with": collided_with, "distance_m": round(distance, 2),
         "class_steps": {CLASS_NAMES[i]: int(counts[i]) for i in range(c)},
         "class_shares": {CLASS_NAMES[i]: round(float(shares[i]), 4) for i in range(c)},
         "wall_s": round(time.perf_counter() - t0, 2), "track": track,
@@ -269,6 +272,8 @@ def totals(episodes: list[dict], max_steps: int = 720) -> dict:
         "max_return_per_episode": (len(CLASS_NAMES) - 1) * max_steps,
         "class_shares": {c: round(class_steps[c] / max(1, steps), 4) for c in CLASS_NAMES},
         "collisions": int(sum(e["collided"] for e in episodes)),
+        # what the episodes ran into: tree, bush, boulder, or the world's edge
+        "collisions_with": dict(sorted(Counter(e["collided_with"] for e in episodes if e.get("collided_with")).items())),
         "distance_m_mean": round(float(np.mean([e["distance_m"] for e in episodes])), 1),
         "steps": int(steps),
         "not_engaged": int(sum(not e["engaged"] for e in episodes)),
