@@ -163,6 +163,13 @@ class Simulation:
             self.reset_count & 0xFFFF, cls, flags,
         )
 
+    def collided_with(self) -> str | None:
+        """What the vehicle ran into: an obstacle's kind, "edge" for the world's fence, None if nothing."""
+        s = self.vehicle.s
+        if not s.collided:
+            return None
+        return "edge" if s.collided_with == -2 else self.world.obstacles[s.collided_with].kind if s.collided_with >= 0 else "unknown"
+
     def true_class(self) -> int:
         if self.vehicle.s.collided:
             return 3
@@ -235,7 +242,7 @@ class Simulation:
         if s.collided and not was_collided:
             self.collisions += 1
             self._collided_at_tick = k
-            what = "the world's edge" if s.collided_with == -2 else w.obstacles[s.collided_with].kind
+            what = self.collided_with().replace("edge", "the world's edge")
             self._sim_event(f"SIM: collision with {what} at {s.north_m:.1f},{s.east_m:.1f}")
             if self.config.truth:
                 board.outbox.append(Outgoing(self.truth_message()))

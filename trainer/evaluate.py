@@ -110,15 +110,15 @@ def check(cfg: EvalConfig) -> dict:
         except ModelError as e:
             raise EvalError(f"{e} (the emulator's classes are {', '.join(CLASS_NAMES)}; the evaluation's horizon is {cfg.horizon})") from e
         info = {"variant": s.info.variant, "class_names": list(s.info.class_names), "horizon": s.info.horizon, "path": cfg.model}
-        from onboard.plan import PlannerConfig
-
-        try:
-            PlannerConfig(class_costs=cfg.class_costs)
-        except ValueError as e:
-            raise EvalError(str(e)) from e
-        if cfg.class_costs is not None and len(cfg.class_costs) != len(CLASS_NAMES):
-            raise EvalError(f"--class-costs needs {len(CLASS_NAMES)} costs, one per class ({', '.join(CLASS_NAMES)})")
         if cfg.class_costs is not None:
+            from onboard.plan import PlannerConfig
+
+            try:
+                PlannerConfig(class_costs=cfg.class_costs)
+            except ValueError as e:
+                raise EvalError(str(e)) from e
+            if len(cfg.class_costs) != len(CLASS_NAMES):
+                raise EvalError(f"--class-costs needs {len(CLASS_NAMES)} costs, one per class ({', '.join(CLASS_NAMES)})")
             info["class_costs"] = list(cfg.class_costs)
     for folder in filter(None, [cfg.logs_dir]):
         ensure_writable(Path(folder))
@@ -191,8 +191,7 @@ def run_episode(cfg: EvalConfig, episode: int, planner, inputs, amap, world) -> 
             collided = True
             break
     distance = ro.sim.vehicle.s.odometer_m - (odo0 or 0.0)
-    hit = ro.sim.vehicle.s.collided_with
-    collided_with = None if not collided else "edge" if hit == -2 else ro.sim.world.obstacles[hit].kind if hit >= 0 else "unknown"
+    collided_with = ro.sim.collided_with() if collided else None
     if rec is not None:
         rec.close({"return": int(ret), "steps": steps, "collided": collided})
     shares = counts / max(1, steps)
