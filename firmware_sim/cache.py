@@ -9,10 +9,13 @@ a change to any of them makes a new entry and an old one is not read by mistake.
 written to a temporary file and renamed into place, so processes starting together (collection
 or evaluation workers) share it safely. An entry that does not read back (cut off, corrupt,
 other arrays) is rebuilt and rewritten, with a warning; a cache that cannot be written costs the
-time, never the run.
+time, never the run. The folder is kept under a size budget: after each write the entries read
+least recently are deleted until the rest fit (a read marks an entry used), and temporaries
+that a killed process left behind are removed once they are an hour old.
 
     OFFROAD_CACHE_DIR=/path   where entries live (default: $XDG_CACHE_HOME/offroad or ~/.cache/offroad)
     OFFROAD_CACHE_DIR=off     no cache: build every time (also "", "0", "none")
+    OFFROAD_CACHE_MAX_MB=N    the size budget in MB (default 2000; an entry is 65-170 MB)
 """
 
 from __future__ import annotations
@@ -22,6 +25,7 @@ import os
 import platform
 import sys
 import tempfile
+import time
 from collections.abc import Callable
 from pathlib import Path
 
@@ -31,6 +35,9 @@ import numpy as np
 ENV = "OFFROAD_CACHE_DIR"
 OFF = ("", "off", "0", "none")
 FORMAT = b"offroad-raster-cache 2"
+MAX_MB_ENV = "OFFROAD_CACHE_MAX_MB"
+DEFAULT_MAX_MB = 2000.0  # 12 or more entries: both worlds of a few code versions
+STALE_TMP_S = 3600.0  # a temporary this old belongs to no live writer (one is written in seconds)
 
 
 def cache_dir() -> Path | None:
@@ -104,7 +111,68 @@ def cached_arrays(kind: str, digest: Callable[[], str | None], layout: Layout,
                 os.unlink(tmp)
     except OSError as e:
         print(f"offroad cache: cannot write {path} ({e}); going on without it", file=sys.stderr)
+        return arrays
+    prune(folder, keep=path)
     return arrays
+
+
+def max_bytes() -> float:
+    value = os.environ.get(MAX_MB_ENV)
+    try:
+        mb = float(value) if value is not None else DEFAULT_MAX_MB
+    except ValueError:
+        mb = -1.0
+    if not mb >= 0:  # also NaN
+        print(f"offroad cache: {MAX_MB_ENV}={value!r} is not a size in MB; using {DEFAULT_MAX_MB:g}", file=sys.stderr)
+        mb = DEFAULT_MAX_MB
+    return mb * 1e6
+
+
+def prune(folder: Path, keep: Path | None = None, now_s: float | None = None) -> list[Path]:
+    """Delete the least recently used entries until the folder fits max_bytes() (never `keep`,
+    the entry just written), and temporaries older than STALE_TMP_S; returns what was deleted.
+    Another process may be deleting too: a file already gone is not an error."""
+    now_s = time.time() if now_s is None else now_s
+    entries, removed = [], []
+    try:
+        listing = list(os.scandir(folder))
+    except OSError:
+        return removed
+    for e in listing:
+        try:
+            st = e.stat(follow_symlinks=False)
+        except OSError:
+            continue
+        if not e.is_file(follow_symlinks=False) or not e.name.endswith(".npz"):
+            continue
+        if e.name.startswith("."):
+            if now_s - st.st_mtime > STALE_TMP_S:
+                removed += _unlink(Path(e.path))
+            continue
+        entries.append((st.st_mtime, st.st_size, Path(e.path)))
+    budget = max_bytes()
+    total = sum(size for _, size, _ in entries)
+    for _, size, path in sorted(entries):  # oldest use first
+        if total <= budget:
+            break
+        if keep is not None and path == keep:
+            continue
+        gone = _unlink(path)
+        if gone:
+            total -= size
+            removed += gone
+    return removed
+
+
+def _unlink(path: Path) -> list[Path]:
+    try:
+        path.unlink()
+    except FileNotFoundError:
+        return []
+    except OSError as e:
+        print(f"offroad cache: cannot delete {path} ({e})", file=sys.stderr)
+        return []
+    return [path]
 
 
 def _read(path: Path, layout: Layout) -> dict[str, np.ndarray] | None:
@@ -123,4 +191,8 @@ def _read(path: Path, layout: Layout) -> dict[str, np.ndarray] | None:
         found = {n: f"{a.dtype}{a.shape}" for n, a in arrays.items()}
         print(f"offroad cache: {path} holds {found}, not {layout}; rebuilding it", file=sys.stderr)
         return None
+    try:
+        os.utime(path)  # used now: pruning deletes the least recently used entries first
+    except OSError:
+        pass  # a read-only cache still serves its entries
     return arrays
