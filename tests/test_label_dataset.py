@@ -40,6 +40,18 @@ def test_collection_records_whole_episodes(data):
     meta = json.loads((drives[0] / "meta.json").read_text())
     assert meta["source"] == "sim" and meta["policy"] == "explore" and "ended_unix_s" in meta
     assert meta["counts"]["camera"] == meta["counts"]["aerial"] == meta["counts"]["steps"]
+    assert summary["config"]["proximity_stop"] is True
+
+
+def test_without_the_proximity_stop_exploration_ends_in_collisions(tmp_path, train_map):
+    out = subprocess.run(offroad_cmd("collect", "--world", "train", "--seed", "2", "--samples", "1200", "--map", str(train_map),
+                                     "--proximity-stop", "off", "--out", str(tmp_path / "col")),
+                         capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stderr
+    summary = json.loads((tmp_path / "col" / "collect.json").read_text())
+    assert summary["config"]["proximity_stop"] is False
+    ends = {k: sum(w[k] for w in summary["workers"]) for k in ("collisions", "stuck")}
+    assert ends["collisions"] >= 1 and ends["stuck"] == 0, ends  # with the stop these drives end stuck in front of obstacles
 
 
 def test_labels_agree_with_the_truth(data, tmp_path):

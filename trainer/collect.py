@@ -6,6 +6,8 @@ estimates the pose, cuts the aerial patch for every frame, forwards the Lidar to
 the board's proximity stop works) and writes a drive log per episode. An episode ends after a
 collision, after being stuck (stopped by an obstacle) for a few seconds, or after `episode_s`;
 the vehicle is then carried to a new free pose, as off-policy data collection does.
+`--proximity-stop off` turns the board's stop off, as in the paper's simulation (its episodes
+ended at collisions), so the data hold the drives into obstacles rather than stops before them.
 
     offroad collect --world train --seed 1 --samples 20000 --out runs/data/train [--workers 2]
 
@@ -24,6 +26,7 @@ import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
+from firmware_sim.board.params import BoardParams
 from firmware_sim.explore import ExploreParams
 from firmware_sim.simulation import SimConfig
 from firmware_sim.vehicle import VehicleParams
@@ -47,6 +50,7 @@ class CollectConfig:
     cruise_speed_mps: float = 2.0
     hold_mean_s: float = ExploreParams.hold_mean_s  # exploration: how long a random steering is held
     hold_std_s: float = ExploreParams.hold_std_s
+    proximity_stop: bool = True  # the board brakes for an obstacle within 1 m of the path (BoardParams.proximity_stop_m)
 
 
 def ensure_map(world_name: str, folder: Path) -> Path:
@@ -76,7 +80,8 @@ def _worker(cfg: CollectConfig, worker: int, quota: int, map_dir: str, progress)
     amap = load_map(map_dir)
     world = load_world(cfg.world)
     seed = cfg.seed * 1000 + worker
-    sim_cfg = SimConfig(world=cfg.world, seed=seed, drive="explore", on_collision="stop",
+    board = BoardParams() if cfg.proximity_stop else BoardParams(proximity_stop_m=0.0)
+    sim_cfg = SimConfig(world=cfg.world, seed=seed, drive="explore", on_collision="stop", board=board,
                         vehicle=VehicleParams(cruise_speed_mps=cfg.cruise_speed_mps),
                         explore=ExploreParams(hold_mean_s=cfg.hold_mean_s, hold_std_s=cfg.hold_std_s))
     out = Path(cfg.out) / "drives"
@@ -190,6 +195,9 @@ def main(argv: list[str] | None = None) -> int:
                     help=f"mean time a random steering is held [{CollectConfig.hold_mean_s}]")
     ap.add_argument("--hold-std-s", type=float, default=CollectConfig.hold_std_s,
                     help=f"its standard deviation [{CollectConfig.hold_std_s}]")
+    ap.add_argument("--proximity-stop", choices=("on", "off"), default="on",
+                    help="the board's stop for an obstacle within 1 m of the path; off: drives end in collisions, "
+                         "as in the paper's simulation [on]")
     args = ap.parse_args(argv)
     if args.samples < 1 or args.workers < 1:
         print("offroad collect: --samples and --workers must be positive", file=sys.stderr)
@@ -198,7 +206,8 @@ def main(argv: list[str] | None = None) -> int:
         print("offroad collect: --hold-mean-s must be positive and --hold-std-s not negative", file=sys.stderr)
         return 2
     cfg = CollectConfig(args.world, args.seed, args.samples, args.out, args.workers, args.map, args.episode_s,
-                        cruise_speed_mps=args.cruise_speed, hold_mean_s=args.hold_mean_s, hold_std_s=args.hold_std_s)
+                        cruise_speed_mps=args.cruise_speed, hold_mean_s=args.hold_mean_s, hold_std_s=args.hold_std_s,
+                        proximity_stop=args.proximity_stop == "on")
     try:
         summary = collect(cfg)
     except (WorldError, FileExistsError, OSError, RuntimeError) as e:

@@ -46,6 +46,7 @@ class Profile:
     view_dropout: float = 0.0  # the fusion model's (trainer.model.ModelConfig.view_dropout)
     label_source: str = "imu"  # trainer.label.LabelConfig.source: the IMU's self-supervised labels, or the emulator's truth
     class_weights: str | None = None  # trainer.train.TrainConfig.class_weights, for all three models ("1,1,1,4")
+    collect_proximity_stop: bool = True  # trainer.collect.CollectConfig.proximity_stop: off, exploration drives end in collisions
 
 
 PROFILES = {
@@ -80,7 +81,8 @@ class Stage:
         write_json_atomic(self.state_path, self.state)
 
 
-def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | None = None, class_weights: str | None = None) -> Path:
+def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | None = None, class_weights: str | None = None,
+              collect_proximity_stop: bool | None = None) -> Path:
     from trainer.collect import CollectConfig, collect, ensure_map
     from trainer.dataset import open_dataset
     from trainer.label import LabelConfig, label_drives
@@ -92,6 +94,8 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     if class_weights is not None:
         parse_class_weights(class_weights, CLASS_NAMES)  # refused here, not after the collection
         prof = replace(prof, class_weights=class_weights)
+    if collect_proximity_stop is not None:
+        prof = replace(prof, collect_proximity_stop=collect_proximity_stop)
     out.mkdir(parents=True, exist_ok=True)
     st = Stage(out, print)
     saved = out / "profile.json"
@@ -105,6 +109,10 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
         if before.get("class_weights") != prof.class_weights:
             raise ValueError(f"{out} holds a run trained with class weights {before.get('class_weights') or 'none'}: use another --out "
                              f"for --class-weights {prof.class_weights or 'none'}")
+        if before.get("collect_proximity_stop", True) != prof.collect_proximity_stop:
+            on = "on" if before.get("collect_proximity_stop", True) else "off"
+            raise ValueError(f"{out} holds a run collected with the proximity stop {on}: use another --out for "
+                             f"--proximity-stop {'on' if prof.collect_proximity_stop else 'off'}")
     saved.write_text(json.dumps({"name": profile_name, **asdict(prof)}, indent=2) + "\n")
     t0 = time.monotonic()
     data = out / "data"
@@ -125,7 +133,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
         if data.exists():
             shutil.rmtree(data)  # an interrupted collection starts over (it is the shortest stage)
         s = collect(CollectConfig(world="train", seed=seed, samples=prof.samples, out=str(data), workers=prof.collect_workers,
-                                  map_dir=str(maps["train"])))
+                                  map_dir=str(maps["train"]), proximity_stop=prof.collect_proximity_stop))
         st.mark("collect", {"samples": s["samples"], "episodes": s["episodes"], "wall_s": s["wall_s"]})
     if stage("label"):
         rep = label_drives(find_drives(data), LabelConfig(source=prof.label_source), out / "labels")
@@ -226,6 +234,8 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
               f"of up to {prof.episode_s:g} s per model and world, K = {prof.k} sequences per planning step"
               + (f"; fusion trained with view dropout {prof.view_dropout:g}" if prof.view_dropout else "")
               + (f"; all three trained with class weights {prof.class_weights} ({', '.join(CLASS_NAMES)})" if prof.class_weights else "")
+              + ("; collected without the board's proximity stop (exploration drives end in collisions)"
+                 if not prof.collect_proximity_stop else "")
               + ".", ""]
     lab = st.get("label", {}).get("agreement") or {}
     if prof.label_source == "truth":
@@ -308,6 +318,8 @@ def main(argv: list[str] | None = None) -> int:
                     help="train on the IMU's self-supervised labels or the emulator's truth [the profile's: imu]")
     ap.add_argument("--class-weights", default=None,
                     help="per-class weights of the training loss for all three models, e.g. 1,1,1,4 (offroad train --class-weights) [none]")
+    ap.add_argument("--proximity-stop", choices=("on", "off"), default=None,
+                    help="the board's obstacle stop while collecting (offroad collect --proximity-stop) [the profile's: on]")
     args = ap.parse_args(argv)
     out = Path(args.out)
     from trainer.evaluate import EvalError, ensure_writable
@@ -318,7 +330,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"offroad reproduce: {e}", file=sys.stderr)
         return 2
     try:
-        report = reproduce(out, args.profile, args.seed, args.labels, args.class_weights)
+        stop = None if args.proximity_stop is None else args.proximity_stop == "on"
+        report = reproduce(out, args.profile, args.seed, args.labels, args.class_weights, stop)
     except (ValueError, RuntimeError) as e:
         print(f"offroad reproduce: {e}", file=sys.stderr)
         return 2
