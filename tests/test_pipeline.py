@@ -55,6 +55,8 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
     assert r.returncode == 2 and "labelled by 'imu'" in r.stderr
     r = run("reproduce", "--out", str(out), "--profile", "smoke", timeout=60)
     assert r.returncode == 2 and "trained with class weights 1,1,1,2" in r.stderr
+    r = run("reproduce", "--out", str(out), "--profile", "smoke", *weighted, "--proximity-stop", "off", timeout=60)
+    assert r.returncode == 2 and "collected with the proximity stop on" in r.stderr
     r = run("reproduce", "--out", str(tmp_path / "new"), "--profile", "smoke", "--class-weights", "1,1,4", timeout=60)
     assert r.returncode == 2 and "needs 4 positive weights" in r.stderr and not (tmp_path / "new" / "data").exists()
 
