@@ -7,9 +7,12 @@ from __future__ import annotations
 import json
 import subprocess
 
+import numpy as np
+import pytest
 from conftest import offroad_cmd
 
 from tools.log.summary import episode_return
+from trainer.dataset import open_dataset
 
 
 def run(*args, timeout=900):
@@ -36,6 +39,12 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
         assert cfg["model"]["view_dropout"] == (0.3 if v == "fusion" else 0.0)  # the profile's, fusion only
         assert cfg["train"]["class_weights"] == "1,1,1,2"  # all three
     assert "fusion trained with view dropout 0.3; all three trained with class weights 1,1,1,2" in report
+    # the held-class yardstick: each validation window's own label against the labels of its horizon
+    _, val, _ = open_dataset(out / "data", progress=False)
+    pairs = [(dw.labels[j], dw.labels[j + 1 : j + 13]) for dw in val.drives for j in dw.starts if dw.labels[j] >= 0]
+    assert pairs and "| current class held |" in report
+    held = json.loads((out / "report.json").read_text())["current_class_held"]
+    assert held == pytest.approx([np.mean([fut[i] == now for now, fut in pairs]) for i in range(12)])
     # each episode's return recomputed from its drive log (the evaluation issue's point 4)
     for f in (out / "eval").glob("*.json"):
         for ep in json.loads(f.read_text())["episodes"]:

@@ -167,11 +167,19 @@ class WindowSet:
             item["ground"] = self._images(log, dw.camera[j - m + 1 : j + 1])
         if "aerial" in self.cfg.views:
             item["aerial"] = self._images(log, dw.aerial[j - m + 1 : j + 1])
-        y0, y1 = dw.yaw[j], dw.yaw[min(j + h, len(dw.yaw) - 1)]
-        item["turn"] = bool(np.isfinite(y0) and np.isfinite(y1) and abs(math.remainder(y1 - y0, 2 * math.pi)) >= math.radians(self.cfg.turn_deg))
+        item["turn"] = bool(heading_change_deg(dw, int(j), h) >= self.cfg.turn_deg)  # NaN (no heading): not turning
         path = dw.hidden[j + 1 : j + 1 + h]
         item["hidden"] = -1 if (path < 0).any() else int(np.bitwise_or.reduce(path))
         return item
+
+
+def heading_change_deg(dw: DriveWindows, j: int, horizon: int) -> float:
+    """How far the on-board heading turns (degrees, 0-180) over the horizon of the window at
+    sample j; NaN where the pose was not known."""
+    y0, y1 = dw.yaw[j], dw.yaw[min(j + horizon, len(dw.yaw) - 1)]
+    if not (np.isfinite(y0) and np.isfinite(y1)):
+        return float("nan")
+    return abs(math.degrees(math.remainder(float(y1 - y0), 2 * math.pi)))
 
 
 def _labels_digest(folders: list[Path]) -> str:

@@ -188,13 +188,24 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
 # ------------------------------------------------------------------------------------------
 # The report
 # ------------------------------------------------------------------------------------------
-def _majority_rate(out: Path) -> list[float]:
-    from trainer.dataset import open_dataset
+def _label_baselines(out: Path) -> dict:
+    """Two predictors from the validation labels alone, per horizon step: the majority class,
+    and the class at the window's own sample held over the horizon ("held": it needs the label
+    of now, which the models are not given, so it is a yardstick of how much the terrain changes
+    within a horizon rather than a model), also over the turning windows."""
+    from trainer.dataset import heading_change_deg, open_dataset
 
     _, val, info = open_dataset(out / "data", progress=False)
     h = info.horizon
     labels = np.array([dw.labels[j + 1 : j + 1 + h] for dw in val.drives for j in dw.starts])
-    return [float(np.bincount(labels[:, i]).max() / len(labels)) for i in range(h)]
+    now = np.array([dw.labels[j] for dw in val.drives for j in dw.starts])
+    turn = np.array([heading_change_deg(dw, int(j), h) >= val.cfg.turn_deg for dw in val.drives for j in dw.starts], dtype=bool)
+    known = now >= 0
+    held = labels[known] == now[known, None]
+    return {"majority": [float(np.bincount(labels[:, i]).max() / len(labels)) for i in range(h)],
+            "held": held.mean(0).tolist(),
+            "held_turn": held[turn[known]].mean(0).tolist() if turn[known].any() else None,
+            "turn_windows": int(turn.sum()), "windows": len(labels)}
 
 
 def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
@@ -208,7 +219,8 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
 
     results = {(p, w): json.loads((out / "eval" / f"{p}-{w}.json").read_text()) for p in POLICIES for w in WORLDS}
     acc = {v: exported_evaluation(out / "runs" / v) for v in VARIANTS}
-    majority = _majority_rate(out)
+    base = _label_baselines(out)
+    majority = base["majority"]
     st = json.loads((out / "state.json").read_text())["done"]
     # Per-horizon accuracy, the three variants in one figure (the paper's Fig. 6).
     fig, axes = plt.subplots(1, 2, figsize=(11, 4), dpi=110)
@@ -282,6 +294,12 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
                      f"{'-' if recall is None else f'{100 * recall:.1f}%'} | {acc[v]['step']:,} |")
     lines.append(f"| majority class | {100 * np.mean(majority):.1f}% | {100 * majority[0]:.1f}% | {100 * majority[min(5, len(majority) - 1)]:.1f}% | "
                  f"{100 * majority[-1]:.1f}% | | | | |")
+    held, held_turn = base["held"], base["held_turn"]
+    lines.append(f"| current class held | {100 * np.mean(held):.1f}% | {100 * held[0]:.1f}% | {100 * held[min(5, len(held) - 1)]:.1f}% | "
+                 f"{100 * held[-1]:.1f}% | {'-' if held_turn is None else f'{100 * np.mean(held_turn):.1f}%'} | | | |")
+    lines += ["", f"Current class held: the label of the window's own sample taken for every step of its horizon. It needs "
+              f"the label of now, which the models are not given; it says how often the terrain 2 s ahead is the terrain of "
+              f"now. {base['turn_windows']:,} of the {base['windows']:,} validation windows turn by 45° or more."]
     if all(acc[v].get("grass_windows") or acc[v].get("canopy_windows") for v in VARIANTS):
         lines += ["", "Where a view is blinded (the emulator's truth along each window's path): mean accuracy over the horizon.", "",
                   "| model | path through tall grass (hidden from the ground camera) | path under canopy (hidden from the aerial image) "
@@ -304,6 +322,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
                "class_recall": {v: acc[v].get("class_recall") for v in VARIANTS},
                "blinded_mean_accuracy": {v: {k: float(np.mean(acc[v][k + "_horizon_accuracy"])) for k in BLINDED_SUBSETS
                                              if acc[v].get(k + "_windows")} for v in VARIANTS}, "majority": majority,
+               "current_class_held": base["held"], "current_class_held_turn": base["held_turn"],
                "rough_ratio_ground_over_fusion": ratio}
     (out / "report.json").write_text(json.dumps(summary, indent=2) + "\n")
     return path
