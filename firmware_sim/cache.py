@@ -36,7 +36,7 @@ ENV = "OFFROAD_CACHE_DIR"
 OFF = ("", "off", "0", "none")
 FORMAT = b"offroad-raster-cache 2"
 MAX_MB_ENV = "OFFROAD_CACHE_MAX_MB"
-DEFAULT_MAX_MB = 2000.0  # 12 or more entries: both worlds of a few code versions
+DEFAULT_MAX_MB = 2000.0  # 11 to 30 entries: both worlds of a few code versions
 STALE_TMP_S = 3600.0  # a temporary this old belongs to no live writer (one is written in seconds)
 
 
@@ -117,6 +117,7 @@ def cached_arrays(kind: str, digest: Callable[[], str | None], layout: Layout,
 
 
 def max_bytes() -> float:
+    """The folder's size budget in bytes: OFFROAD_CACHE_MAX_MB, or DEFAULT_MAX_MB where unset or not a size."""
     value = os.environ.get(MAX_MB_ENV)
     try:
         mb = float(value) if value is not None else DEFAULT_MAX_MB
@@ -147,7 +148,8 @@ def prune(folder: Path, keep: Path | None = None, now_s: float | None = None) ->
             continue
         if e.name.startswith("."):
             if now_s - st.st_mtime > STALE_TMP_S:
-                removed += _unlink(Path(e.path))
+                if _delete(Path(e.path)) == "deleted":
+                    removed.append(Path(e.path))
             continue
         entries.append((st.st_mtime, st.st_size, Path(e.path)))
     budget = max_bytes()
@@ -157,25 +159,33 @@ def prune(folder: Path, keep: Path | None = None, now_s: float | None = None) ->
             break
         if keep is not None and path == keep:
             continue
-        gone = _unlink(path)
-        if gone:
+        state = _delete(path)
+        if state != "kept":  # another process pruning at the same time may have deleted it first: gone either way
             total -= size
-            removed += gone
+        if state == "deleted":
+            removed.append(path)
     return removed
 
 
-def _unlink(path: Path) -> list[Path]:
+def _delete(path: Path) -> str:
+    """'deleted', 'absent' (already gone) or 'kept' (it could not be deleted)."""
     try:
         path.unlink()
     except FileNotFoundError:
-        return []
+        return "absent"
     except OSError as e:
         print(f"offroad cache: cannot delete {path} ({e})", file=sys.stderr)
-        return []
-    return [path]
+        return "kept"
+    return "deleted"
 
 
 def _read(path: Path, layout: Layout) -> dict[str, np.ndarray] | None:
+    try:
+        os.utime(path)  # used now, before the (long) read: pruning deletes the least recently used entries first
+    except FileNotFoundError:
+        return None
+    except OSError:
+        pass  # a read-only cache (or another user's entry) still serves
     try:
         with np.load(path, allow_pickle=False) as z:
             arrays = {name: z[name] for name in z.files}
@@ -191,8 +201,4 @@ def _read(path: Path, layout: Layout) -> dict[str, np.ndarray] | None:
         found = {n: f"{a.dtype}{a.shape}" for n, a in arrays.items()}
         print(f"offroad cache: {path} holds {found}, not {layout}; rebuilding it", file=sys.stderr)
         return None
-    try:
-        os.utime(path)  # used now: pruning deletes the least recently used entries first
-    except OSError:
-        pass  # a read-only cache still serves its entries
     return arrays

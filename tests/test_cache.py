@@ -137,19 +137,19 @@ def test_the_folder_is_kept_under_its_budget_least_recently_used_first(tmp_path,
     monkeypatch.setenv("OFFROAD_CACHE_DIR", str(tmp_path))
     layout = {"a": ("float64", (None,))}
     big = {"a": np.zeros(50_000)}  # 400 kB an entry
-    for i, name in enumerate(("old", "used", "newer")):
+    for i, name in enumerate(("c-oldest", "a-used", "b-newer")):  # name order is not the order of use
         cached_arrays("t", lambda n=name: n, layout, lambda: big)
         os.utime(tmp_path / f"t-{name}.npz", (1000.0 + i, 1000.0 + i))  # written in this order, long ago
-    cached_arrays("t", lambda: "used", layout, lambda: pytest.fail("built, though the cache holds it"))  # read: used now
+    cached_arrays("t", lambda: "a-used", layout, lambda: pytest.fail("built, though the cache holds it"))  # read: used now
     stale, fresh = tmp_path / ".t-killed.npz", tmp_path / ".t-writing.npz"
     for f, age_s in ((stale, STALE_TMP_S + 60), (fresh, 10)):
         f.write_bytes(b"partial")
-        os.utime(f, (os.path.getmtime(tmp_path / "t-used.npz") - age_s,) * 2)
+        os.utime(f, (os.path.getmtime(tmp_path / "t-a-used.npz") - age_s,) * 2)
     monkeypatch.setenv("OFFROAD_CACHE_MAX_MB", "1.0")  # room for two entries
     cached_arrays("t", lambda: "new", layout, lambda: big)
     left = sorted(p.name for p in tmp_path.iterdir())
-    assert left == [".t-writing.npz", "t-new.npz", "t-used.npz"], left  # the two least recently used went, and the dead temporary
+    assert left == [".t-writing.npz", "t-a-used.npz", "t-new.npz"], left  # the two least recently used went, and the dead temporary
     monkeypatch.setenv("OFFROAD_CACHE_MAX_MB", "0")
-    assert prune(tmp_path, keep=tmp_path / "t-new.npz") == [tmp_path / "t-used.npz"]  # never the entry just written
+    assert prune(tmp_path, keep=tmp_path / "t-new.npz") == [tmp_path / "t-a-used.npz"]  # never the entry just written
     monkeypatch.setenv("OFFROAD_CACHE_MAX_MB", "lots")
     assert prune(tmp_path) == [] and "not a size in MB" in capsys.readouterr().err

@@ -51,7 +51,8 @@ def test_without_the_proximity_stop_exploration_ends_in_collisions(tmp_path, tra
     summary = json.loads((tmp_path / "col" / "collect.json").read_text())
     assert summary["config"]["proximity_stop"] is False
     ends = {k: sum(w[k] for w in summary["workers"]) for k in ("collisions", "stuck")}
-    assert ends["collisions"] >= 1 and ends["stuck"] == 0, ends  # with the stop these drives end stuck in front of obstacles
+    assert ends["collisions"] >= 1, ends  # with the stop these drives end stuck in front of obstacles
+    assert not any(b"PROXIMITY STOP" in (d / "telemetry.tlog").read_bytes() for d in find_drives(tmp_path / "col"))
 
 
 def test_labels_agree_with_the_truth(data, tmp_path):

@@ -43,3 +43,24 @@ def test_obstacle_distance_message():
     k = int(np.argmin(d))
     assert 35 <= k <= 36 and abs(d[k] - (3.0 - G.lidar_forward_m) * 100) < 2
     assert sorted(set(d))[-1] == out.max_distance + 1  # empty sectors say "no obstacle"
+
+
+def board_brakes_for(points_body, stop_m: float) -> bool:
+    """Whether the emulated board's proximity stop brakes, driving straight, for a forwarded scan
+    with these returns."""
+    from firmware_sim.board.firmware import Board
+    from firmware_sim.board.params import BoardParams
+    from firmware_sim.vehicle import VehicleParams
+    from protocol.geo import Home
+
+    board = Board(Home(45.0, -73.0), VehicleParams(), BoardParams(proximity_stop_m=stop_m))
+    board.handle(obstacle_distance(scan_with(points_body), 0))
+    return board._proximity_blocked(0.0)
+
+
+def test_the_boards_stop_brakes_within_its_distance_and_never_when_off():
+    ahead, beside_front = [(G.front_reach_m + 0.5, 0.0)], [(G.front_reach_m - 0.13, 0.3)]
+    assert board_brakes_for(ahead, 1.0) and board_brakes_for(beside_front, 1.0)
+    assert not board_brakes_for([(G.front_reach_m + 2.0, 0.0)], 1.0)
+    # PRX_STOP_DIST 0 is off: not even for a return beside the front (evaluation and collection rely on it)
+    assert not board_brakes_for(ahead, 0.0) and not board_brakes_for(beside_front, 0.0)

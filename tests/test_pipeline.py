@@ -12,7 +12,7 @@ import pytest
 from conftest import offroad_cmd
 
 from tools.log.summary import episode_return
-from trainer.dataset import open_dataset
+from trainer.dataset import heading_change_deg, open_dataset
 
 
 def run(*args, timeout=900):
@@ -40,11 +40,16 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
         assert cfg["train"]["class_weights"] == "1,1,1,2"  # all three
     assert "fusion trained with view dropout 0.3; all three trained with class weights 1,1,1,2" in report
     # the held-class yardstick: each validation window's own label against the labels of its horizon
-    _, val, _ = open_dataset(out / "data", progress=False)
-    pairs = [(dw.labels[j], dw.labels[j + 1 : j + 13]) for dw in val.drives for j in dw.starts if dw.labels[j] >= 0]
-    assert pairs and "| current class held |" in report
-    held = json.loads((out / "report.json").read_text())["current_class_held"]
-    assert held == pytest.approx([np.mean([fut[i] == now for now, fut in pairs]) for i in range(12)])
+    _, val, info = open_dataset(out / "data", progress=False)
+    h = info.horizon
+    windows = [(dw.labels[j], dw.labels[j + 1 : j + 1 + h], heading_change_deg(dw, int(j), h) >= 45.0)
+               for dw in val.drives for j in dw.starts if dw.labels[j] >= 0]
+    assert windows and "| current class held |" in report
+    rep = json.loads((out / "report.json").read_text())
+    assert rep["current_class_held"] == pytest.approx([np.mean([fut[i] == now for now, fut, _ in windows]) for i in range(h)])
+    turning = [(now, fut) for now, fut, turn in windows if turn]
+    assert rep["current_class_held_turn"] == (pytest.approx([np.mean([fut[i] == now for now, fut in turning]) for i in range(h)])
+                                              if turning else None)
     # each episode's return recomputed from its drive log (the evaluation issue's point 4)
     for f in (out / "eval").glob("*.json"):
         for ep in json.loads(f.read_text())["episodes"]:
@@ -65,7 +70,7 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
     r = run("reproduce", "--out", str(out), "--profile", "smoke", timeout=60)
     assert r.returncode == 2 and "trained with class weights 1,1,1,2" in r.stderr
     r = run("reproduce", "--out", str(out), "--profile", "smoke", *weighted, "--proximity-stop", "off", timeout=60)
-    assert r.returncode == 2 and "collected with the proximity stop on" in r.stderr
+    assert r.returncode == 2 and "collected with the proximity stop on: pass --proximity-stop on" in r.stderr
     r = run("reproduce", "--out", str(tmp_path / "new"), "--profile", "smoke", "--class-weights", "1,1,4", timeout=60)
     assert r.returncode == 2 and "needs 4 positive weights" in r.stderr and not (tmp_path / "new" / "data").exists()
 

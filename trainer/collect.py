@@ -50,7 +50,7 @@ class CollectConfig:
     cruise_speed_mps: float = 2.0
     hold_mean_s: float = ExploreParams.hold_mean_s  # exploration: how long a random steering is held
     hold_std_s: float = ExploreParams.hold_std_s
-    proximity_stop: bool = True  # the board brakes for an obstacle within 1 m of the path (BoardParams.proximity_stop_m)
+    proximity_stop: bool = True  # the board brakes for an obstacle BoardParams.proximity_stop_m (1 m) ahead along its path
 
 
 def ensure_map(world_name: str, folder: Path) -> Path:
@@ -196,8 +196,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--hold-std-s", type=float, default=CollectConfig.hold_std_s,
                     help=f"its standard deviation [{CollectConfig.hold_std_s}]")
     ap.add_argument("--proximity-stop", choices=("on", "off"), default="on",
-                    help="the board's stop for an obstacle within 1 m of the path; off: drives end in collisions, "
-                         "as in the paper's simulation [on]")
+                    help="the board's stop for an obstacle 1 m ahead along the path (PRX_STOP_DIST); off: drives end in "
+                         "collisions, as in the paper's simulation [on]")
     args = ap.parse_args(argv)
     if args.samples < 1 or args.workers < 1:
         print("offroad collect: --samples and --workers must be positive", file=sys.stderr)

@@ -110,9 +110,9 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
             raise ValueError(f"{out} holds a run trained with class weights {before.get('class_weights') or 'none'}: use another --out "
                              f"for --class-weights {prof.class_weights or 'none'}")
         if before.get("collect_proximity_stop", True) != prof.collect_proximity_stop:
-            on = "on" if before.get("collect_proximity_stop", True) else "off"
-            raise ValueError(f"{out} holds a run collected with the proximity stop {on}: use another --out for "
-                             f"--proximity-stop {'on' if prof.collect_proximity_stop else 'off'}")
+            was = "on" if before.get("collect_proximity_stop", True) else "off"
+            raise ValueError(f"{out} holds a run collected with the proximity stop {was}: pass --proximity-stop {was} to "
+                             f"continue it, or use another --out for --proximity-stop {'on' if prof.collect_proximity_stop else 'off'}")
     saved.write_text(json.dumps({"name": profile_name, **asdict(prof)}, indent=2) + "\n")
     t0 = time.monotonic()
     data = out / "data"
@@ -194,18 +194,20 @@ def _label_baselines(out: Path) -> dict:
     of now, which the models are not given, so it is a yardstick of how much the terrain changes
     within a horizon rather than a model), also over the turning windows."""
     from trainer.dataset import heading_change_deg, open_dataset
+    from trainer.model import ModelConfig
 
     _, val, info = open_dataset(out / "data", progress=False)
     h = info.horizon
     labels = np.array([dw.labels[j + 1 : j + 1 + h] for dw in val.drives for j in dw.starts])
     now = np.array([dw.labels[j] for dw in val.drives for j in dw.starts])
     turn = np.array([heading_change_deg(dw, int(j), h) >= val.cfg.turn_deg for dw in val.drives for j in dw.starts], dtype=bool)
-    known = now >= 0
+    known = now >= 0  # the held class needs the window's own label (the models' windows need only the horizon's)
     held = labels[known] == now[known, None]
     return {"majority": [float(np.bincount(labels[:, i]).max() / len(labels)) for i in range(h)],
-            "held": held.mean(0).tolist(),
+            "held": held.mean(0).tolist() if known.any() else None,
             "held_turn": held[turn[known]].mean(0).tolist() if turn[known].any() else None,
-            "turn_windows": int(turn.sum()), "windows": len(labels)}
+            "held_windows": int(known.sum()), "turn_windows": int(turn.sum()), "windows": len(labels),
+            "turn_deg": float(val.cfg.turn_deg), "horizon_s": h * ModelConfig.control_period_s}
 
 
 def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
@@ -295,11 +297,13 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     lines.append(f"| majority class | {100 * np.mean(majority):.1f}% | {100 * majority[0]:.1f}% | {100 * majority[min(5, len(majority) - 1)]:.1f}% | "
                  f"{100 * majority[-1]:.1f}% | | | | |")
     held, held_turn = base["held"], base["held_turn"]
-    lines.append(f"| current class held | {100 * np.mean(held):.1f}% | {100 * held[0]:.1f}% | {100 * held[min(5, len(held) - 1)]:.1f}% | "
-                 f"{100 * held[-1]:.1f}% | {'-' if held_turn is None else f'{100 * np.mean(held_turn):.1f}%'} | | | |")
-    lines += ["", f"Current class held: the label of the window's own sample taken for every step of its horizon. It needs "
-              f"the label of now, which the models are not given; it says how often the terrain 2 s ahead is the terrain of "
-              f"now. {base['turn_windows']:,} of the {base['windows']:,} validation windows turn by 45° or more."]
+    if held is not None:
+        lines.append(f"| current class held | {100 * np.mean(held):.1f}% | {100 * held[0]:.1f}% | {100 * held[min(5, len(held) - 1)]:.1f}% | "
+                     f"{100 * held[-1]:.1f}% | {'-' if held_turn is None else f'{100 * np.mean(held_turn):.1f}%'} | | | |")
+    lines += ["", f"Current class held: the label of the window's own sample taken for every step of its horizon (the "
+              f"{base['held_windows']:,} windows whose own label is known). It needs the label of now, which the models are "
+              f"not given; it says how often the terrain {base['horizon_s']:g} s ahead is the terrain of now. "
+              f"{base['turn_windows']:,} of the {base['windows']:,} validation windows turn by {base['turn_deg']:g}° or more."]
     if all(acc[v].get("grass_windows") or acc[v].get("canopy_windows") for v in VARIANTS):
         lines += ["", "Where a view is blinded (the emulator's truth along each window's path): mean accuracy over the horizon.", "",
                   "| model | path through tall grass (hidden from the ground camera) | path under canopy (hidden from the aerial image) "

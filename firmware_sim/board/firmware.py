@@ -460,7 +460,10 @@ class Board:
 
     def _proximity_blocked(self, steer: float) -> bool:
         st, p = self.state, self.params
-        fresh = self._obstacles is not None and (self.now_us - self._obstacles_us) * 1e-6 <= p.obstacle_timeout_s
+        # PRX_STOP_DIST <= 0 turns the stop off (evaluation, collection without it): the corridor
+        # test below would otherwise still brake for a return beside the front (along in -0.3..0)
+        enabled = p.proximity_stop_m > 0.0
+        fresh = enabled and self._obstacles is not None and (self.now_us - self._obstacles_us) * 1e-6 <= p.obstacle_timeout_s
         blocked = False
         nearest = math.inf
         if fresh:

@@ -12,7 +12,7 @@ class BoardParams:
     rc_timeout_s: float = 0.5  # remote silent this long in MANUAL -> brake
     rc_override_timeout_s: float = 1.0  # RC_CHANNELS_OVERRIDE holds this long
     override_deadband_us: float = 150.0  # remote stick beyond this takes over from the companion
-    proximity_stop_m: float = 1.0  # brake for an obstacle this close along the path
+    proximity_stop_m: float = 1.0  # brake for an obstacle this close along the path; 0 (or less): no stop
     proximity_margin_m: float = 0.15  # corridor half-width beyond the vehicle's own
     obstacle_timeout_s: float = 0.5  # OBSTACLE_DISTANCE older than this is ignored
     cruise_speed_mps: float = 2.0  # speed at full throttle
