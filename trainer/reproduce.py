@@ -109,10 +109,11 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
         if before.get("class_weights") != prof.class_weights:
             raise ValueError(f"{out} holds a run trained with class weights {before.get('class_weights') or 'none'}: use another --out "
                              f"for --class-weights {prof.class_weights or 'none'}")
-        if before.get("collect_proximity_stop", True) != prof.collect_proximity_stop:
-            was = "on" if before.get("collect_proximity_stop", True) else "off"
+        was_on = before.get("collect_proximity_stop", True)  # runs from before the option were collected with it
+        if was_on != prof.collect_proximity_stop:
+            was, now = ("on", "off") if was_on else ("off", "on")
             raise ValueError(f"{out} holds a run collected with the proximity stop {was}: pass --proximity-stop {was} to "
-                             f"continue it, or use another --out for --proximity-stop {'on' if prof.collect_proximity_stop else 'off'}")
+                             f"continue it, or use another --out for --proximity-stop {now}")
     saved.write_text(json.dumps({"name": profile_name, **asdict(prof)}, indent=2) + "\n")
     t0 = time.monotonic()
     data = out / "data"
