@@ -18,7 +18,7 @@ from conftest import REPO, offroad_cmd
 
 from trainer.batch import DatasetFormatError, DatasetInfo, ListWindows, check_item, collate
 from trainer.synthetic import open_synthetic
-from trainer.train import TrainConfig, checkpoint_paths, load_checkpoint, load_run, train
+from trainer.train import TrainConfig, checkpoint_paths, load_checkpoint, load_run, mirror, train
 
 WORKER = REPO / "tests" / "train_worker.py"
 TORCHRUN = Path(sys.executable).with_name("torchrun")
@@ -159,6 +159,34 @@ def test_class_weights_weigh_the_training_loss_only(tmp_path):
     for bad, why in (("1,1,1", "needs 4 positive weights"), ("1,1,0,1", "needs 4 positive weights"), ("a,b,c,d", "numbers")):
         with pytest.raises(ValueError, match=why):
             train(small(tmp_path / "bad", class_weights=bad), tr, va, info)
+
+
+def test_mirror_flips_both_views_and_negates_the_steering_of_the_same_samples():
+    torch.manual_seed(0)
+    g, a = torch.rand(4000, 12, 3, 5), torch.rand(4000, 12, 3, 5)
+    act = torch.rand(4000, 6) * 2 - 1
+    assert mirror(g, a, act, 0.0) == (g, a, act)
+    g1, a1, x1 = mirror(g, a, act, 1.0)
+    assert torch.equal(g1, g.flip(-1)) and torch.equal(a1, a.flip(-1)) and torch.equal(x1, -act)
+    gh, ah, xh = mirror(g, a, act, 0.5)
+    flipped = (xh == -act).all(1)
+    assert 0.45 < flipped.float().mean().item() < 0.55
+    assert torch.equal(gh[flipped], g[flipped].flip(-1)) and torch.equal(ah[flipped], a[flipped].flip(-1))
+    assert torch.equal(gh[~flipped], g[~flipped]) and torch.equal(ah[~flipped], a[~flipped])
+    g2, a2, _ = mirror(None, a, act, 1.0)  # a single-view model's missing view stays missing
+    assert g2 is None and torch.equal(a2, a.flip(-1))
+
+
+def test_mirror_trains_other_weights_and_is_recorded(tmp_path):
+    tr, va, info = open_synthetic(12)
+    runs = {}
+    for name, share in (("plain", 0.0), ("mirrored", 0.5)):
+        train(small(tmp_path / name, max_steps=3, eval_every=3, checkpoint_every=3, mirror=share), tr, va, info)
+        runs[name] = load_checkpoint(checkpoint_paths(tmp_path / name)[-1])
+    assert not same_weights(runs["plain"]["model"], runs["mirrored"]["model"])
+    assert json.loads((tmp_path / "mirrored" / "config.json").read_text())["train"]["mirror"] == 0.5
+    with pytest.raises(ValueError, match="from 0 to 1"):
+        train(small(tmp_path / "bad", mirror=1.5), tr, va, info)
 
 
 def test_resume_gives_the_uninterrupted_result(tmp_path):

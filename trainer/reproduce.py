@@ -46,6 +46,7 @@ class Profile:
     view_dropout: float = 0.0  # the fusion model's (trainer.model.ModelConfig.view_dropout)
     label_source: str = "imu"  # trainer.label.LabelConfig.source: the IMU's self-supervised labels, or the emulator's truth
     class_weights: str | None = None  # trainer.train.TrainConfig.class_weights, for all three models ("1,1,1,4")
+    mirror: float = 0.0  # trainer.train.TrainConfig.mirror, for all three models: a share of samples mirrored left-right
     collect_proximity_stop: bool = True  # trainer.collect.CollectConfig.proximity_stop: off, exploration drives end in collisions
 
 
@@ -82,7 +83,7 @@ class Stage:
 
 
 def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | None = None, class_weights: str | None = None,
-              collect_proximity_stop: bool | None = None) -> Path:
+              collect_proximity_stop: bool | None = None, mirror: float | None = None) -> Path:
     from trainer.collect import CollectConfig, collect, ensure_map
     from trainer.dataset import open_dataset
     from trainer.label import LabelConfig, label_drives
@@ -96,6 +97,10 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
         prof = replace(prof, class_weights=class_weights)
     if collect_proximity_stop is not None:
         prof = replace(prof, collect_proximity_stop=collect_proximity_stop)
+    if mirror is not None:
+        if not 0.0 <= mirror <= 1.0:
+            raise ValueError(f"--mirror {mirror}: a share of the training samples, from 0 to 1")
+        prof = replace(prof, mirror=mirror)
     out.mkdir(parents=True, exist_ok=True)
     st = Stage(out, print)
     saved = out / "profile.json"
@@ -109,6 +114,9 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
         if before.get("class_weights") != prof.class_weights:
             raise ValueError(f"{out} holds a run trained with class weights {before.get('class_weights') or 'none'}: use another --out "
                              f"for --class-weights {prof.class_weights or 'none'}")
+        if before.get("mirror", 0.0) != prof.mirror:  # runs from before the option were trained without it
+            raise ValueError(f"{out} holds a run trained with --mirror {before.get('mirror', 0.0):g}: pass it to continue the run, "
+                             f"or use another --out for --mirror {prof.mirror:g}")
         was_on = before.get("collect_proximity_stop", True)  # runs from before the option were collected with it
         if was_on != prof.collect_proximity_stop:
             was, now = ("on", "off") if was_on else ("off", "on")
@@ -150,7 +158,8 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
             code = tr_mod.main(["--data", str(data), "--run-dir", str(out / "runs" / v), "--variant", v, "--max-steps", str(prof.train_steps),
                                 "--eval-every", str(prof.eval_every), "--checkpoint-every", str(prof.eval_every), "--seed", str(seed)]
                                + (["--view-dropout", str(prof.view_dropout)] if v == "fusion" and prof.view_dropout else [])
-                               + (["--class-weights", prof.class_weights] if prof.class_weights else []))
+                               + (["--class-weights", prof.class_weights] if prof.class_weights else [])
+                               + (["--mirror", str(prof.mirror)] if prof.mirror else []))
             if code != 0:
                 raise RuntimeError(f"training {v} failed (exit {code})")
             st.mark(name)
@@ -248,6 +257,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     lines += [f"Profile: {prof.samples:,} exploration samples, {prof.train_steps:,} training steps at batch 32, {prof.episodes} episodes "
               f"of up to {prof.episode_s:g} s per model and world, K = {prof.k} sequences per planning step"
               + (f"; fusion trained with view dropout {prof.view_dropout:g}" if prof.view_dropout else "")
+              + (f"; all three trained with a share {prof.mirror:g} of their samples mirrored left-right" if prof.mirror else "")
               + (f"; all three trained with class weights {prof.class_weights} ({', '.join(CLASS_NAMES)})" if prof.class_weights else "")
               + ("; collected without the board's proximity stop (exploration drives end in collisions)"
                  if not prof.collect_proximity_stop else "")
@@ -342,6 +352,8 @@ def main(argv: list[str] | None = None) -> int:
                     help="train on the IMU's self-supervised labels or the emulator's truth [the profile's: imu]")
     ap.add_argument("--class-weights", default=None,
                     help="per-class weights of the training loss for all three models, e.g. 1,1,1,4 (offroad train --class-weights) [none]")
+    ap.add_argument("--mirror", type=float, default=None,
+                    help="share of the training samples mirrored left-right, for all three models (offroad train --mirror) [the profile's]")
     ap.add_argument("--proximity-stop", choices=("on", "off"), default=None,
                     help="the board's obstacle stop while collecting (offroad collect --proximity-stop) [the profile's: on]")
     args = ap.parse_args(argv)
@@ -355,7 +367,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     try:
         stop = None if args.proximity_stop is None else args.proximity_stop == "on"
-        report = reproduce(out, args.profile, args.seed, args.labels, args.class_weights, stop)
+        report = reproduce(out, args.profile, args.seed, args.labels, args.class_weights, stop, args.mirror)
     except (ValueError, RuntimeError) as e:
         print(f"offroad reproduce: {e}", file=sys.stderr)
         return 2

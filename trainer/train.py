@@ -48,6 +48,9 @@ class TrainConfig:
     hidden_size: int = DEFAULT_HIDDEN_SIZE
     dropout: float = 0.0
     view_dropout: float = 0.0  # fusion: share of samples with one view's features zeroed
+    # share of training samples mirrored left-right (trainer.train.mirror): what the exploration met
+    # on its right it is also shown on its left. 0: the paper's training, no augmentation.
+    mirror: float = 0.0
     # per-class weights of the training loss, comma-separated in class order ("1,1,1,4"); unset: the
     # paper's unweighted cross-entropy. The validation loss stays unweighted.
     class_weights: str | None = None
@@ -315,6 +318,24 @@ def _images(batch: dict, mc: ModelConfig, device: torch.device = torch.device("c
     return g, a
 
 
+def mirror(g: torch.Tensor | None, a: torch.Tensor | None, actions: torch.Tensor, share: float
+           ) -> tuple[torch.Tensor | None, torch.Tensor | None, torch.Tensor]:
+    """Mirror a random `share` of the batch across the vehicle's heading: every image flipped left
+    to right (the camera sits on the centre line and the aerial patch's columns run across the
+    heading, centred on the vehicle), the steering negated (+1 full right becomes full left). The
+    labels stay: the mirrored drive meets the same terrain, and the obstacle label (the Lidar along
+    the commanded path) is mirrored with the path. The world has no left or right but its sun."""
+    if share <= 0.0:
+        return g, a, actions
+    flip = torch.rand(actions.shape[0], device=actions.device) < share
+    if not bool(flip.any()):
+        return g, a, actions
+    sel = flip.view(-1, 1, 1, 1)
+    g = None if g is None else torch.where(sel.to(g.device), g.flip(-1), g)
+    a = None if a is None else torch.where(sel.to(a.device), a.flip(-1), a)
+    return g, a, torch.where(flip.view(-1, 1), -actions, actions)
+
+
 def pick_device(name: str) -> torch.device:
     if name == "auto":
         name = "cuda" if torch.cuda.is_available() else "cpu"
@@ -437,6 +458,8 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     if world > 1 and not dist.is_initialized():
         dist.init_process_group("nccl" if device.type == "cuda" else "gloo")
     main_proc = rank == 0
+    if not 0.0 <= config.mirror <= 1.0:
+        raise ValueError(f"--mirror {config.mirror}: a share of the training samples, from 0 to 1")
     if config.torch_threads:
         torch.set_num_threads(config.torch_threads)
     flush_denormals()
@@ -553,7 +576,8 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
             data_wait_s = time.perf_counter() - t_fetch
             net.train()
             g, a = _images(batch, mc, device)
-            logits = net(g, a, batch["actions"].to(device))  # [B, H, C]
+            g, a, actions = mirror(g, a, batch["actions"].to(device), config.mirror)
+            logits = net(g, a, actions)  # [B, H, C]
             y = batch["labels"].to(device)
             ce = F.cross_entropy(logits.reshape(-1, mc.num_classes), y.reshape(-1), reduction="none",
                                  weight=weights).view(y.shape)
