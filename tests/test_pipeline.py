@@ -21,7 +21,7 @@ def run(*args, timeout=900):
 
 def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
     out = tmp_path / "smoke"
-    weighted = ("--class-weights", "1,1,1,2")
+    weighted = ("--class-weights", "1,1,1,2", "--mirror", "0.5")
     r = run("reproduce", "--out", str(out), "--profile", "smoke", *weighted)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     report = (out / "report.md").read_text()
@@ -37,8 +37,9 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
         assert len(recall) == 4 and (recall[-1] is None or f"| {100 * recall[-1]:.1f}% | {best['step']:,} |" in row), row
         cfg = json.loads((out / "runs" / v / "config.json").read_text())
         assert cfg["model"]["view_dropout"] == (0.3 if v == "fusion" else 0.0)  # the profile's, fusion only
-        assert cfg["train"]["class_weights"] == "1,1,1,2"  # all three
-    assert "fusion trained with view dropout 0.3; all three trained with class weights 1,1,1,2" in report
+        assert cfg["train"]["class_weights"] == "1,1,1,2" and cfg["train"]["mirror"] == 0.5  # all three
+    assert ("fusion trained with view dropout 0.3; all three trained with a share 0.5 of their samples mirrored left-right; "
+            "all three trained with class weights 1,1,1,2") in report
     # the held-class yardstick: each validation window's own label against the labels of its horizon
     _, val, info = open_dataset(out / "data", progress=False)
     h = info.horizon
@@ -69,10 +70,14 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
     assert r.returncode == 2 and "labelled by 'imu'" in r.stderr
     r = run("reproduce", "--out", str(out), "--profile", "smoke", timeout=60)
     assert r.returncode == 2 and "trained with class weights 1,1,1,2" in r.stderr
+    r = run("reproduce", "--out", str(out), "--profile", "smoke", *weighted[:2], timeout=60)
+    assert r.returncode == 2 and "trained with --mirror 0.5: pass it" in r.stderr
     r = run("reproduce", "--out", str(out), "--profile", "smoke", *weighted, "--proximity-stop", "off", timeout=60)
     assert r.returncode == 2 and "collected with the proximity stop on: pass --proximity-stop on" in r.stderr
     r = run("reproduce", "--out", str(tmp_path / "new"), "--profile", "smoke", "--class-weights", "1,1,4", timeout=60)
     assert r.returncode == 2 and "needs 4 positive weights" in r.stderr and not (tmp_path / "new" / "data").exists()
+    r = run("reproduce", "--out", str(tmp_path / "new"), "--profile", "smoke", "--mirror", "2", timeout=60)
+    assert r.returncode == 2 and "from 0 to 1" in r.stderr and not (tmp_path / "new" / "data").exists()
 
 
 def test_demo_end_to_end(tmp_path):
