@@ -53,14 +53,19 @@ class Profile:
 PROFILES = {
     # The paper's sizes: ~75,000 samples (3.5 h of driving), >28,000 training steps at batch 32,
     # 30+ episodes of up to two minutes per model and world.
+    # View dropout: fusion 80.7% mean validation accuracy at 75,000 samples, 77.9% without. The
+    # mirror as measured on the small profile (below); not yet run at this size.
     "paper": Profile(samples=75_000, train_steps=28_000, eval_every=2_000, episodes=30, episode_s=120.0, k=1024, parity_windows=1000,
-                     view_dropout=0.3),  # fusion 80.7% mean validation accuracy at 75,000 samples, 77.9% without
+                     view_dropout=0.3, mirror=0.5),
     # Everything scaled down to fit 45 minutes on 2 cores: measured 32.6 minutes (collection 3,
     # training 12 + 6 + 6, evaluation 5). At 20,000 samples and 4,000 steps the models were still
     # learning (fusion 66% accuracy) and fusion drove worse than ground in `test`; 40,000 samples
     # and 8,000 steps fit once training flushed denormal floats (steps had been 3x slower late in
     # a run); 20 episodes per model and world (not 10) narrow the standard error of a mean return by 1.4x.
-    "small": Profile(samples=40_000, train_steps=8_000, eval_every=1_000, episodes=20, episode_s=60.0, k=512, parity_windows=200),
+    # Half the samples mirrored: at seeds 1 and 2, validation accuracy 1.2 to 4.1 points higher for
+    # every model, model collisions 38 -> 24 and 56 -> 46 of 120 episodes (docs/training.md).
+    "small": Profile(samples=40_000, train_steps=8_000, eval_every=1_000, episodes=20, episode_s=60.0, k=512, parity_windows=200,
+                     mirror=0.5),
     # Every stage and the report on minimal sizes, to check the pipeline (the test suite runs it).
     "smoke": Profile(samples=900, train_steps=20, eval_every=10, episodes=1, episode_s=6.0, k=32, parity_windows=8, eval_workers=1,
                      view_dropout=0.3),
