@@ -92,7 +92,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     from trainer.collect import CollectConfig, collect, ensure_map
     from trainer.dataset import open_dataset
     from trainer.label import LabelConfig, label_drives
-    from trainer.train import parse_class_weights
+    from trainer.train import check_mirror, parse_class_weights
 
     prof = PROFILES[profile_name]
     if label_source is not None:
@@ -103,8 +103,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     if collect_proximity_stop is not None:
         prof = replace(prof, collect_proximity_stop=collect_proximity_stop)
     if mirror is not None:
-        if not 0.0 <= mirror <= 1.0:
-            raise ValueError(f"--mirror {mirror}: a share of the training samples, from 0 to 1")
+        check_mirror(mirror)  # refused here, not after the collection
         prof = replace(prof, mirror=mirror)
     out.mkdir(parents=True, exist_ok=True)
     st = Stage(out, print)

@@ -318,6 +318,11 @@ def _images(batch: dict, mc: ModelConfig, device: torch.device = torch.device("c
     return g, a
 
 
+def check_mirror(share: float) -> None:
+    if not 0.0 <= share <= 1.0:
+        raise ValueError(f"--mirror {share}: a share of the training samples, from 0 to 1")
+
+
 def mirror(g: torch.Tensor | None, a: torch.Tensor | None, actions: torch.Tensor, share: float
            ) -> tuple[torch.Tensor | None, torch.Tensor | None, torch.Tensor]:
     """Mirror a random `share` of the batch across the vehicle's heading: every image flipped left
@@ -458,8 +463,7 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     if world > 1 and not dist.is_initialized():
         dist.init_process_group("nccl" if device.type == "cuda" else "gloo")
     main_proc = rank == 0
-    if not 0.0 <= config.mirror <= 1.0:
-        raise ValueError(f"--mirror {config.mirror}: a share of the training samples, from 0 to 1")
+    check_mirror(config.mirror)
     if config.torch_threads:
         torch.set_num_threads(config.torch_threads)
     flush_denormals()
