@@ -13,6 +13,7 @@ from conftest import offroad_cmd
 
 from tools.log.summary import episode_return
 from trainer.dataset import heading_change_deg, open_dataset
+from trainer.reproduce import reproduce
 
 
 def run(*args, timeout=900):
@@ -70,14 +71,15 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
     assert r.returncode == 2 and "labelled by 'imu'" in r.stderr
     r = run("reproduce", "--out", str(out), "--profile", "smoke", timeout=60)
     assert r.returncode == 2 and "trained with class weights 1,1,1,2" in r.stderr
-    r = run("reproduce", "--out", str(out), "--profile", "smoke", *weighted[:2], timeout=60)
-    assert r.returncode == 2 and "trained with --mirror 0.5: pass it" in r.stderr
+    with pytest.raises(ValueError, match="trained with --mirror 0.5: pass it"):  # in process: the refusal comes before any work
+        reproduce(out, "smoke", class_weights="1,1,1,2")
     r = run("reproduce", "--out", str(out), "--profile", "smoke", *weighted, "--proximity-stop", "off", timeout=60)
     assert r.returncode == 2 and "collected with the proximity stop on: pass --proximity-stop on" in r.stderr
     r = run("reproduce", "--out", str(tmp_path / "new"), "--profile", "smoke", "--class-weights", "1,1,4", timeout=60)
     assert r.returncode == 2 and "needs 4 positive weights" in r.stderr and not (tmp_path / "new" / "data").exists()
-    r = run("reproduce", "--out", str(tmp_path / "new"), "--profile", "smoke", "--mirror", "2", timeout=60)
-    assert r.returncode == 2 and "from 0 to 1" in r.stderr and not (tmp_path / "new" / "data").exists()
+    with pytest.raises(ValueError, match="from 0 to 1"):
+        reproduce(tmp_path / "new", "smoke", mirror=2.0)
+    assert not (tmp_path / "new" / "data").exists()
 
 
 def test_demo_end_to_end(tmp_path):
