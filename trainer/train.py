@@ -332,12 +332,10 @@ def mirror(g: torch.Tensor | None, a: torch.Tensor | None, actions: torch.Tensor
     the commanded path) is mirrored with the path. The world has no left or right but its sun."""
     if share <= 0.0:
         return g, a, actions
-    flip = torch.rand(actions.shape[0], device=actions.device) < share
-    if not bool(flip.any()):
-        return g, a, actions
+    flip = torch.rand(actions.shape[0], device=actions.device) < share  # the batch is on one device
     sel = flip.view(-1, 1, 1, 1)
-    g = None if g is None else torch.where(sel.to(g.device), g.flip(-1), g)
-    a = None if a is None else torch.where(sel.to(a.device), a.flip(-1), a)
+    g = None if g is None else torch.where(sel, g.flip(-1), g)
+    a = None if a is None else torch.where(sel, a.flip(-1), a)
     return g, a, torch.where(flip.view(-1, 1), -actions, actions)
 
 
