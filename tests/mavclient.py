@@ -16,7 +16,11 @@ COMPANION_MODE = 15  # the board's COMPANION custom mode (docs/mavlink.md)
 
 
 class Client:
-    def __init__(self, url: str, sysid: int = 1, compid: int = 191, mav_type: int | None = None, key: bytes | None = None):
+    def __init__(self, url: str, sysid: int = 1, compid: int = 191, mav_type: int | None = None, key: bytes | None = None,
+                 speedup: float = 1.0):
+        # The companion's rates are the emulator's (simulated) seconds: at --speedup 2 it sends twice
+        # as often in wall time, or a busy test machine would trip the 0.5 s command failsafe.
+        self.speedup = speedup
         self.m = mavutil.mavlink_connection(url, source_system=sysid, source_component=compid, dialect="common")
         self.mav_type = mavutil.mavlink.MAV_TYPE_ONBOARD_CONTROLLER if mav_type is None else mav_type
         if key is not None:
@@ -53,6 +57,14 @@ class Client:
         ch[0], ch[2] = steer_us, throttle_us
         self._send(self.m.mav.rc_channels_override_encode(1, 1, *ch))
 
+    def wait_ready(self, timeout_s: float = 60.0) -> None:
+        """Pump until the board's first HEARTBEAT (a loaded machine may take seconds to start it)."""
+        end = time.monotonic() + timeout_s
+        while self.last("HEARTBEAT") is None:
+            if time.monotonic() > end:
+                raise TimeoutError(f"no HEARTBEAT from the emulator in {timeout_s} s")
+            self.pump(0.2)
+
     def pump(self, seconds: float, heartbeat: bool = True) -> list:
         """Receive for `seconds` (sending our 1 Hz heartbeat, as any MAVLink peer does);
         returns (and keeps) the messages, stamped with arrival time."""
@@ -74,7 +86,9 @@ class Client:
         return got
 
     def drive(self, seconds: float, steer: int, throttle: int = 1000, rate_hz: float = 10.0, hb_hz: float = 4.0) -> list:
-        """Act as the companion for `seconds`: heartbeats and MANUAL_CONTROL at their rates."""
+        """Act as the companion for `seconds` (wall time): heartbeats and MANUAL_CONTROL at their
+        rates in the emulator's seconds."""
+        rate_hz, hb_hz = rate_hz * self.speedup, hb_hz * self.speedup
         got = []
         end = time.monotonic() + seconds
         next_mc = next_hb = 0.0

@@ -69,6 +69,7 @@ def test_telemetry_rates_rover_type_and_rtk_fixed(sim):
     proc, url = sim("--speedup", str(SPEEDUP))
     c = Client(url, sysid=255, compid=190, mav_type=6)  # a ground station
     c.heartbeat()
+    c.wait_ready()
     c.pump(4.0)  # let the GPS converge to RTK fixed
     msgs = c.pump(10.0)
     c.close()
@@ -109,16 +110,16 @@ def engage(c: Client) -> None:
 
 def test_manual_control_steers_with_spec_sign_and_remote_overrides(sim):
     proc, url = sim("--speedup", str(SPEEDUP))
-    c = Client(url)
-    c.pump(3.0)
+    c = Client(url, speedup=SPEEDUP)
+    c.wait_ready()
     engage(c)
     right = c.drive(3.0, steer=+700)
     left = c.drive(3.0, steer=-700)
-    assert turned(right[10:]) > 1.0 and turned(left[10:]) < -1.0  # + is right: yaw grows clockwise
+    assert turned(right[10:]) > 1.0 and turned(left[10:]) < -1.0, c.texts()  # + is right: yaw grows clockwise
     speeds = [m.vx for m in right if m.get_type() == "GLOBAL_POSITION_INT"]
     assert max(math.hypot(m.vx, m.vy) for m in right if m.get_type() == "GLOBAL_POSITION_INT") > 150  # cm/s
     # The hand-held remote (RC override from a ground station) takes over at once.
-    gcs = Client(url, sysid=255, compid=190, mav_type=6)
+    gcs = Client(url, sysid=255, compid=190, mav_type=6, speedup=SPEEDUP)
     gcs.heartbeat()
     got = []
     end = time.monotonic() + 3.0
@@ -127,7 +128,7 @@ def test_manual_control_steers_with_spec_sign_and_remote_overrides(sim):
         got += c.drive(0.1, steer=+1000)  # the companion keeps asking for full right
     assert any("REMOTE OVERRIDE" in t for t in c.texts())
     assert c.last("HEARTBEAT").custom_mode == 0  # MANUAL
-    assert turned(got[15:]) < -1.0
+    assert turned(got[15:]) < -1.0, c.texts()
     gcs.close()
     c.close()
     assert speeds
@@ -137,7 +138,7 @@ def test_failsafe_brakes_within_half_a_second_and_needs_reengage(sim, tmp_path):
     tlog = tmp_path / "fs.tlog"
     proc, url = sim("--speedup", "1", "--tlog", str(tlog))
     c = Client(url)
-    c.pump(3.0)
+    c.wait_ready()
     engage(c)
     c.drive(2.0, steer=200)
     c.pump(2.0)  # the companion stops
@@ -172,18 +173,18 @@ def test_required_signing_drops_unsigned_wrong_key_and_replays(sim, tmp_path):
     key = bytes(range(32))
     (tmp_path / "key").write_text(key.hex())
     proc, url = sim("--speedup", "2", "--signing-key", str(tmp_path / "key"), "--require-signing")
-    good = Client(url, key=key)
-    good.pump(3.0)
+    good = Client(url, key=key, speedup=2)
+    good.wait_ready()
     good.arm()
     good.drive(1.0, 0, 0)
     arm_frames = [f for f in good.sent_frames if f[7] == 76]  # COMMAND_LONG, signed
     good.disarm()
     good.drive(1.0, 0, 0)
     assert good.last("HEARTBEAT").base_mode & 128 == 0  # disarmed again
-    bad = Client(url, sysid=1, compid=192)  # unsigned
+    bad = Client(url, sysid=1, compid=192, speedup=2)  # unsigned
     bad.drive(1.0, 0, 0)
     bad.arm()
-    wrong = Client(url, sysid=1, compid=193, key=bytes(32))
+    wrong = Client(url, sysid=1, compid=193, key=bytes(32), speedup=2)
     wrong.drive(1.0, 0, 0)
     wrong.arm()
     raw = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
@@ -305,19 +306,26 @@ def test_hostile_datagrams_do_not_crash_or_delay_heartbeats(sim, tmp_path):
     proc, url = sim("--speedup", "1")
     port = int(url.split(":")[2])
     mon = KernelStampedMonitor(port)
-    mon.pump(3.0)
+    end = time.monotonic() + 60.0
+    while not mon.of_type("HEARTBEAT") and time.monotonic() < end:  # a loaded machine starts it late
+        mon.pump(0.2)
+    mon.pump(2.0)
     flood = subprocess.Popen([sys.executable, "-c", FLOOD, str(port), "100000", str(Path(__file__).parent)], stdout=subprocess.PIPE, text=True)
     t_flood = time.monotonic()
+    flood_from = time.time()  # the kernel's stamps are wall-clock time
     while flood.poll() is None:
         mon.pump(0.2)
     flood_s = time.monotonic() - t_flood
+    flood_to = time.time()
     mon.pump(3.0)
     sent = int(flood.stdout.read())
-    hbs = [ts for ts, _ in mon.of_type("HEARTBEAT")]
-    gaps = np.diff(hbs)
+    hbs = np.array([ts for ts, _ in mon.of_type("HEARTBEAT")])
     assert proc.p.poll() is None, "the emulator died"
-    assert sent == 100_000 and len(hbs) >= 6
-    assert gaps.max() < 1.1 and gaps.min() > 0.9, gaps  # on time (1 Hz) throughout the flood
+    assert sent == 100_000
+    # the heartbeats from the one before the flood to the one after it (however long it lasts)
+    around = hbs[(hbs >= hbs[hbs < flood_from].max()) & (hbs <= hbs[hbs > flood_to].min())]
+    gaps = np.diff(around)
+    assert len(around) >= 1 + int(flood_s) and gaps.max() < 1.1 and gaps.min() > 0.9, gaps  # on time (1 Hz) throughout
     st = mon.of_type("SYS_STATUS")[-1][1]
     assert st.errors_comm > 1000  # counted, and reported
     assert mon.of_type("HEARTBEAT")[-1][1].base_mode & 128 == 0  # nothing armed it
