@@ -14,6 +14,13 @@ REPO = Path(__file__).resolve().parents[1]
 
 
 def pytest_configure(config):
+    # Python's compiled-module cache for every process the suite starts, in a folder of this run's
+    # own (the checkout stays clean): with PYTHONDONTWRITEBYTECODE each of its ~150 processes would
+    # compile the 1.8 MB generated MAVLink dialect and the rest of the code again, 0.3 s apiece.
+    if not os.environ.get("PYTHONPYCACHEPREFIX"):
+        os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
+        os.environ["PYTHONPYCACHEPREFIX"] = sys.pycache_prefix = config._offroad_pycache = tempfile.mkdtemp(prefix="offroad-pycache-")
+        sys.dont_write_bytecode = False
     # The emulator's raster cache (firmware_sim/cache.py) in a folder of this run's own, inherited
     # by every process a test starts: the suite neither reads nor fills the user's cache, and each
     # world's rasters are built once per run. OFFROAD_CACHE_DIR=off runs it without a cache.
@@ -24,7 +31,8 @@ def pytest_configure(config):
 
 
 def pytest_unconfigure(config):
-    shutil.rmtree(getattr(config, "_offroad_cache", ""), ignore_errors=True)
+    for folder in ("_offroad_cache", "_offroad_pycache"):
+        shutil.rmtree(getattr(config, folder, ""), ignore_errors=True)
 
 
 def free_port(kind: int = socket.SOCK_DGRAM) -> int:

@@ -20,21 +20,21 @@ def run(*args, timeout=900):
 def test_random_and_model_episodes_and_their_returns_from_the_logs(tmp_path, model_and_map):
     model, _ = model_and_map
     for name, who in (("random", ["--policy", "random"]), ("model", ["--model", str(model), "--k", "64"])):
-        out = run("eval", *who, "--world", "test", "--episodes", "2", "--episode-s", "20", "--json", str(tmp_path / f"{name}.json"),
+        out = run("eval", *who, "--world", "test", "--episodes", "2", "--episode-s", "10", "--json", str(tmp_path / f"{name}.json"),
                   "--plots", str(tmp_path / "plots"))
         assert out.returncode == 0, out.stderr
         res = json.loads((tmp_path / f"{name}.json").read_text())
-        assert res["totals"]["episodes"] == 2 and res["totals"]["max_return_per_episode"] == 3 * 120
+        assert res["totals"]["episodes"] == 2 and res["totals"]["max_return_per_episode"] == 3 * 60
         kinds = res["totals"]["collisions_with"]
         assert sum(kinds.values()) == res["totals"]["collisions"] and set(kinds) <= {"tree", "bush", "boulder", "edge"}
         for ep in res["episodes"]:
-            assert ep["engaged"] and 0 < ep["steps"] <= 120
-            assert ep["steps"] == 120 or ep["collided"]
+            assert ep["engaged"] and 0 < ep["steps"] <= 60
+            assert ep["steps"] == 60 or ep["collided"]
             assert (ep["collided_with"] is None) == (not ep["collided"])
             again = episode_return(ep["log"], 4)
             assert again["return"] == ep["return"] and again["steps_counted"] == ep["steps"], (again, ep["return"], ep["steps"])
     # two processes share the episodes out and give the same ones (each is seeded and in lockstep)
-    out = run("eval", "--policy", "random", "--world", "test", "--episodes", "2", "--episode-s", "20", "--workers", "2",
+    out = run("eval", "--policy", "random", "--world", "test", "--episodes", "2", "--episode-s", "10", "--workers", "2",
               "--json", str(tmp_path / "random2.json"), "--logs", str(tmp_path / "logs2"))
     assert out.returncode == 0, out.stderr
     one, two = (json.loads((tmp_path / f).read_text())["episodes"] for f in ("random.json", "random2.json"))

@@ -64,23 +64,22 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
     assert r.returncode == 0, r.stderr[-3000:]
     assert "[reproduce] train-fusion: done already" in r.stdout and "[reproduce] eval-random-test ..." in r.stdout
     assert "[reproduce] eval-fusion-test: done already" in r.stdout and (out / "report.md").exists()
-    # and a folder that holds another profile's run is refused before any work
+    # and a folder that holds another profile's run is refused before any work: once through the
+    # command line (exit 2, the message), the rest in process (the same check, no interpreter start)
     r = run("reproduce", "--out", str(out), "--profile", "small", timeout=60)
     assert r.returncode == 2 and "holds a 'smoke' run" in r.stderr
-    r = run("reproduce", "--out", str(out), "--profile", "smoke", "--labels", "truth", *weighted, timeout=60)
-    assert r.returncode == 2 and "labelled by 'imu'" in r.stderr
-    r = run("reproduce", "--out", str(out), "--profile", "smoke", timeout=60)
-    assert r.returncode == 2 and "trained with class weights 1,1,1,2" in r.stderr
-    with pytest.raises(ValueError, match="trained with --mirror 0.5: pass it"):  # in process: the refusal comes before any work
-        reproduce(out, "smoke", class_weights="1,1,1,2")
-    r = run("reproduce", "--out", str(out), "--profile", "smoke", *weighted, "--proximity-stop", "off", timeout=60)
-    assert r.returncode == 2 and "collected with the proximity stop on: pass --proximity-stop on" in r.stderr
-    r = run("reproduce", "--out", str(tmp_path / "new"), "--profile", "smoke", "--class-weights", "1,1,4", timeout=60)
-    assert r.returncode == 2 and "needs 4 positive weights" in r.stderr and not (tmp_path / "new" / "data").exists()
+    for kwargs, message in ((dict(label_source="truth", class_weights="1,1,1,2", mirror=0.5), "labelled by 'imu'"),
+                            (dict(mirror=0.5), "trained with class weights 1,1,1,2"),
+                            (dict(class_weights="1,1,1,2"), "trained with --mirror 0.5: pass it"),
+                            (dict(class_weights="1,1,1,2", mirror=0.5, collect_proximity_stop=False),
+                             "collected with the proximity stop on: pass --proximity-stop on")):
+        with pytest.raises(ValueError, match=message):
+            reproduce(out, "smoke", **kwargs)
+    with pytest.raises(ValueError, match="needs 4 positive weights"):
+        reproduce(tmp_path / "new", "smoke", class_weights="1,1,4")
     with pytest.raises(ValueError, match="from 0 to 1"):
         reproduce(tmp_path / "new", "smoke", mirror=2.0)
     assert not (tmp_path / "new" / "data").exists()
-
 
 def test_demo_end_to_end(tmp_path):
     out = tmp_path / "demo"
