@@ -10,6 +10,7 @@ import time
 import pytest
 from conftest import offroad_cmd
 
+from tools.cli import main as offroad
 from tools.log.summary import episode_return
 
 
@@ -44,7 +45,7 @@ def test_random_and_model_episodes_and_their_returns_from_the_logs(tmp_path, mod
 
 
 @pytest.mark.parametrize("case", ["classes", "horizon", "world", "unwritable", "costs"])
-def test_refused_before_any_work(tmp_path, model_and_map, case):
+def test_refused_before_any_work(tmp_path, model_and_map, case, capsys):
     from onboard_fixtures import export_random_model
 
     model, _ = model_and_map
@@ -62,9 +63,11 @@ def test_refused_before_any_work(tmp_path, model_and_map, case):
         blocker.write_text("")
         args[5] = str(blocker / "sub" / "r.json")
     t0 = time.monotonic()
-    out = run("eval", *args, timeout=120)
-    assert out.returncode == 2, out.stdout + out.stderr
+    code = offroad(["eval", *args])  # in process: the command's own main(), as the console script calls it
+    out = capsys.readouterr()
+    assert code == 2, out.out + out.err
     assert time.monotonic() - t0 < 60  # said before the episodes
     expected = {"classes": "class", "horizon": "horizon", "world": "unknown world 'mars'", "unwritable": "cannot write",
                 "costs": "--class-costs needs 4 costs"}[case]
-    assert expected in out.stderr and "Traceback" not in out.stderr, out.stderr
+    assert expected in out.err, out.err
+    assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())  # nothing written

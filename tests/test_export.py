@@ -132,7 +132,7 @@ def test_onnxruntime_alone_runs_the_file(fusion, tmp_path):
     assert np.abs(p - ref).max() <= PARITY_TARGET
 
 
-def test_cli_export_of_a_training_run(tmp_path):
+def test_cli_export_of_a_training_run(tmp_path, capsys):
     run = tmp_path / "run"
     train = subprocess.run(offroad_cmd("train", "--data", "synthetic:48", "--run-dir", str(run), "--max-steps", "2",
                                        "--batch-size", "4", "--hidden-size", "32", "--no-progress", "--eval-every", "2"),
@@ -149,6 +149,7 @@ def test_cli_export_of_a_training_run(tmp_path):
     assert report["metadata"]["hidden_size"] == "32"
     assert len(report["metadata"]["dataset_hash"]) == 16  # the run's dataset, not a placeholder
     assert out.exists() and report["bytes"] == out.stat().st_size
-    missing = subprocess.run(offroad_cmd("export", str(tmp_path / "nope"), "--out", str(out)), cwd=REPO,
-                             capture_output=True, text=True, timeout=120)
-    assert missing.returncode == 2 and "no checkpoints" in missing.stderr
+    from trainer.export import main as export_main  # in process: the refusal is a message and exit 2
+
+    assert export_main([str(tmp_path / "nope"), "--out", str(out)]) == 2
+    assert "no checkpoints" in capsys.readouterr().err

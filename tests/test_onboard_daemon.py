@@ -19,6 +19,7 @@ from conftest import free_port, offroad_cmd
 
 from onboard.recorder.drivelog import DriveLog
 from protocol.tlog import read_tlog
+from tools.cli import main as offroad
 
 LOCKSTEP_EPOCH_US = 1767225600 * 1_000_000
 
@@ -199,7 +200,7 @@ def test_serial_link_over_a_pty_pair(tmp_path, model_and_map):
 
 
 @pytest.mark.parametrize("case", ["classes", "horizon", "truncated", "no_map"])
-def test_bad_models_are_refused_before_anything_starts(tmp_path, model_and_map, case):
+def test_bad_models_are_refused_before_anything_starts(tmp_path, model_and_map, case, capsys):
     model, amap = model_and_map
     args = ["--model", str(model), "--map", str(amap)]
     if case == "classes":
@@ -212,12 +213,14 @@ def test_bad_models_are_refused_before_anything_starts(tmp_path, model_and_map, 
         args = ["--model", str(bad), "--map", str(amap)]
     else:
         args = ["--model", str(model)]
-    out = subprocess.run(offroad_cmd("onboard", *args, "--log-dir", str(tmp_path / "drives"), "--duration", "1"),
-                         capture_output=True, text=True, timeout=120)
-    assert out.returncode == 2, out.stdout + out.stderr
-    assert "Traceback" not in out.stderr
+    # in process: the command's own main(), as the console script calls it (a refusal is a
+    # message and exit 2, never a traceback), without an interpreter start per case
+    code = offroad(["onboard", *args, "--log-dir", str(tmp_path / "drives"), "--duration", "1"])
+    out = capsys.readouterr()
+    assert code == 2, out.out + out.err
     expected = {"classes": "class", "horizon": "horizon", "truncated": "cut.onnx", "no_map": "needs the aerial map"}[case]
-    assert expected in out.stderr, out.stderr
+    assert expected in out.err, out.err
+    assert not (tmp_path / "drives").exists() or not any((tmp_path / "drives").iterdir())  # nothing started
 
 
 def lockstep_case(tmp_path, model, amap, seconds, *sim_extra):
