@@ -71,6 +71,7 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
     for kwargs, message in ((dict(label_source="truth", class_weights="1,1,1,2", mirror=0.5), "labelled by 'imu'"),
                             (dict(mirror=0.5), "trained with class weights 1,1,1,2"),
                             (dict(class_weights="1,1,1,2"), "trained with --mirror 0.5: pass it"),
+                            (dict(class_weights="1,1,1,2", mirror=0.5, view_dropout=0.0), "trains with --view-dropout 0.3: pass it"),
                             (dict(class_weights="1,1,1,2", mirror=0.5, collect_proximity_stop=False),
                              "collected with the proximity stop on: pass --proximity-stop on")):
         with pytest.raises(ValueError, match=message):
@@ -79,6 +80,8 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
         reproduce(tmp_path / "new", "smoke", class_weights="1,1,4")
     with pytest.raises(ValueError, match="from 0 to 1"):
         reproduce(tmp_path / "new", "smoke", mirror=2.0)
+    with pytest.raises(ValueError, match="from 0 to below 1"):
+        reproduce(tmp_path / "new", "smoke", view_dropout=1.0)
     assert not (tmp_path / "new" / "data").exists()
 
 def test_demo_end_to_end(tmp_path):

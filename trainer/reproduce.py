@@ -64,8 +64,10 @@ PROFILES = {
     # a run); 20 episodes per model and world (not 10) narrow the standard error of a mean return by 1.4x.
     # Half the samples mirrored: at seeds 1 and 2, validation accuracy 1.2 to 4.1 points higher for
     # every model, model collisions 38 -> 24 and 56 -> 46 of 120 episodes (docs/training.md).
+    # View dropout, as the paper profile: fusion's `test` return 943 / 682 / 822 at seeds 1 / 2 / 3
+    # against 837 / 718 / 582 without (ground 868 / 765 / 736; docs/training.md).
     "small": Profile(samples=40_000, train_steps=8_000, eval_every=1_000, episodes=20, episode_s=60.0, k=512, parity_windows=200,
-                     mirror=0.5),
+                     view_dropout=0.3, mirror=0.5),
     # Every stage and the report on minimal sizes, to check the pipeline (the test suite runs it).
     "smoke": Profile(samples=900, train_steps=20, eval_every=10, episodes=1, episode_s=6.0, k=32, parity_windows=8, eval_workers=1,
                      view_dropout=0.3),
@@ -88,7 +90,7 @@ class Stage:
 
 
 def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | None = None, class_weights: str | None = None,
-              collect_proximity_stop: bool | None = None, mirror: float | None = None) -> Path:
+              collect_proximity_stop: bool | None = None, mirror: float | None = None, view_dropout: float | None = None) -> Path:
     from trainer.collect import CollectConfig, collect, ensure_map
     from trainer.dataset import open_dataset
     from trainer.label import LabelConfig, label_drives
@@ -105,6 +107,10 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     if mirror is not None:
         check_mirror(mirror)  # refused here, not after the collection
         prof = replace(prof, mirror=mirror)
+    if view_dropout is not None:
+        if not 0.0 <= view_dropout < 1.0:  # refused here, not after the collection
+            raise ValueError(f"--view-dropout {view_dropout}: a share of the fusion model's training samples, from 0 to below 1")
+        prof = replace(prof, view_dropout=view_dropout)
     out.mkdir(parents=True, exist_ok=True)
     st = Stage(out, print)
     saved = out / "profile.json"
@@ -121,6 +127,9 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
         if before.get("mirror", 0.0) != prof.mirror:  # runs from before the option were trained without it
             raise ValueError(f"{out} holds a run trained with --mirror {before.get('mirror', 0.0):g}: pass it to continue the run, "
                              f"or use another --out for --mirror {prof.mirror:g}")
+        if before.get("view_dropout", 0.0) != prof.view_dropout:
+            raise ValueError(f"{out} holds a run whose fusion model trains with --view-dropout {before.get('view_dropout', 0.0):g}: pass it "
+                             f"to continue the run, or use another --out for --view-dropout {prof.view_dropout:g}")
         was_on = before.get("collect_proximity_stop", True)  # runs from before the option were collected with it
         if was_on != prof.collect_proximity_stop:
             was, now = ("on", "off") if was_on else ("off", "on")
@@ -358,6 +367,9 @@ def main(argv: list[str] | None = None) -> int:
                     help="per-class weights of the training loss for all three models, e.g. 1,1,1,4 (offroad train --class-weights) [none]")
     ap.add_argument("--mirror", type=float, default=None,
                     help="share of the training samples mirrored left-right, for all three models (offroad train --mirror) [the profile's]")
+    ap.add_argument("--view-dropout", type=float, default=None,
+                    help="share of the fusion model's training samples with one view's features zeroed (offroad train "
+                         "--view-dropout) [the profile's]")
     ap.add_argument("--proximity-stop", choices=("on", "off"), default=None,
                     help="the board's obstacle stop while collecting (offroad collect --proximity-stop) [the profile's: on]")
     args = ap.parse_args(argv)
@@ -371,7 +383,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     try:
         stop = None if args.proximity_stop is None else args.proximity_stop == "on"
-        report = reproduce(out, args.profile, args.seed, args.labels, args.class_weights, stop, args.mirror)
+        report = reproduce(out, args.profile, args.seed, args.labels, args.class_weights, stop, args.mirror, args.view_dropout)
     except (ValueError, RuntimeError) as e:
         print(f"offroad reproduce: {e}", file=sys.stderr)
         return 2
