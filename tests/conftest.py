@@ -14,13 +14,12 @@ REPO = Path(__file__).resolve().parents[1]
 
 
 def pytest_configure(config):
-    # Python's compiled-module cache for every process the suite starts, in a folder of this run's
-    # own (the checkout stays clean): with PYTHONDONTWRITEBYTECODE each of its ~150 processes would
-    # compile the 1.8 MB generated MAVLink dialect and the rest of the code again, 0.3 s apiece.
-    if not os.environ.get("PYTHONPYCACHEPREFIX"):
-        os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
-        os.environ["PYTHONPYCACHEPREFIX"] = sys.pycache_prefix = config._offroad_pycache = tempfile.mkdtemp(prefix="offroad-pycache-")
-        sys.dont_write_bytecode = False
+    # Python keeps its compiled modules (__pycache__, which git ignores) for every process the
+    # suite starts: with PYTHONDONTWRITEBYTECODE each of its ~150 processes would compile the 1.8 MB
+    # generated MAVLink dialect and the rest of the code again, 0.3 s apiece. (A PYTHONPYCACHEPREFIX
+    # of the run's own would also recompile the installed packages, torch's thousands of files.)
+    os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
+    sys.dont_write_bytecode = False
     # The emulator's raster cache (firmware_sim/cache.py) in a folder of this run's own, inherited
     # by every process a test starts: the suite neither reads nor fills the user's cache, and each
     # world's rasters are built once per run. OFFROAD_CACHE_DIR=off runs it without a cache.
@@ -31,8 +30,7 @@ def pytest_configure(config):
 
 
 def pytest_unconfigure(config):
-    for folder in ("_offroad_cache", "_offroad_pycache"):
-        shutil.rmtree(getattr(config, folder, ""), ignore_errors=True)
+    shutil.rmtree(getattr(config, "_offroad_cache", ""), ignore_errors=True)
 
 
 def free_port(kind: int = socket.SOCK_DGRAM) -> int:
