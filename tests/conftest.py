@@ -56,6 +56,17 @@ def offroad_cmd(*args: str) -> list[str]:
     return [sys.executable, "-m", "tools.cli", *args]
 
 
+def offroad_in_process(capsys, *args: str) -> tuple[int, str, str]:
+    """`offroad ARGS` through the command's own main(), as the console script calls it: for
+    refusals, decided before any work, without an interpreter start per case. Exit code, stdout,
+    stderr."""
+    from tools.cli import main
+
+    code = main(list(args))
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
 @pytest.fixture(scope="session")
 def train_map(tmp_path_factory):
     """The train world's aerial map (its survey aligned by `offroad align`), made once: every test

@@ -8,9 +8,8 @@ import subprocess
 import time
 
 import pytest
-from conftest import offroad_cmd
+from conftest import offroad_cmd, offroad_in_process
 
-from tools.cli import main as offroad
 from tools.log.summary import episode_return
 
 
@@ -63,11 +62,10 @@ def test_refused_before_any_work(tmp_path, model_and_map, case, capsys):
         blocker.write_text("")
         args[5] = str(blocker / "sub" / "r.json")
     t0 = time.monotonic()
-    code = offroad(["eval", *args])  # in process: the command's own main(), as the console script calls it
-    out = capsys.readouterr()
-    assert code == 2, out.out + out.err
+    code, stdout, stderr = offroad_in_process(capsys, "eval", *args)
+    assert code == 2, stdout + stderr
     assert time.monotonic() - t0 < 60  # said before the episodes
     expected = {"classes": "class", "horizon": "horizon", "world": "unknown world 'mars'", "unwritable": "cannot write",
                 "costs": "--class-costs needs 4 costs"}[case]
-    assert expected in out.err, out.err
+    assert expected in stderr, stderr
     assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())  # nothing written

@@ -10,7 +10,7 @@ import numpy as np
 import onnx
 import pytest
 import torch
-from conftest import REPO, offroad_cmd
+from conftest import REPO, offroad_cmd, offroad_in_process
 from model_helpers import export, images_np, sharp_model
 
 from onboard.infer.session import parse_metadata
@@ -149,7 +149,5 @@ def test_cli_export_of_a_training_run(tmp_path, capsys):
     assert report["metadata"]["hidden_size"] == "32"
     assert len(report["metadata"]["dataset_hash"]) == 16  # the run's dataset, not a placeholder
     assert out.exists() and report["bytes"] == out.stat().st_size
-    from trainer.export import main as export_main  # in process: the refusal is a message and exit 2
-
-    assert export_main([str(tmp_path / "nope"), "--out", str(out)]) == 2
-    assert "no checkpoints" in capsys.readouterr().err
+    code, _, stderr = offroad_in_process(capsys, "export", str(tmp_path / "nope"), "--out", str(out))
+    assert code == 2 and "no checkpoints" in stderr

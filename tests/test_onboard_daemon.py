@@ -15,11 +15,10 @@ from collections import Counter
 
 import numpy as np
 import pytest
-from conftest import free_port, offroad_cmd
+from conftest import free_port, offroad_cmd, offroad_in_process
 
 from onboard.recorder.drivelog import DriveLog
 from protocol.tlog import read_tlog
-from tools.cli import main as offroad
 
 LOCKSTEP_EPOCH_US = 1767225600 * 1_000_000
 
@@ -213,13 +212,10 @@ def test_bad_models_are_refused_before_anything_starts(tmp_path, model_and_map, 
         args = ["--model", str(bad), "--map", str(amap)]
     else:
         args = ["--model", str(model)]
-    # in process: the command's own main(), as the console script calls it (a refusal is a
-    # message and exit 2, never a traceback), without an interpreter start per case
-    code = offroad(["onboard", *args, "--log-dir", str(tmp_path / "drives"), "--duration", "1"])
-    out = capsys.readouterr()
-    assert code == 2, out.out + out.err
+    code, stdout, stderr = offroad_in_process(capsys, "onboard", *args, "--log-dir", str(tmp_path / "drives"), "--duration", "1")
+    assert code == 2, stdout + stderr  # a message and exit 2, never a traceback
     expected = {"classes": "class", "horizon": "horizon", "truncated": "cut.onnx", "no_map": "needs the aerial map"}[case]
-    assert expected in out.err, out.err
+    assert expected in stderr, stderr
     assert not (tmp_path / "drives").exists() or not any((tmp_path / "drives").iterdir())  # nothing started
 
 

@@ -48,6 +48,11 @@ def conv_output_hw(image_hw: tuple[int, int]) -> tuple[int, int]:
     return h, w
 
 
+def check_view_dropout(share: float) -> None:
+    if not 0.0 <= share < 1.0:  # 1 would blind one view on every sample
+        raise ValueError(f"--view-dropout {share}: a share of the fusion model's training samples, from 0 to below 1")
+
+
 @dataclass(frozen=True)
 class ModelConfig:
     variant: str = "fusion"  # fusion | ground | air
@@ -82,8 +87,7 @@ class ModelConfig:
             raise ValueError("horizon, history, hidden_size and state_fc_size must be positive")
         if not 0.0 <= self.dropout < 1.0:
             raise ValueError(f"dropout must be in [0, 1), not {self.dropout}")
-        if not 0.0 <= self.view_dropout < 1.0:
-            raise ValueError(f"view_dropout must be in [0, 1), not {self.view_dropout}")
+        check_view_dropout(self.view_dropout)
         if self.view_dropout > 0.0 and self.variant != "fusion":
             raise ValueError(f"view_dropout needs both views: the {self.variant!r} variant has one")
         if len(self.image_hw) != 2 or min(self.image_hw) < 1:

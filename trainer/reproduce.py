@@ -94,6 +94,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     from trainer.collect import CollectConfig, collect, ensure_map
     from trainer.dataset import open_dataset
     from trainer.label import LabelConfig, label_drives
+    from trainer.model import check_view_dropout
     from trainer.train import check_mirror, parse_class_weights
 
     prof = PROFILES[profile_name]
@@ -108,8 +109,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
         check_mirror(mirror)  # refused here, not after the collection
         prof = replace(prof, mirror=mirror)
     if view_dropout is not None:
-        if not 0.0 <= view_dropout < 1.0:  # refused here, not after the collection
-            raise ValueError(f"--view-dropout {view_dropout}: a share of the fusion model's training samples, from 0 to below 1")
+        check_view_dropout(view_dropout)  # refused here, not after the collection
         prof = replace(prof, view_dropout=view_dropout)
     out.mkdir(parents=True, exist_ok=True)
     st = Stage(out, print)
@@ -124,12 +124,11 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
         if before.get("class_weights") != prof.class_weights:
             raise ValueError(f"{out} holds a run trained with class weights {before.get('class_weights') or 'none'}: use another --out "
                              f"for --class-weights {prof.class_weights or 'none'}")
-        if before.get("mirror", 0.0) != prof.mirror:  # runs from before the option were trained without it
-            raise ValueError(f"{out} holds a run trained with --mirror {before.get('mirror', 0.0):g}: pass it to continue the run, "
-                             f"or use another --out for --mirror {prof.mirror:g}")
-        if before.get("view_dropout", 0.0) != prof.view_dropout:
-            raise ValueError(f"{out} holds a run whose fusion model trains with --view-dropout {before.get('view_dropout', 0.0):g}: pass it "
-                             f"to continue the run, or use another --out for --view-dropout {prof.view_dropout:g}")
+        for field, what in (("mirror", "a run trained with"), ("view_dropout", "a run whose fusion model trains with")):
+            was, now = before.get(field, 0.0), getattr(prof, field)  # runs from before an option were trained without it
+            if was != now:
+                flag = "--" + field.replace("_", "-")
+                raise ValueError(f"{out} holds {what} {flag} {was:g}: pass it to continue the run, or use another --out for {flag} {now:g}")
         was_on = before.get("collect_proximity_stop", True)  # runs from before the option were collected with it
         if was_on != prof.collect_proximity_stop:
             was, now = ("on", "off") if was_on else ("off", "on")
