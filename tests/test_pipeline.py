@@ -83,6 +83,32 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
     with pytest.raises(ValueError, match="from 0 to below 1"):
         reproduce(tmp_path / "new", "smoke", view_dropout=1.0)
     assert not (tmp_path / "new" / "data").exists()
+    # --data-from: a second run on the first's data. Its training, export and evaluation stages are
+    # the first run's here (linked, as done), so only the data are taken and the report written.
+    second = tmp_path / "second"
+    second.mkdir()
+    done = json.loads((out / "state.json").read_text())["done"]
+    (second / "state.json").write_text(json.dumps({"done": {k: v for k, v in done.items() if k not in ("maps", "collect", "label", "dataset", "report")}}))
+    for name in ("runs", "models", "eval"):
+        (second / name).symlink_to(out / name, target_is_directory=True)
+    reproduce(second, "smoke", class_weights="1,1,1,2", mirror=0.5, data_from=out)
+    assert (second / "data").resolve() == (out / "data").resolve() and (second / "maps").is_symlink()
+    state = json.loads((second / "state.json").read_text())["done"]
+    assert state["collect"]["from"] == str(out.resolve()) and state["label"]["agreement"] == done["label"]["agreement"]
+    assert f"taken from {out.resolve()} (`--data-from`)" in (second / "report.md").read_text()
+    reproduce(second, "smoke", class_weights="1,1,1,2", mirror=0.5, data_from=out)  # continuing it takes nothing again
+    for kwargs, message in ((dict(seed=2), r"seed 1 \(this run's 2\)"),
+                            (dict(collect_proximity_stop=False), r"collect_proximity_stop True \(this run's False\)"),
+                            (dict(label_source="truth"), r"label_source imu \(this run's truth\)")):
+        with pytest.raises(ValueError, match=message):
+            reproduce(tmp_path / "third", "smoke", data_from=out, **kwargs)
+    with pytest.raises(ValueError, match="not a reproduce folder"):
+        reproduce(tmp_path / "third", "smoke", data_from=tmp_path / "nothing")
+    assert not (tmp_path / "third").exists()
+    with pytest.raises(ValueError, match="the run's own folder"):
+        reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, data_from=out)
+    with pytest.raises(ValueError, match="has data of its own"):
+        reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, data_from=second)
 
 def test_demo_end_to_end(tmp_path):
     out = tmp_path / "demo"

@@ -3,6 +3,7 @@
     offroad reproduce --out runs/paper --profile paper     # 75,000 samples, 28,000 steps, 30 episodes
     offroad reproduce --out runs/small --profile small     # the same pipeline, sized for 45 minutes on 2 cores
     offroad reproduce --out runs/smoke --profile smoke     # every stage in about a minute: a check, not a result
+    offroad reproduce --out runs/paper-b --profile paper --mirror 0 --data-from runs/paper   # train again on runs/paper's data
 
 Stages, each skipped when its output is already there (so an interrupted run continues):
 collect exploration drives in `train` -> self-supervised labels -> training windows -> train
@@ -10,6 +11,12 @@ fusion, ground and air (training resumes from its last checkpoint) -> export eac
 a parity check -> evaluate the three models and the random policy on policy in `train` and
 `test` -> the report (report.md and PNG): Table I beside the paper's numbers, terrain shares,
 per-horizon accuracy, smooth and rough rates.
+
+`--data-from DIR` takes the maps, drives, labels and windows of an earlier run instead of
+collecting and labelling again (they are linked, not copied), where DIR's collection and labels
+are what this run's would be: the same samples, seed, collection workers, proximity stop and
+label source. The same code collects the same bytes from the same seed, so only the training
+settings differ between the two runs.
 """
 
 from __future__ import annotations
@@ -89,8 +96,58 @@ class Stage:
         write_json_atomic(self.state_path, self.state)
 
 
+DATA_STAGES = ("maps", "collect", "label", "dataset")  # what --data-from takes from another run
+
+
+def check_data_source(src: Path, out: Path, prof: Profile, seed: int) -> dict:
+    """The done-stage entries of an earlier run whose data this run can take as its own, or
+    ValueError saying why not (before any work)."""
+    if src.resolve() == out.resolve():
+        raise ValueError(f"--data-from {src} is the run's own folder")
+    try:
+        done = json.loads((src / "state.json").read_text())["done"]
+        before = json.loads((src / "profile.json").read_text())
+        collected = json.loads((src / "data" / "collect.json").read_text())["config"]
+    except (OSError, ValueError, KeyError) as e:
+        raise ValueError(f"--data-from {src}: not a reproduce folder with a collection ({e})") from e
+    missing = [s for s in DATA_STAGES if s not in done]
+    if missing:
+        raise ValueError(f"--data-from {src}: its stages {', '.join(missing)} are not done: continue it first "
+                         f"(offroad reproduce --out {src} --profile {before.get('name')})")
+    theirs = {"samples": before.get("samples"), "seed": collected.get("seed"), "collect_workers": before.get("collect_workers"),
+              # runs from before these options were collected with the stop and labelled by the IMU
+              "collect_proximity_stop": before.get("collect_proximity_stop", True), "label_source": before.get("label_source", "imu")}
+    ours = {"samples": prof.samples, "seed": seed, "collect_workers": prof.collect_workers,
+            "collect_proximity_stop": prof.collect_proximity_stop, "label_source": prof.label_source}
+    differ = [f"{k} {theirs[k]} (this run's {ours[k]})" for k in ours if theirs[k] != ours[k]]
+    if differ:
+        raise ValueError(f"--data-from {src}: its data are not what this run would collect: " + ", ".join(differ))
+    return {s: done[s] for s in DATA_STAGES}
+
+
+def take_data(out: Path, src: Path, entries: dict, st: Stage) -> None:
+    """Link the earlier run's maps, drives and label report into this run and mark its data
+    stages done, naming where they came from; a run that has its own data is refused."""
+    src = src.resolve()
+    have = [s for s in DATA_STAGES if st.done(s)]
+    if have:
+        if all(st.state["done"][s].get("from") == str(src) for s in have) and len(have) == len(DATA_STAGES):
+            return  # taken before: the run continues
+        raise ValueError(f"{out} has data of its own (stages {', '.join(have)} done): use another --out for --data-from {src}")
+    for name in ("maps", "data", "labels"):
+        link = out / name
+        if link.is_symlink() or link.exists():
+            raise ValueError(f"{link} exists: use another --out for --data-from {src}")
+    for name in ("maps", "data", "labels"):
+        if (src / name).exists():
+            (out / name).symlink_to(src / name, target_is_directory=True)
+    for s in DATA_STAGES:
+        st.mark(s, {k: v for k, v in entries[s].items() if k != "at_unix_s"} | {"from": str(src)})
+
+
 def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | None = None, class_weights: str | None = None,
-              collect_proximity_stop: bool | None = None, mirror: float | None = None, view_dropout: float | None = None) -> Path:
+              collect_proximity_stop: bool | None = None, mirror: float | None = None, view_dropout: float | None = None,
+              data_from: Path | None = None) -> Path:
     from trainer.collect import CollectConfig, collect, ensure_map
     from trainer.dataset import open_dataset
     from trainer.label import LabelConfig, label_drives
@@ -111,6 +168,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     if view_dropout is not None:
         check_view_dropout(view_dropout)  # refused here, not after the collection
         prof = replace(prof, view_dropout=view_dropout)
+    entries = check_data_source(Path(data_from), out, prof, seed) if data_from is not None else None
     out.mkdir(parents=True, exist_ok=True)
     st = Stage(out, print)
     saved = out / "profile.json"
@@ -134,6 +192,8 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
             was, now = ("on", "off") if was_on else ("off", "on")
             raise ValueError(f"{out} holds a run collected with the proximity stop {was}: pass --proximity-stop {was} to "
                              f"continue it, or use another --out for --proximity-stop {now}")
+    if entries is not None:
+        take_data(out, Path(data_from), entries, st)
     saved.write_text(json.dumps({"name": profile_name, **asdict(prof)}, indent=2) + "\n")
     t0 = time.monotonic()
     data = out / "data"
@@ -274,6 +334,9 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
               + ("; collected without the board's proximity stop (exploration drives end in collisions)"
                  if not prof.collect_proximity_stop else "")
               + ".", ""]
+    if st.get("collect", {}).get("from"):
+        lines += [f"Collection, labels and training windows taken from {st['collect']['from']} (`--data-from`), collected and "
+                  "labelled as this profile collects and labels.", ""]
     lab = st.get("label", {}).get("agreement") or {}
     if prof.label_source == "truth":
         lines += ["Trained on the emulator's truth as labels (as the paper's simulation experiments were)"
@@ -371,6 +434,9 @@ def main(argv: list[str] | None = None) -> int:
                          "--view-dropout) [the profile's]")
     ap.add_argument("--proximity-stop", choices=("on", "off"), default=None,
                     help="the board's obstacle stop while collecting (offroad collect --proximity-stop) [the profile's: on]")
+    ap.add_argument("--data-from", default=None, metavar="DIR",
+                    help="take the maps, drives, labels and windows of an earlier run collected and labelled as this one "
+                         "would be, instead of collecting again [none]")
     args = ap.parse_args(argv)
     out = Path(args.out)
     from trainer.evaluate import EvalError, ensure_writable
@@ -382,7 +448,8 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     try:
         stop = None if args.proximity_stop is None else args.proximity_stop == "on"
-        report = reproduce(out, args.profile, args.seed, args.labels, args.class_weights, stop, args.mirror, args.view_dropout)
+        report = reproduce(out, args.profile, args.seed, args.labels, args.class_weights, stop, args.mirror, args.view_dropout,
+                           args.data_from and Path(args.data_from))
     except (ValueError, RuntimeError) as e:
         print(f"offroad reproduce: {e}", file=sys.stderr)
         return 2
