@@ -13,7 +13,7 @@ from conftest import offroad_cmd
 
 from tools.log.summary import episode_return
 from trainer.dataset import heading_change_deg, open_dataset
-from trainer.reproduce import reproduce
+from trainer.reproduce import default_train_jobs, reproduce
 
 
 def run(*args, timeout=900):
@@ -25,6 +25,9 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
     weighted = ("--class-weights", "1,1,1,2", "--mirror", "0.5")
     r = run("reproduce", "--out", str(out), "--profile", "smoke", *weighted)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    if default_train_jobs() > 1:  # the three models trained at once, each in a process of its own
+        assert f"train-fusion, train-ground, train-air ... ({default_train_jobs()} at a time" in r.stdout
+        assert all(f"[reproduce] train-{v}: done" in r.stdout for v in ("fusion", "ground", "air"))
     report = (out / "report.md").read_text()
     assert "Table I" in report and "| test (paper) |" in report and "majority class" in report
     for png in ("horizon_accuracy.png", "terrain_shares_test.png", "terrain_shares_train.png", "eval/trajectories-fusion-test.png"):

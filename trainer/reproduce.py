@@ -23,9 +23,12 @@ from __future__ import annotations
 
 import argparse
 import json
+import multiprocessing
+import os
 import shutil
 import sys
 import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
@@ -145,9 +148,33 @@ def take_data(out: Path, src: Path, entries: dict, st: Stage) -> None:
         st.mark(s, {k: v for k, v in entries[s].items() if k != "at_unix_s"} | {"from": str(src)})
 
 
+def default_train_jobs() -> int:
+    """Models trained at once: one per core, up to the three. On 2 cores two trainings of one
+    thread each step 1.2x more in all than one of two threads (fusion 5.9 + 5.9 against 10.0 steps/s)."""
+    return max(1, min(len(VARIANTS), len(os.sched_getaffinity(0))))
+
+
+def train_threads(jobs: int) -> int:
+    return max(1, len(os.sched_getaffinity(0)) // jobs)
+
+
+def train_args(out: Path, v: str, prof: Profile, seed: int) -> list[str]:
+    return (["--data", str(out / "data"), "--run-dir", str(out / "runs" / v), "--variant", v, "--max-steps", str(prof.train_steps),
+             "--eval-every", str(prof.eval_every), "--checkpoint-every", str(prof.eval_every), "--seed", str(seed)]
+            + (["--view-dropout", str(prof.view_dropout)] if v == "fusion" and prof.view_dropout else [])
+            + (["--class-weights", prof.class_weights] if prof.class_weights else [])
+            + (["--mirror", str(prof.mirror)] if prof.mirror else []))
+
+
+def _train(argv: list[str]) -> int:
+    from trainer import train as tr_mod
+
+    return tr_mod.main(argv)
+
+
 def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | None = None, class_weights: str | None = None,
               collect_proximity_stop: bool | None = None, mirror: float | None = None, view_dropout: float | None = None,
-              data_from: Path | None = None) -> Path:
+              data_from: Path | None = None, train_jobs: int | None = None) -> Path:
     from trainer.collect import CollectConfig, collect, ensure_map
     from trainer.dataset import open_dataset
     from trainer.label import LabelConfig, label_drives
@@ -222,19 +249,42 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     if stage("dataset"):
         tr, va, info = open_dataset(data)
         st.mark("dataset", {"hash": info.dataset_hash, "train_windows": len(tr), "val_windows": len(va)})
-    from trainer import train as tr_mod
-
     for v in VARIANTS:
-        name = f"train-{v}"
-        if stage(name):
-            code = tr_mod.main(["--data", str(data), "--run-dir", str(out / "runs" / v), "--variant", v, "--max-steps", str(prof.train_steps),
-                                "--eval-every", str(prof.eval_every), "--checkpoint-every", str(prof.eval_every), "--seed", str(seed)]
-                               + (["--view-dropout", str(prof.view_dropout)] if v == "fusion" and prof.view_dropout else [])
-                               + (["--class-weights", prof.class_weights] if prof.class_weights else [])
-                               + (["--mirror", str(prof.mirror)] if prof.mirror else []))
+        if st.done(f"train-{v}"):
+            print(f"[reproduce] train-{v}: done already")
+    todo = [v for v in VARIANTS if not st.done(f"train-{v}")]
+    jobs = min(train_jobs or default_train_jobs(), len(todo)) if todo else 1
+    if jobs == 1:
+        from trainer import train as tr_mod
+
+        for v in todo:
+            print(f"[reproduce] train-{v} ...", flush=True)
+            code = tr_mod.main(train_args(out, v, prof, seed))
             if code != 0:
                 raise RuntimeError(f"training {v} failed (exit {code})")
-            st.mark(name)
+            st.mark(f"train-{v}")
+    else:
+        threads = train_threads(jobs)
+        print(f"[reproduce] train-{', train-'.join(todo)} ... ({jobs} at a time, {threads} torch thread(s) each)", flush=True)
+        failed = []
+        # spawn, not fork: torch's thread pools do not survive a fork. The costliest model (fusion)
+        # goes first, so the single-view models take turns on the other worker(s) meanwhile.
+        with ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn")) as pool:
+            running = {pool.submit(_train, train_args(out, v, prof, seed) + ["--torch-threads", str(threads), "--progress-row", str(i)]): v
+                       for i, v in enumerate(todo)}
+            for done in as_completed(running):
+                v = running[done]
+                try:
+                    code = done.result()
+                except Exception as e:  # a worker that died: its checkpoints stay, a rerun resumes it
+                    code = f"{type(e).__name__}: {e}"
+                if code == 0:
+                    st.mark(f"train-{v}")
+                    print(f"[reproduce] train-{v}: done", flush=True)
+                else:
+                    failed.append(f"{v} ({code if isinstance(code, str) else f'exit {code}'})")  # the others go on
+        if failed:
+            raise RuntimeError(f"training {', '.join(failed)} failed; rerun to resume it from its last checkpoint")
     from trainer import export as ex_mod
 
     for v in VARIANTS:
@@ -437,7 +487,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--data-from", default=None, metavar="DIR",
                     help="take the maps, drives, labels and windows of an earlier run collected and labelled as this one "
                          "would be, instead of collecting again [none]")
+    ap.add_argument("--train-jobs", type=int, default=None, metavar="N",
+                    help=f"models trained at once, the cores shared between them [one per core, up to 3: {default_train_jobs()} here]")
     args = ap.parse_args(argv)
+    if args.train_jobs is not None and args.train_jobs < 1:
+        ap.error("--train-jobs must be at least 1")
     out = Path(args.out)
     from trainer.evaluate import EvalError, ensure_writable
 
@@ -449,7 +503,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         stop = None if args.proximity_stop is None else args.proximity_stop == "on"
         report = reproduce(out, args.profile, args.seed, args.labels, args.class_weights, stop, args.mirror, args.view_dropout,
-                           args.data_from and Path(args.data_from))
+                           args.data_from and Path(args.data_from), args.train_jobs)
     except (ValueError, RuntimeError) as e:
         print(f"offroad reproduce: {e}", file=sys.stderr)
         return 2

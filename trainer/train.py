@@ -67,6 +67,7 @@ class TrainConfig:
     torch_threads: int = 0  # 0: torch's default (per process)
     device: str = "cpu"  # cpu | cuda | cuda:N | auto (cuda when there is one); under torchrun, cuda is the local rank's GPU
     progress: bool = True
+    progress_row: int = 0  # the bar's line when several trainings share a terminal (offroad reproduce --train-jobs)
     tensorboard: bool = True  # used when installed
     check_items: bool = True  # validate the first items against the window format
     resume: str | None = None  # a checkpoint path, or "last"; the run dir's last one is used anyway unless no_auto_resume
@@ -563,7 +564,8 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     if main_proc and config.progress:
         from tqdm import tqdm
 
-        progress = tqdm(total=config.max_steps, initial=step, desc=f"train {mc.variant}", unit="step", dynamic_ncols=True)
+        progress = tqdm(total=config.max_steps, initial=step, desc=f"train {mc.variant}", unit="step", dynamic_ncols=True,
+                        position=config.progress_row)
     t_start, t_last, steps_last = time.time(), time.time(), step
 
     while step < config.max_steps:
