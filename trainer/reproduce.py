@@ -29,7 +29,7 @@ import shutil
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
-from dataclasses import asdict, dataclass, replace
+from dataclasses import MISSING, asdict, dataclass, fields, replace
 from pathlib import Path
 
 import numpy as np
@@ -99,6 +99,12 @@ class Stage:
         write_json_atomic(self.state_path, self.state)
 
 
+def saved_profile(path: Path) -> dict:
+    """A run's profile.json, with Profile's defaults for the fields it lacks: a run from before an
+    option ran without it, so each such field's default is what runs did before it existed."""
+    return {f.name: f.default for f in fields(Profile) if f.default is not MISSING} | json.loads(path.read_text())
+
+
 DATA_STAGES = ("maps", "collect", "label", "dataset")  # what --data-from takes from another run
 
 
@@ -109,7 +115,7 @@ def check_data_source(src: Path, out: Path, prof: Profile, seed: int) -> dict:
         raise ValueError(f"--data-from {src} is the run's own folder")
     try:
         done = json.loads((src / "state.json").read_text())["done"]
-        before = json.loads((src / "profile.json").read_text())
+        before = saved_profile(src / "profile.json")
         collected = json.loads((src / "data" / "collect.json").read_text())["config"]
     except (OSError, ValueError, KeyError) as e:
         raise ValueError(f"--data-from {src}: not a reproduce folder with a collection ({e})") from e
@@ -117,11 +123,9 @@ def check_data_source(src: Path, out: Path, prof: Profile, seed: int) -> dict:
     if missing:
         raise ValueError(f"--data-from {src}: its stages {', '.join(missing)} are not done: continue it first "
                          f"(offroad reproduce --out {src} --profile {before.get('name')})")
-    theirs = {"samples": before.get("samples"), "seed": collected.get("seed"), "collect_workers": before.get("collect_workers"),
-              # runs from before these options were collected with the stop and labelled by the IMU
-              "collect_proximity_stop": before.get("collect_proximity_stop", True), "label_source": before.get("label_source", "imu")}
-    ours = {"samples": prof.samples, "seed": seed, "collect_workers": prof.collect_workers,
-            "collect_proximity_stop": prof.collect_proximity_stop, "label_source": prof.label_source}
+    keys = ("samples", "collect_workers", "collect_proximity_stop", "label_source")
+    theirs = {"seed": collected.get("seed")} | {k: before.get(k) for k in keys}
+    ours = {"seed": seed} | {k: getattr(prof, k) for k in keys}
     differ = [f"{k} {theirs[k]} (this run's {ours[k]})" for k in ours if theirs[k] != ours[k]]
     if differ:
         raise ValueError(f"--data-from {src}: its data are not what this run would collect: " + ", ".join(differ))
@@ -200,21 +204,21 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     st = Stage(out, print)
     saved = out / "profile.json"
     if saved.exists():
-        before = json.loads(saved.read_text())
+        before = saved_profile(saved)
         if before["name"] != profile_name:
             raise ValueError(f"{out} holds a '{before['name']}' run: use another --out for '{profile_name}'")
-        if before.get("label_source", "imu") != prof.label_source:
-            raise ValueError(f"{out} holds a run labelled by '{before.get('label_source', 'imu')}': use another --out for "
+        if before["label_source"] != prof.label_source:
+            raise ValueError(f"{out} holds a run labelled by '{before['label_source']}': use another --out for "
                              f"--labels {prof.label_source}")
-        if before.get("class_weights") != prof.class_weights:
-            raise ValueError(f"{out} holds a run trained with class weights {before.get('class_weights') or 'none'}: use another --out "
+        if before["class_weights"] != prof.class_weights:
+            raise ValueError(f"{out} holds a run trained with class weights {before['class_weights'] or 'none'}: use another --out "
                              f"for --class-weights {prof.class_weights or 'none'}")
         for field, what in (("mirror", "a run trained with"), ("view_dropout", "a run whose fusion model trains with")):
-            was, now = before.get(field, 0.0), getattr(prof, field)  # runs from before an option were trained without it
+            was, now = before[field], getattr(prof, field)
             if was != now:
                 flag = "--" + field.replace("_", "-")
                 raise ValueError(f"{out} holds {what} {flag} {was:g}: pass it to continue the run, or use another --out for {flag} {now:g}")
-        was_on = before.get("collect_proximity_stop", True)  # runs from before the option were collected with it
+        was_on = before["collect_proximity_stop"]
         if was_on != prof.collect_proximity_stop:
             was, now = ("on", "off") if was_on else ("off", "on")
             raise ValueError(f"{out} holds a run collected with the proximity stop {was}: pass --proximity-stop {was} to "
