@@ -64,7 +64,8 @@ PROFILES = {
     # The paper's sizes: ~75,000 samples (3.5 h of driving), >28,000 training steps at batch 32,
     # 30+ episodes of up to two minutes per model and world.
     # View dropout: fusion 80.7% mean validation accuracy at 75,000 samples, 77.9% without. The
-    # mirror as measured on the small profile (below); not yet run at this size.
+    # mirror: 81.1 / 79.3 / 79.7% for fusion / ground / air, against 80.7 / 78.2 / 78.5% without
+    # (docs/results/paper, paper-no-mirror). End to end on 2 cores: 2 h 27 min.
     "paper": Profile(samples=75_000, train_steps=28_000, eval_every=2_000, episodes=30, episode_s=120.0, k=1024, parity_windows=1000,
                      view_dropout=0.3, mirror=0.5),
     # Everything scaled down to fit 45 minutes on 2 cores: measured 32.6 minutes (collection 3,
