@@ -254,17 +254,15 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     if stage("dataset"):
         tr, va, info = open_dataset(data)
         st.mark("dataset", {"hash": info.dataset_hash, "train_windows": len(tr), "val_windows": len(va)})
-    for v in VARIANTS:
-        if st.done(f"train-{v}"):
-            print(f"[reproduce] train-{v}: done already")
     todo = [v for v in VARIANTS if not st.done(f"train-{v}")]
+    for v in VARIANTS:
+        if v not in todo:
+            print(f"[reproduce] train-{v}: done already")
     jobs = min(train_jobs or default_train_jobs(), len(todo)) if todo else 1
     if jobs == 1:
-        from trainer import train as tr_mod
-
         for v in todo:
             print(f"[reproduce] train-{v} ...", flush=True)
-            code = tr_mod.main(train_args(out, v, prof, seed))
+            code = _train(train_args(out, v, prof, seed))
             if code != 0:
                 raise RuntimeError(f"training {v} failed (exit {code})")
             st.mark(f"train-{v}")
@@ -281,13 +279,14 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
                 v = running[done]
                 try:
                     code = done.result()
+                    why = f"exit {code}"
                 except Exception as e:  # a worker that died: its checkpoints stay, a rerun resumes it
-                    code = f"{type(e).__name__}: {e}"
+                    code, why = None, f"{type(e).__name__}: {e}"
                 if code == 0:
                     st.mark(f"train-{v}")
                     print(f"[reproduce] train-{v}: done", flush=True)
                 else:
-                    failed.append(f"{v} ({code if isinstance(code, str) else f'exit {code}'})")  # the others go on
+                    failed.append(f"{v} ({why})")  # the others go on
         if failed:
             raise RuntimeError(f"training {', '.join(failed)} failed; rerun to resume it from its last checkpoint")
     from trainer import export as ex_mod
