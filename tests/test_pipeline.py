@@ -5,15 +5,17 @@ minimal sizes. The full-size runs are the ones the closing numbers come from."""
 from __future__ import annotations
 
 import json
+import shutil
 import subprocess
 
 import numpy as np
 import pytest
+import torch
 from conftest import offroad_cmd
 
 from tools.log.summary import episode_return
 from trainer.dataset import heading_change_deg, open_dataset
-from trainer.reproduce import default_train_jobs, reproduce
+from trainer.reproduce import default_train_jobs, reproduce, train_threads
 
 
 def run(*args, timeout=900):
@@ -29,6 +31,8 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
         assert f"train-fusion, train-ground, train-air ... ({default_train_jobs()} at a time" in r.stdout
         assert all(f"[reproduce] train-{v}: done" in r.stdout for v in ("fusion", "ground", "air"))
     report = (out / "report.md").read_text()
+    jobs = default_train_jobs()
+    assert f"Trained on cpu, {f'{jobs} at a time, ' if jobs > 1 else ''}{train_threads(jobs)} torch thread" in report
     assert "Table I" in report and "| test (paper) |" in report and "majority class" in report
     for png in ("horizon_accuracy.png", "terrain_shares_test.png", "terrain_shares_train.png", "eval/trajectories-fusion-test.png"):
         assert (out / png).read_bytes()[:4] == b"\x89PNG", png
@@ -67,6 +71,20 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
     assert r.returncode == 0, r.stderr[-3000:]
     assert "[reproduce] train-fusion: done already" in r.stdout and "[reproduce] eval-random-test ..." in r.stdout
     assert "[reproduce] eval-fusion-test: done already" in r.stdout and (out / "report.md").exists()
+    # one of two trainings at once fails (its run folder holds another variant's newer checkpoint):
+    # the other's mark is kept, the error names the one that failed, and a rerun resumes it
+    state = json.loads((out / "state.json").read_text())
+    del state["done"]["train-ground"], state["done"]["train-air"]
+    (out / "state.json").write_text(json.dumps(state))
+    foreign = out / "runs" / "ground" / "checkpoints" / "step_99999999.pt"
+    shutil.copy(sorted((out / "runs" / "air" / "checkpoints").glob("step_*.pt"))[-1], foreign)
+    with pytest.raises(RuntimeError, match=r"training ground \(exit 2\) failed; rerun to resume it"):
+        reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, train_jobs=2)
+    done = json.loads((out / "state.json").read_text())["done"]
+    assert "train-ground" not in done and done["train-air"]["jobs"] == 2
+    foreign.unlink()
+    reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, train_jobs=2)
+    assert "train-ground" in json.loads((out / "state.json").read_text())["done"]
     # and a folder that holds another profile's run is refused before any work: once through the
     # command line (exit 2, the message), the rest in process (the same check, no interpreter start)
     r = run("reproduce", "--out", str(out), "--profile", "small", timeout=60)
@@ -85,6 +103,9 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
         reproduce(tmp_path / "new", "smoke", mirror=2.0)
     with pytest.raises(ValueError, match="from 0 to below 1"):
         reproduce(tmp_path / "new", "smoke", view_dropout=1.0)
+    if not torch.cuda.is_available():
+        with pytest.raises(ValueError, match="this torch has no CUDA"):
+            reproduce(tmp_path / "new", "smoke", device="cuda")
     assert not (tmp_path / "new" / "data").exists()
     # --data-from: a second run on the first's data. Its training, export and evaluation stages are
     # the first run's here (linked, as done), so only the data are taken and the report written.

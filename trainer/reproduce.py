@@ -4,6 +4,7 @@
     offroad reproduce --out runs/small --profile small     # the same pipeline, sized for 45 minutes on 2 cores
     offroad reproduce --out runs/smoke --profile smoke     # every stage in about a minute: a check, not a result
     offroad reproduce --out runs/paper-b --profile paper --mirror 0 --data-from runs/paper   # train again on runs/paper's data
+    offroad reproduce --out runs/paper --profile paper --device auto   # the trainings on the GPU where there is one
 
 Stages, each skipped when its output is already there (so an interrupted run continues):
 collect exploration drives in `train` -> self-supervised labels -> training windows -> train
@@ -68,8 +69,8 @@ PROFILES = {
     # (docs/results/paper, paper-no-mirror). End to end on 2 cores: 2 h 27 min.
     "paper": Profile(samples=75_000, train_steps=28_000, eval_every=2_000, episodes=30, episode_s=120.0, k=1024, parity_windows=1000,
                      view_dropout=0.3, mirror=0.5),
-    # Everything scaled down to fit 45 minutes on 2 cores: measured 32.6 minutes (collection 3,
-    # training 12 + 6 + 6, evaluation 5). At 20,000 samples and 4,000 steps the models were still
+    # Everything scaled down to fit 45 minutes on 2 cores: measured 38 minutes (collection 2.4,
+    # training 28.4 two at a time, evaluation 6.5; docs/results/small). At 20,000 samples and 4,000 steps the models were still
     # learning (fusion 66% accuracy) and fusion drove worse than ground in `test`; 40,000 samples
     # and 8,000 steps fit once training flushed denormal floats (steps had been 3x slower late in
     # a run); 20 episodes per model and world (not 10) narrow the standard error of a mean return by 1.4x.
@@ -163,9 +164,9 @@ def train_threads(jobs: int) -> int:
     return max(1, len(os.sched_getaffinity(0)) // jobs)
 
 
-def train_args(out: Path, v: str, prof: Profile, seed: int) -> list[str]:
+def train_args(out: Path, v: str, prof: Profile, seed: int, device: str = "cpu") -> list[str]:
     return (["--data", str(out / "data"), "--run-dir", str(out / "runs" / v), "--variant", v, "--max-steps", str(prof.train_steps),
-             "--eval-every", str(prof.eval_every), "--checkpoint-every", str(prof.eval_every), "--seed", str(seed)]
+             "--eval-every", str(prof.eval_every), "--checkpoint-every", str(prof.eval_every), "--seed", str(seed), "--device", device]
             + (["--view-dropout", str(prof.view_dropout)] if v == "fusion" and prof.view_dropout else [])
             + (["--class-weights", prof.class_weights] if prof.class_weights else [])
             + (["--mirror", str(prof.mirror)] if prof.mirror else []))
@@ -179,12 +180,13 @@ def _train(argv: list[str]) -> int:
 
 def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | None = None, class_weights: str | None = None,
               collect_proximity_stop: bool | None = None, mirror: float | None = None, view_dropout: float | None = None,
-              data_from: Path | None = None, train_jobs: int | None = None) -> Path:
+              data_from: Path | None = None, train_jobs: int | None = None, device: str = "cpu",
+              torch_threads: int | None = None) -> Path:
     from trainer.collect import CollectConfig, collect, ensure_map
     from trainer.dataset import open_dataset
     from trainer.label import LabelConfig, label_drives
     from trainer.model import check_view_dropout
-    from trainer.train import check_mirror, parse_class_weights
+    from trainer.train import check_mirror, parse_class_weights, pick_device
 
     prof = PROFILES[profile_name]
     if label_source is not None:
@@ -200,6 +202,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     if view_dropout is not None:
         check_view_dropout(view_dropout)  # refused here, not after the collection
         prof = replace(prof, view_dropout=view_dropout)
+    device = str(pick_device(device))  # "auto" resolved, and no CUDA refused here, not after the collection
     entries = check_data_source(Path(data_from), out, prof, seed) if data_from is not None else None
     out.mkdir(parents=True, exist_ok=True)
     st = Stage(out, print)
@@ -259,21 +262,24 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
         if v not in todo:
             print(f"[reproduce] train-{v}: done already")
     jobs = min(train_jobs or default_train_jobs(), len(todo)) if todo else 1
+    threads = torch_threads or train_threads(jobs)
+    # Kept with each training's mark: the float sums of a step, hence the weights, depend on the
+    # thread count (docs/training.md, "Reproducible results"), so a rerun can tell why it differs.
+    how = {"device": device, "jobs": jobs, "torch_threads": threads}
     if jobs == 1:
         for v in todo:
-            print(f"[reproduce] train-{v} ...", flush=True)
-            code = _train(train_args(out, v, prof, seed))
+            print(f"[reproduce] train-{v} ... ({threads} torch thread(s))", flush=True)
+            code = _train(train_args(out, v, prof, seed, device) + ["--torch-threads", str(threads)])
             if code != 0:
                 raise RuntimeError(f"training {v} failed (exit {code})")
-            st.mark(f"train-{v}")
+            st.mark(f"train-{v}", how)
     else:
-        threads = train_threads(jobs)
         print(f"[reproduce] train-{', train-'.join(todo)} ... ({jobs} at a time, {threads} torch thread(s) each)", flush=True)
         failed = []
         # spawn, not fork: torch's thread pools do not survive a fork. The costliest model (fusion)
         # goes first, so the single-view models take turns on the other worker(s) meanwhile.
         with ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn")) as pool:
-            running = {pool.submit(_train, train_args(out, v, prof, seed) + ["--torch-threads", str(threads), "--progress-row", str(i)]): v
+            running = {pool.submit(_train, train_args(out, v, prof, seed, device) + ["--torch-threads", str(threads), "--progress-row", str(i)]): v
                        for i, v in enumerate(todo)}
             for done in as_completed(running):
                 v = running[done]
@@ -283,7 +289,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
                 except Exception as e:  # a worker that died: its checkpoints stay, a rerun resumes it
                     code, why = None, f"{type(e).__name__}: {e}"
                 if code == 0:
-                    st.mark(f"train-{v}")
+                    st.mark(f"train-{v}", how)
                     print(f"[reproduce] train-{v}: done", flush=True)
                 else:
                     failed.append(f"{v} ({why})")  # the others go on
@@ -346,6 +352,21 @@ def _label_baselines(out: Path) -> dict:
             "turn_deg": float(val.cfg.turn_deg), "horizon_s": h * ModelConfig.control_period_s}
 
 
+def _training_line(done: dict) -> list[str]:
+    """Where and how the models trained, from their stage marks (runs before these were kept: nothing)."""
+    how = {v: done.get(f"train-{v}", {}) for v in VARIANTS}
+
+    def says(h: dict) -> str:
+        at_once = f"{h['jobs']} at a time, " if h["jobs"] > 1 else ""
+        return f"on {h['device']}, {at_once}{h['torch_threads']} torch thread{'s' if h['torch_threads'] > 1 else ''} each"
+
+    if not all("torch_threads" in h for h in how.values()):
+        return []
+    if len({says(h) for h in how.values()}) == 1:
+        return [f"Trained {says(how['fusion'])}.", ""]
+    return ["Trained " + "; ".join(f"{v} {says(h)}" for v, h in how.items()) + ".", ""]
+
+
 def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     import matplotlib
 
@@ -388,6 +409,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
               + ("; collected without the board's proximity stop (exploration drives end in collisions)"
                  if not prof.collect_proximity_stop else "")
               + ".", ""]
+    lines += _training_line(st)
     if st.get("collect", {}).get("from"):
         lines += [f"Collection, labels and training windows taken from {st['collect']['from']} (`--data-from`), collected and "
                   "labelled as this profile collects and labels.", ""]
@@ -493,9 +515,15 @@ def main(argv: list[str] | None = None) -> int:
                          "would be, instead of collecting again [none]")
     ap.add_argument("--train-jobs", type=int, default=None, metavar="N",
                     help=f"models trained at once, the cores shared between them [one per core, up to 3: {default_train_jobs()} here]")
+    ap.add_argument("--torch-threads", type=int, default=None, metavar="N",
+                    help="torch threads per training [the cores shared out among the trainings at once: "
+                         f"{train_threads(default_train_jobs())} here]; the weights depend on it (docs/training.md)")
+    ap.add_argument("--device", default="cpu",
+                    help="where the models train: cpu, cuda, cuda:N or auto (offroad train --device) [cpu]")
     args = ap.parse_args(argv)
-    if args.train_jobs is not None and args.train_jobs < 1:
-        ap.error("--train-jobs must be at least 1")
+    for flag in ("train_jobs", "torch_threads"):
+        if getattr(args, flag) is not None and getattr(args, flag) < 1:
+            ap.error(f"--{flag.replace('_', '-')} must be at least 1")
     out = Path(args.out)
     from trainer.evaluate import EvalError, ensure_writable
 
@@ -507,7 +535,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         stop = None if args.proximity_stop is None else args.proximity_stop == "on"
         report = reproduce(out, args.profile, args.seed, args.labels, args.class_weights, stop, args.mirror, args.view_dropout,
-                           args.data_from and Path(args.data_from), args.train_jobs)
+                           args.data_from and Path(args.data_from), args.train_jobs, args.device, args.torch_threads)
     except (ValueError, RuntimeError) as e:
         print(f"offroad reproduce: {e}", file=sys.stderr)
         return 2
