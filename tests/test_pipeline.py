@@ -15,14 +15,14 @@ from conftest import offroad_cmd
 
 from tools.log.summary import episode_return
 from trainer.dataset import heading_change_deg, open_dataset
-from trainer.reproduce import default_train_jobs, reproduce, train_threads
+from trainer.reproduce import _training_line, default_train_jobs, reproduce, train_threads
 
 
 def run(*args, timeout=900):
     return subprocess.run(offroad_cmd(*args), capture_output=True, text=True, timeout=timeout)
 
 
-def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
+def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd, monkeypatch):
     out = tmp_path / "smoke"
     weighted = ("--class-weights", "1,1,1,2", "--mirror", "0.5")
     r = run("reproduce", "--out", str(out), "--profile", "smoke", *weighted)
@@ -31,8 +31,10 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
         assert f"train-fusion, train-ground, train-air ... ({default_train_jobs()} at a time" in r.stdout
         assert all(f"[reproduce] train-{v}: done" in r.stdout for v in ("fusion", "ground", "air"))
     report = (out / "report.md").read_text()
-    jobs = default_train_jobs()
-    assert f"Trained on cpu, {f'{jobs} at a time, ' if jobs > 1 else ''}{train_threads(jobs)} torch thread" in report
+    threads = train_threads(default_train_jobs())  # each training's, from the trainings at once
+    marks = json.loads((out / "state.json").read_text())["done"]
+    assert all(marks[f"train-{v}"]["torch_threads"] == threads and marks[f"train-{v}"]["device"] == "cpu" for v in ("fusion", "ground", "air"))
+    assert "Trained on cpu, " in report
     assert "Table I" in report and "| test (paper) |" in report and "majority class" in report
     for png in ("horizon_accuracy.png", "terrain_shares_test.png", "terrain_shares_train.png", "eval/trajectories-fusion-test.png"):
         assert (out / png).read_bytes()[:4] == b"\x89PNG", png
@@ -72,19 +74,27 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
     assert "[reproduce] train-fusion: done already" in r.stdout and "[reproduce] eval-random-test ..." in r.stdout
     assert "[reproduce] eval-fusion-test: done already" in r.stdout and (out / "report.md").exists()
     # one of two trainings at once fails (its run folder holds another variant's newer checkpoint):
-    # the other's mark is kept, the error names the one that failed, and a rerun resumes it
+    # the other's mark is kept, the error names the one that failed, and a rerun resumes it from
+    # its last checkpoint of its own, on the threads it started on, to the weights it had
     state = json.loads((out / "state.json").read_text())
     del state["done"]["train-ground"], state["done"]["train-air"]
     (out / "state.json").write_text(json.dumps(state))
-    foreign = out / "runs" / "ground" / "checkpoints" / "step_99999999.pt"
-    shutil.copy(sorted((out / "runs" / "air" / "checkpoints").glob("step_*.pt"))[-1], foreign)
+    ground = out / "runs" / "ground" / "checkpoints"
+    finished = torch.load(ground / "step_00000020.pt", weights_only=False)["model"]
+    (ground / "step_00000020.pt").unlink()
+    shutil.copy(sorted((out / "runs" / "air" / "checkpoints").glob("step_*.pt"))[-1], ground / "step_99999999.pt")
+    same = dict(class_weights="1,1,1,2", mirror=0.5, torch_threads=threads)
     with pytest.raises(RuntimeError, match=r"training ground \(exit 2\) failed; rerun to resume it"):
-        reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, train_jobs=2)
+        reproduce(out, "smoke", train_jobs=2, **same)
     done = json.loads((out / "state.json").read_text())["done"]
-    assert "train-ground" not in done and done["train-air"]["jobs"] == 2
-    foreign.unlink()
-    reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, train_jobs=2)
-    assert "train-ground" in json.loads((out / "state.json").read_text())["done"]
+    assert "train-ground" not in done and done["train-air"]["jobs"] == 2 and done["train-fusion"] == marks["train-fusion"]
+    (ground / "step_99999999.pt").unlink()
+    capfd.readouterr()
+    reproduce(out, "smoke", train_jobs=2, **same)
+    assert f"resumed from {ground / 'step_00000010.pt'} at step 10" in capfd.readouterr().err
+    assert json.loads((out / "state.json").read_text())["done"]["train-ground"]["jobs"] == 1
+    resumed = torch.load(ground / "step_00000020.pt", weights_only=False)["model"]
+    assert all(torch.equal(finished[k], resumed[k]) for k in finished)
     # and a folder that holds another profile's run is refused before any work: once through the
     # command line (exit 2, the message), the rest in process (the same check, no interpreter start)
     r = run("reproduce", "--out", str(out), "--profile", "small", timeout=60)
@@ -103,9 +113,14 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
         reproduce(tmp_path / "new", "smoke", mirror=2.0)
     with pytest.raises(ValueError, match="from 0 to below 1"):
         reproduce(tmp_path / "new", "smoke", view_dropout=1.0)
-    if not torch.cuda.is_available():
-        with pytest.raises(ValueError, match="this torch has no CUDA"):
-            reproduce(tmp_path / "new", "smoke", device="cuda")
+    monkeypatch.setattr(torch.cuda, "is_available", lambda: False)
+    with pytest.raises(ValueError, match="this torch has no CUDA"):
+        reproduce(tmp_path / "new", "smoke", device="cuda")
+    monkeypatch.setattr(torch.cuda, "is_available", lambda: True)
+    monkeypatch.setattr(torch.cuda, "device_count", lambda: 1)
+    with pytest.raises(ValueError, match="has 1 CUDA device"):
+        reproduce(tmp_path / "new", "smoke", device="cuda:5")
+    monkeypatch.undo()
     assert not (tmp_path / "new" / "data").exists()
     # --data-from: a second run on the first's data. Its training, export and evaluation stages are
     # the first run's here (linked, as done), so only the data are taken and the report written.
@@ -133,6 +148,19 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path):
         reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, data_from=out)
     with pytest.raises(ValueError, match="has data of its own"):
         reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, data_from=second)
+
+
+def test_training_line_says_how_each_model_trained():
+    two = {"device": "cpu", "jobs": 2, "torch_threads": 1}
+    assert _training_line({f"train-{v}": two for v in ("fusion", "ground", "air")}) == ["Trained on cpu, 2 at a time, 1 torch thread each.", ""]
+    one = {"device": "cuda", "jobs": 1, "torch_threads": 2}
+    assert _training_line({"train-fusion": two, "train-ground": two, "train-air": one}) == [
+        "Trained: fusion on cpu, 2 at a time, 1 torch thread each; ground on cpu, 2 at a time, 1 torch thread each; "
+        "air on cuda, one at a time, 2 torch threads.", ""]
+    old = {"at_unix_s": 1.0}  # marked before the marks said it
+    assert _training_line({"train-fusion": old, "train-ground": old, "train-air": old}) == []
+    assert "; air not recorded." in _training_line({"train-fusion": one, "train-ground": one, "train-air": old})[0]
+
 
 def test_demo_end_to_end(tmp_path):
     out = tmp_path / "demo"

@@ -161,12 +161,14 @@ def default_train_jobs() -> int:
 
 
 def train_threads(jobs: int) -> int:
+    """Torch threads per training: the CPUs this process may use, shared out among the trainings at once."""
     return max(1, len(os.sched_getaffinity(0)) // jobs)
 
 
-def train_args(out: Path, v: str, prof: Profile, seed: int, device: str = "cpu") -> list[str]:
+def train_args(out: Path, v: str, prof: Profile, seed: int, device: str = "cpu", threads: int = 1) -> list[str]:
     return (["--data", str(out / "data"), "--run-dir", str(out / "runs" / v), "--variant", v, "--max-steps", str(prof.train_steps),
-             "--eval-every", str(prof.eval_every), "--checkpoint-every", str(prof.eval_every), "--seed", str(seed), "--device", device]
+             "--eval-every", str(prof.eval_every), "--checkpoint-every", str(prof.eval_every), "--seed", str(seed), "--device", device,
+             "--torch-threads", str(threads)]
             + (["--view-dropout", str(prof.view_dropout)] if v == "fusion" and prof.view_dropout else [])
             + (["--class-weights", prof.class_weights] if prof.class_weights else [])
             + (["--mirror", str(prof.mirror)] if prof.mirror else []))
@@ -261,15 +263,17 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     for v in VARIANTS:
         if v not in todo:
             print(f"[reproduce] train-{v}: done already")
-    jobs = min(train_jobs or default_train_jobs(), len(todo)) if todo else 1
-    threads = torch_threads or train_threads(jobs)
-    # Kept with each training's mark: the float sums of a step, hence the weights, depend on the
-    # thread count (docs/training.md, "Reproducible results"), so a rerun can tell why it differs.
-    how = {"device": device, "jobs": jobs, "torch_threads": threads}
+    # The float sums of a step, hence the weights, depend on the thread count (docs/training.md,
+    # "Reproducible results"). It follows from the run's trainings at once, not from how many are
+    # left, so a rerun that finishes an interrupted training keeps the thread count it started on.
+    at_once = train_jobs or default_train_jobs()
+    threads = torch_threads or train_threads(min(at_once, len(VARIANTS)))
+    jobs = min(at_once, len(todo)) if todo else 1
+    how = {"device": device, "jobs": jobs, "torch_threads": threads}  # kept with each training's mark
     if jobs == 1:
         for v in todo:
             print(f"[reproduce] train-{v} ... ({threads} torch thread(s))", flush=True)
-            code = _train(train_args(out, v, prof, seed, device) + ["--torch-threads", str(threads)])
+            code = _train(train_args(out, v, prof, seed, device, threads))
             if code != 0:
                 raise RuntimeError(f"training {v} failed (exit {code})")
             st.mark(f"train-{v}", how)
@@ -279,7 +283,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
         # spawn, not fork: torch's thread pools do not survive a fork. The costliest model (fusion)
         # goes first, so the single-view models take turns on the other worker(s) meanwhile.
         with ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn")) as pool:
-            running = {pool.submit(_train, train_args(out, v, prof, seed, device) + ["--torch-threads", str(threads), "--progress-row", str(i)]): v
+            running = {pool.submit(_train, train_args(out, v, prof, seed, device, threads) + ["--progress-row", str(i)]): v
                        for i, v in enumerate(todo)}
             for done in as_completed(running):
                 v = running[done]
@@ -353,18 +357,23 @@ def _label_baselines(out: Path) -> dict:
 
 
 def _training_line(done: dict) -> list[str]:
-    """Where and how the models trained, from their stage marks (runs before these were kept: nothing)."""
+    """Where and how the models trained, from their stage marks ("not recorded" for a training
+    marked before the marks kept it; nothing when none was)."""
     how = {v: done.get(f"train-{v}", {}) for v in VARIANTS}
 
     def says(h: dict) -> str:
-        at_once = f"{h['jobs']} at a time, " if h["jobs"] > 1 else ""
-        return f"on {h['device']}, {at_once}{h['torch_threads']} torch thread{'s' if h['torch_threads'] > 1 else ''} each"
+        if "torch_threads" not in h:
+            return "not recorded"
+        n = h["torch_threads"]
+        threads = f"{n} torch thread{'s' if n > 1 else ''}"
+        return f"on {h['device']}, " + (f"{h['jobs']} at a time, {threads} each" if h["jobs"] > 1 else f"one at a time, {threads}")
 
-    if not all("torch_threads" in h for h in how.values()):
+    said = {v: says(h) for v, h in how.items()}
+    if set(said.values()) == {"not recorded"}:
         return []
-    if len({says(h) for h in how.values()}) == 1:
-        return [f"Trained {says(how['fusion'])}.", ""]
-    return ["Trained " + "; ".join(f"{v} {says(h)}" for v, h in how.items()) + ".", ""]
+    if len(set(said.values())) == 1:
+        return [f"Trained {said['fusion']}.", ""]
+    return ["Trained: " + "; ".join(f"{v} {s}" for v, s in said.items()) + ".", ""]
 
 
 def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
@@ -516,8 +525,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--train-jobs", type=int, default=None, metavar="N",
                     help=f"models trained at once, the cores shared between them [one per core, up to 3: {default_train_jobs()} here]")
     ap.add_argument("--torch-threads", type=int, default=None, metavar="N",
-                    help="torch threads per training [the cores shared out among the trainings at once: "
-                         f"{train_threads(default_train_jobs())} here]; the weights depend on it (docs/training.md)")
+                    help="torch threads per training [the CPUs divided by --train-jobs]; the weights depend on it (docs/training.md)")
     ap.add_argument("--device", default="cpu",
                     help="where the models train: cpu, cuda, cuda:N or auto (offroad train --device) [cpu]")
     args = ap.parse_args(argv)
