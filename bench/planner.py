@@ -10,6 +10,11 @@ Measured in the same run, alternating in blocks of --block repeats so all see th
     as the step's model call. FLOPs: 2 per multiply-accumulate in the convolutions, linear
     layers and LSTM projections, plus 1 per elementwise operation (trainer.model.count_flops);
   - the recurrent matmuls alone in their real shape ([H] x [K, N] x [N, 4N], one batched MatMul);
+  - the cell's activations alone (per chunk of the export's rows, one Sigmoid over the three
+    sigmoid gates of all its K x H cells, one Tanh over their candidates and cells): with the
+    recurrent matmuls and the step's work outside the model call, a floor under the step on
+    these kernels, before the encoder, the head, the cell's multiplies and adds, and any
+    per-step overhead;
   - the naive step: the image stacks copied K times and encoded once per sequence.
 Targets (from the project brief): K=4096 median <= 40 ms, p99 <= 60 ms, <= 1.5x the matmul
 baseline; K=1024 median <= 12 ms.
@@ -87,6 +92,28 @@ def matmul_session(ort, shape_a, shape_b, threads: int, spinning: tuple[bool, bo
     return lambda: s.run(None, {"A": a})
 
 
+def activations_session(ort, k: int, rows: int, n: int, horizon: int, threads: int, spinning: tuple[bool, bool]):
+    """The LSTM cell's activations for K sequences over the horizon, by the export's chunks of
+    rows: per chunk one Sigmoid over the three sigmoid gates of all its cells [rows * H, 3N] and
+    one Tanh over their candidates and cells [rows * H, 2N], ceil(K / rows) calls. Each op over
+    a whole chunk: ONNX Runtime's kernels without per-step or per-row overhead (of the ways
+    measured, the fastest: one op over all K x H was memory-bound, 1.9x slower at K = 4096)."""
+    from onnx import TensorProto, helper
+
+    rows = min(rows, k)
+    rng = np.random.default_rng(2)
+    feeds = {"gates": rng.standard_normal((rows * horizon, 3 * n)).astype(np.float32),
+             "cand_cell": rng.standard_normal((rows * horizon, 2 * n)).astype(np.float32)}
+    g = helper.make_graph([helper.make_node("Sigmoid", ["gates"], ["s"]), helper.make_node("Tanh", ["cand_cell"], ["t"])], "activations",
+                          [helper.make_tensor_value_info(name, TensorProto.FLOAT, list(v.shape)) for name, v in feeds.items()],
+                          [helper.make_tensor_value_info(name, TensorProto.FLOAT, None) for name in ("s", "t")])
+    m = helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)])
+    m.ir_version = 8
+    s = ort.InferenceSession(m.SerializeToString(), _options(ort, threads, spinning), providers=["CPUExecutionProvider"])
+    calls = -(-k // rows)
+    return lambda: [s.run(None, feeds) for _ in range(calls)]
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--hidden-size", type=int, default=None, help="LSTM hidden size (default: the model's)")
@@ -147,6 +174,7 @@ def main(argv: list[str] | None = None) -> int:
             square = matmul_session(ort, (n, n), (n, n), args.threads, spinning)
             recurrent = matmul_session(ort, (cfg.horizon, k, cfg.hidden_size), (cfg.horizon, cfg.hidden_size, 4 * cfg.hidden_size),
                                        args.threads, spinning)
+            cell = activations_session(ort, k, chunk, cfg.hidden_size, cfg.horizon, args.threads, spinning)
 
             def step(planner=planner):
                 g = stack_frames(frames["ground"]) if cfg.uses_ground else None
@@ -154,8 +182,8 @@ def main(argv: list[str] | None = None) -> int:
                 return planner.plan(g, a)
 
             for _ in range(args.warmup):
-                step(), square(), recurrent()
-            t_step, t_sq, t_rec, parts = [], [], [], []
+                step(), square(), recurrent(), cell()
+            t_step, t_sq, t_rec, t_cell, parts = [], [], [], [], []
             snap = cpu_snapshot()
             # interleaved in blocks: the three see the same machine load, and a block of one does
             # not start on the cache and clock state the other left behind more than once per block
@@ -165,19 +193,29 @@ def main(argv: list[str] | None = None) -> int:
                     r = step()
                     t_step.append(time.perf_counter() - t0)
                     parts.append(r.timings_ms)
-                for fn, out in ((square, t_sq), (recurrent, t_rec)):
+                for fn, out in ((square, t_sq), (recurrent, t_rec), (cell, t_cell)):
                     for _ in range(args.block):
                         t0 = time.perf_counter()
                         fn()
                         out.append(time.perf_counter() - t0)
-            s_step, s_sq, s_rec = summary(t_step), summary(t_sq), summary(t_rec)
+            s_step, s_sq, s_rec, s_cell = summary(t_step), summary(t_sq), summary(t_rec), summary(t_cell)
+            step_parts = {p: float(np.median([x[p] for x in parts])) for p in parts[0]}
+            outside_ms = step_parts["sample_ms"] + step_parts["score_ms"] + step_parts["stats_ms"]  # the step's work outside the call
+            floor_ms = s_rec["median_ms"] + s_cell["median_ms"] + outside_ms  # each part at its own best speed
             load = foreign_load(snap, cpu_snapshot())
             res[f"k{k}"] = {
                 "step": s_step,
-                "step_parts_median_ms": {p: float(np.median([x[p] for x in parts])) for p in parts[0]},
+                "step_parts_median_ms": step_parts,
                 "matmul_baseline": {"shape": [n, n, n], "flops": 2 * n**3, **s_sq},
                 "recurrent_matmul": {"shape": [cfg.horizon, k, cfg.hidden_size, 4 * cfg.hidden_size],
                                      "flops": flops.lstm_recurrent, **s_rec},
+                "cell_activations": {"calls": -(-k // min(chunk, k)), "shape_per_call": {
+                    "sigmoid": [cfg.horizon * min(chunk, k), 3 * cfg.hidden_size], "tanh": [cfg.horizon * min(chunk, k), 2 * cfg.hidden_size]},
+                    **s_cell},
+                "floor": {
+                    "what": "recurrent matmuls alone + the cell's activations alone + the step's sampling, scoring and statistics "
+                            "(medians): the step without its encoder, head, softmax and the cell's multiplies and adds",
+                    "ms": floor_ms, "ratio_to_matmul": floor_ms / s_sq["median_ms"]},
                 "machine_load_while_measuring": load,
                 "ratio_to_matmul": s_step["median_ms"] / s_sq["median_ms"],
                 "ratio_to_recurrent_matmul": s_step["median_ms"] / s_rec["median_ms"],
@@ -229,10 +267,11 @@ def main(argv: list[str] | None = None) -> int:
         "results": results,
         "targets": TARGETS,
         "checks": {k: {"value": v, "target": TARGETS[k], "met": v <= TARGETS[k]} for k, v in checks.items()},
+        "floor_k4096": primary["k4096"]["floor"],
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(out, indent=2) + "\n")
-    print(json.dumps({"checks": out["checks"], "out": str(args.out)}, indent=2))
+    print(json.dumps({"checks": out["checks"], "floor_k4096": out["floor_k4096"], "out": str(args.out)}, indent=2))
     return 0
 
 
