@@ -97,7 +97,7 @@ def activations_session(ort, k: int, rows: int, n: int, horizon: int, threads: i
     rows: per chunk one Sigmoid over the three sigmoid gates of all its cells [rows * H, 3N] and
     one Tanh over their candidates and cells [rows * H, 2N], ceil(K / rows) calls. Each op over
     a whole chunk: ONNX Runtime's kernels without per-step or per-row overhead (of the ways
-    measured, the fastest: one op over all K x H was memory-bound, 1.9x slower at K = 4096)."""
+    measured, the fastest: one op over all K x H rows took 9.2 ms against 7.0 at K = 4096)."""
     from onnx import TensorProto, helper
 
     rows = min(rows, k)
