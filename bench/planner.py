@@ -16,7 +16,7 @@ Measured in the same run, alternating in blocks of --block repeats so all see th
     these kernels, before the encoder, the head, the cell's multiplies and adds, and any
     per-step overhead;
   - the naive step: the image stacks copied K times and encoded once per sequence.
-Targets (from the project brief): K=4096 median <= 40 ms, p99 <= 60 ms, <= 1.5x the matmul
+Targets: K=4096 median <= 40 ms, p99 <= 60 ms, <= 1.5x the matmul
 baseline; K=1024 median <= 12 ms.
 """
 
