@@ -170,6 +170,17 @@ class Simulation:
             return None
         return "edge" if s.collided_with == -2 else self.world.obstacles[s.collided_with].kind if s.collided_with >= 0 else "unknown"
 
+    def collided_where(self) -> str | None:
+        """Where what the vehicle ran into stands: "canopy" (under a tree crown, hidden from the
+        aerial image), "grass" (in tall grass, hidden from the ground camera) or "open"; the
+        obstacle's centre, or the vehicle's at the world's fence. None if nothing."""
+        s = self.vehicle.s
+        if not s.collided:
+            return None
+        o = self.world.obstacles[s.collided_with] if s.collided_with >= 0 else None
+        n, e = (o.north_m, o.east_m) if o is not None else self.vehicle.centre()  # off the map: its nearest cell
+        return "canopy" if self.world.under_canopy(n, e) else "grass" if self.world.in_grass(n, e) else "open"
+
     def true_class(self) -> int:
         if self.vehicle.s.collided:
             return 3

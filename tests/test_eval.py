@@ -10,6 +10,7 @@ import time
 import pytest
 from conftest import offroad_cmd, offroad_in_process
 
+from firmware_sim.simulation import SimConfig, Simulation
 from tools.log.summary import episode_return
 
 
@@ -27,10 +28,13 @@ def test_random_and_model_episodes_and_their_returns_from_the_logs(tmp_path, mod
         assert res["totals"]["episodes"] == 2 and res["totals"]["max_return_per_episode"] == 3 * 60
         kinds = res["totals"]["collisions_with"]
         assert sum(kinds.values()) == res["totals"]["collisions"] and set(kinds) <= {"tree", "bush", "boulder", "edge"}
+        places = res["totals"]["collisions_where"]
+        assert sum(places.values()) == res["totals"]["collisions"] and set(places) <= {"canopy", "grass", "open"}
         for ep in res["episodes"]:
             assert ep["engaged"] and 0 < ep["steps"] <= 60
             assert ep["steps"] == 60 or ep["collided"]
-            assert (ep["collided_with"] is None) == (not ep["collided"])
+            assert (ep["collided_with"] is None) == (not ep["collided"]) == (ep["collided_where"] is None)
+            assert ep["collided_with"] != "tree" or ep["collided_where"] == "canopy"  # a trunk stands under its crown
             again = episode_return(ep["log"], 4)
             assert again["return"] == ep["return"] and again["steps_counted"] == ep["steps"], (again, ep["return"], ep["steps"])
     # two processes share the episodes out and give the same ones (each is seeded and in lockstep)
@@ -69,3 +73,21 @@ def test_refused_before_any_work(tmp_path, model_and_map, case, capsys):
                 "costs": "--class-costs needs 4 costs"}[case]
     assert expected in stderr, stderr
     assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())  # nothing written
+
+
+def test_a_collision_says_which_view_hid_what_it_ran_into():
+    sim = Simulation(SimConfig(world="train", seed=0, lidar=False, camera=False))
+    w, s = sim.world, sim.vehicle.s
+    assert sim.collided_where() is None  # nothing hit yet
+    s.collided = True
+
+    def first(kind, place):
+        return next(i for i, o in enumerate(w.obstacles) if o.kind == kind and place(o.north_m, o.east_m))
+
+    for index, where in ((first("tree", w.under_canopy), "canopy"),
+                         (first("boulder", lambda n, e: not w.under_canopy(n, e) and not w.in_grass(n, e)), "open")):
+        s.collided_with = index
+        assert sim.collided_where() == where, (w.obstacles[index], where)
+    s.collided_with = -2  # the fence: where the vehicle stands
+    n, e = sim.vehicle.centre()
+    assert sim.collided_where() == ("canopy" if w.under_canopy(n, e) else "grass" if w.in_grass(n, e) else "open")

@@ -35,6 +35,9 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     marks = json.loads((out / "state.json").read_text())["done"]
     assert all(marks[f"train-{v}"]["torch_threads"] == threads and marks[f"train-{v}"]["device"] == "cpu" for v in ("fusion", "ground", "air"))
     assert "Trained on cpu, " in report
+    line = next(ln for ln in report.splitlines() if ln.startswith("| test | fusion | "))  # where the collisions stood
+    collisions, places = line.split(" | ")[6:8]
+    assert sum(map(int, places.split(" / "))) == int(collisions.split("/")[0]), line
     assert "Table I" in report and "| test (paper) |" in report and "majority class" in report
     for png in ("horizon_accuracy.png", "terrain_shares_test.png", "terrain_shares_train.png", "eval/trajectories-fusion-test.png"):
         assert (out / png).read_bytes()[:4] == b"\x89PNG", png

@@ -192,12 +192,14 @@ def run_episode(cfg: EvalConfig, episode: int, planner, inputs, amap, world) -> 
             break
     distance = ro.sim.vehicle.s.odometer_m - (odo0 or 0.0)
     collided_with = ro.sim.collided_with() if collided else None
+    collided_where = ro.sim.collided_where() if collided else None
     if rec is not None:
         rec.close({"return": int(ret), "steps": steps, "collided": collided})
     shares = counts / max(1, steps)
     return {
         "episode": episode, "seed": seed, "start": [round(v, 3) for v in start], "engaged": steps > 0,
-        "return": int(ret), "steps": steps, "collided": collided, "collided_with": collided_with, "distance_m": round(distance, 2),
+        "return": int(ret), "steps": steps, "collided": collided, "collided_with": collided_with,
+        "collided_where": collided_where, "distance_m": round(distance, 2),
         "class_steps": {CLASS_NAMES[i]: int(counts[i]) for i in range(c)},
         "class_shares": {CLASS_NAMES[i]: round(float(shares[i]), 4) for i in range(c)},
         "wall_s": round(time.perf_counter() - t0, 2), "track": track,
@@ -273,6 +275,8 @@ def totals(episodes: list[dict], max_steps: int = 720) -> dict:
         "collisions": int(sum(e["collided"] for e in episodes)),
         # what the episodes ran into: tree, bush, boulder, or the world's edge
         "collisions_with": dict(sorted(Counter(e["collided_with"] for e in episodes if e.get("collided_with")).items())),
+        # where it stood: under canopy (hidden from the aerial image), in tall grass (from the camera), in the open
+        "collisions_where": dict(sorted(Counter(e["collided_where"] for e in episodes if e.get("collided_where")).items())),
         "distance_m_mean": round(float(np.mean([e["distance_m"] for e in episodes])), 1),
         "steps": int(steps),
         "not_engaged": int(sum(not e["engaged"] for e in episodes)),

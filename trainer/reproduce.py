@@ -441,14 +441,17 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
         f"{w} {'holds' if all(a > b for a, b in zip(order_ok[w], order_ok[w][1:])) else 'does not hold'}" for w in WORLDS), ""]
     max_ret = results[("fusion", "test")]["totals"]["max_return_per_episode"]
     lines += [f"(The most an episode can return is {max_ret}: {prof.episode_s:g} s at 6 Hz, 3 per step.)", ""]
-    lines += ["## Terrain traversed on policy (% of steps)", "", "| world | policy | smooth | medium | rough | obstacle | collisions | distance (m) |",
-              "|---|---|---|---|---|---|---|---|"]
+    lines += ["## Terrain traversed on policy (% of steps)", "",
+              "| world | policy | smooth | medium | rough | obstacle | collisions | under canopy / in grass / in the open | distance (m) |",
+              "|---|---|---|---|---|---|---|---|---|"]
     for w in WORLDS:
         for p in POLICIES:
             t = results[(p, w)]["totals"]
             s = t["class_shares"]
+            where = t.get("collisions_where")  # evaluations before it was kept: not known
+            places = " / ".join(str(where.get(k, 0)) for k in ("canopy", "grass", "open")) if where is not None else ""
             lines.append(f"| {w} | {p} | {100 * s['smooth']:.1f} | {100 * s['medium']:.1f} | {100 * s['rough']:.2f} | {100 * s['obstacle']:.2f} | "
-                         f"{t['collisions']}/{t['episodes']} | {t['distance_m_mean']:.0f} |")
+                         f"{t['collisions']}/{t['episodes']} | {places} | {t['distance_m_mean']:.0f} |")
     fs, gs = results[("fusion", "test")]["totals"]["class_shares"], results[("ground", "test")]["totals"]["class_shares"]
     ratio = gs["rough"] / fs["rough"] if fs["rough"] > 0 else float("inf")
     lines += ["", f"Test world: fusion keeps {100 * fs['smooth']:.1f}% of steps on smooth terrain (paper {100 * PAPER_TEST_SHARES['fusion_smooth']:.0f}%), "
