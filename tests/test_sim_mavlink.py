@@ -111,6 +111,9 @@ def engage(c: Client) -> None:
 def test_manual_control_steers_with_spec_sign_and_remote_overrides(sim):
     proc, url = sim("--speedup", str(SPEEDUP))
     c = Client(url, speedup=SPEEDUP)
+    # the ground station's link opened before driving: opening it between two of the companion's
+    # commands could outlast the 0.5 s command failsafe (0.25 s of wall time at --speedup 2)
+    gcs = Client(url, sysid=255, compid=190, mav_type=6, speedup=SPEEDUP)
     c.wait_ready()
     engage(c)
     right = c.drive(3.0, steer=+700)
@@ -119,15 +122,14 @@ def test_manual_control_steers_with_spec_sign_and_remote_overrides(sim):
     speeds = [m.vx for m in right if m.get_type() == "GLOBAL_POSITION_INT"]
     assert max(math.hypot(m.vx, m.vy) for m in right if m.get_type() == "GLOBAL_POSITION_INT") > 150  # cm/s
     # The hand-held remote (RC override from a ground station) takes over at once.
-    gcs = Client(url, sysid=255, compid=190, mav_type=6, speedup=SPEEDUP)
     gcs.heartbeat()
     got = []
     end = time.monotonic() + 3.0
     while time.monotonic() < end:
         gcs.rc_override(1000, 1800)  # full left, forward
         got += c.drive(0.1, steer=+1000)  # the companion keeps asking for full right
-    assert any("REMOTE OVERRIDE" in t for t in c.texts())
-    assert c.last("HEARTBEAT").custom_mode == 0  # MANUAL
+    assert any("REMOTE OVERRIDE" in t for t in c.texts()), c.texts()
+    assert c.last("HEARTBEAT").custom_mode == 0, c.texts()  # MANUAL
     assert turned(got[15:]) < -1.0, c.texts()
     gcs.close()
     c.close()
