@@ -4,6 +4,7 @@ input (the emulated vehicle issue's points 1-5)."""
 
 from __future__ import annotations
 
+import gc
 import json
 import math
 import random
@@ -33,6 +34,18 @@ def open_start(world="train", clearance=8.0) -> str:
 
 
 START = open_start()
+
+
+@pytest.fixture(autouse=True)
+def no_collection_pauses():
+    """These tests act as the companion in wall time against the board's 0.5 s command failsafe
+    (0.25 s of wall time at --speedup 2); a full garbage collection of the suite's heap in this
+    process must not fall between two commands (the likely cause of a "FAILSAFE: companion
+    stale" seen in full-suite runs, never with this file alone)."""
+    gc.collect()
+    gc.disable()
+    yield
+    gc.enable()
 
 
 @pytest.fixture
