@@ -77,17 +77,23 @@ def summary(ts_s: list[float]) -> dict:
             "p90_ms": float(np.percentile(t, 90)), "min_ms": float(t.min()), "mean_ms": float(t.mean()), "max_ms": float(t.max())}
 
 
+def graph_session(ort, graph, threads: int, spinning: tuple[bool, bool]):
+    """An ONNX Runtime CPU session of one onnx GraphProto, at the benchmark's threads and spinning."""
+    from onnx import helper
+
+    m = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)])
+    m.ir_version = 8
+    return ort.InferenceSession(m.SerializeToString(), _options(ort, threads, spinning), providers=["CPUExecutionProvider"])
+
+
 def matmul_session(ort, shape_a, shape_b, threads: int, spinning: tuple[bool, bool]):
     from onnx import TensorProto, helper, numpy_helper
 
     rng = np.random.default_rng(1)
     b = numpy_helper.from_array(rng.standard_normal(shape_b).astype(np.float32), "B")
-    g = helper.make_graph([helper.make_node("MatMul", ["A", "B"], ["Y"])], "matmul",
-                          [helper.make_tensor_value_info("A", TensorProto.FLOAT, list(shape_a))],
-                          [helper.make_tensor_value_info("Y", TensorProto.FLOAT, None)], [b])
-    m = helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)])
-    m.ir_version = 8
-    s = ort.InferenceSession(m.SerializeToString(), _options(ort, threads, spinning), providers=["CPUExecutionProvider"])
+    s = graph_session(ort, helper.make_graph([helper.make_node("MatMul", ["A", "B"], ["Y"])], "matmul",
+                                             [helper.make_tensor_value_info("A", TensorProto.FLOAT, list(shape_a))],
+                                             [helper.make_tensor_value_info("Y", TensorProto.FLOAT, None)], [b]), threads, spinning)
     a = rng.standard_normal(shape_a).astype(np.float32)
     return lambda: s.run(None, {"A": a})
 
@@ -107,9 +113,7 @@ def activations_session(ort, k: int, rows: int, n: int, horizon: int, threads: i
     g = helper.make_graph([helper.make_node("Sigmoid", ["gates"], ["s"]), helper.make_node("Tanh", ["cand_cell"], ["t"])], "activations",
                           [helper.make_tensor_value_info(name, TensorProto.FLOAT, list(v.shape)) for name, v in feeds.items()],
                           [helper.make_tensor_value_info(name, TensorProto.FLOAT, None) for name in ("s", "t")])
-    m = helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)])
-    m.ir_version = 8
-    s = ort.InferenceSession(m.SerializeToString(), _options(ort, threads, spinning), providers=["CPUExecutionProvider"])
+    s = graph_session(ort, g, threads, spinning)
     calls = -(-k // rows)
     return lambda: [s.run(None, feeds) for _ in range(calls)]
 

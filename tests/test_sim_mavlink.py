@@ -124,9 +124,6 @@ def engage(c: Client) -> None:
 def test_manual_control_steers_with_spec_sign_and_remote_overrides(sim):
     proc, url = sim("--speedup", str(SPEEDUP))
     c = Client(url, speedup=SPEEDUP)
-    # the ground station's link opened before driving: opening it between two of the companion's
-    # commands could outlast the 0.5 s command failsafe (0.25 s of wall time at --speedup 2)
-    gcs = Client(url, sysid=255, compid=190, mav_type=6, speedup=SPEEDUP)
     c.wait_ready()
     engage(c)
     right = c.drive(3.0, steer=+700)
@@ -135,6 +132,7 @@ def test_manual_control_steers_with_spec_sign_and_remote_overrides(sim):
     speeds = [m.vx for m in right if m.get_type() == "GLOBAL_POSITION_INT"]
     assert max(math.hypot(m.vx, m.vy) for m in right if m.get_type() == "GLOBAL_POSITION_INT") > 150  # cm/s
     # The hand-held remote (RC override from a ground station) takes over at once.
+    gcs = Client(url, sysid=255, compid=190, mav_type=6, speedup=SPEEDUP)
     gcs.heartbeat()
     got = []
     end = time.monotonic() + 3.0
