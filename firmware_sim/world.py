@@ -281,6 +281,31 @@ def _blob(rng, shape, res_m, n0, e0, north_min, east_min, radius_m, wobble=0.35)
     return mask
 
 
+# Sizes of single obstacles by kind: radius, height, crown radius (m).
+_SINGLE = {"tree": ((0.15, 0.3), (5, 10), (2.0, 3.5)), "bush": ((0.4, 0.9), (0.8, 1.6), None), "boulder": ((0.3, 0.7), (0.3, 0.9), None)}
+
+
+def _single(rng, kind: str, north_m: float, east_m: float) -> Obstacle:
+    rad, hgt, crown = _SINGLE[kind]
+    c = rng.uniform(*crown) if crown else 0.0
+    return Obstacle(kind, north_m, east_m, rng.uniform(*rad), rng.uniform(*hgt), c)
+
+
+def _spread(rng, kind: str, count: int, n0: float, e0: float, radius_m: float) -> list[Obstacle]:
+    """`count` single obstacles spread uniformly over a disc."""
+    out = []
+    for _ in range(count):
+        a, d = rng.uniform(0, 2 * np.pi), radius_m * math.sqrt(rng.uniform(0, 1))
+        out.append(_single(rng, kind, n0 + d * math.cos(a), e0 + d * math.sin(a)))
+    return out
+
+
+def _cell_clamped(north_m, east_m, north_min, east_min, res, shape) -> tuple[int, int]:
+    i = min(max(int((north_m - north_min) / res), 0), shape[0] - 1)
+    j = min(max(int((east_m - east_min) / res), 0), shape[1] - 1)
+    return i, j
+
+
 def _trail_points(rng, north_min, north_max, east_min, east_max, step_m=1.0):
     """A winding trail that enters at one edge and wanders across the world."""
     side = rng.integers(4)
@@ -343,11 +368,14 @@ def generate_world(spec: dict) -> World:
         e0 = rng.uniform(east_min + r, east_max - r)
         terrain[_blob(rng, shape, res, n0, e0, north_min, east_min, r)] = ROUGH
     trail_cfg = spec.get("trails", {})
+    trail = np.zeros(shape, dtype=np.uint8)
     for _ in range(int(trail_cfg.get("count", 0))):
         pts = _trail_points(rng, north_min, north_max, east_min, east_max)
         width = rng.uniform(*trail_cfg.get("width_m", [2.5, 4.0]))
         poly = np.array([[(e - east_min) / res, (n - north_min) / res] for n, e in pts], dtype=np.int32)
-        cv2.polylines(terrain, [poly], False, SMOOTH, thickness=max(1, int(width / res)), lineType=cv2.LINE_8)
+        cv2.polylines(trail, [poly], False, 1, thickness=max(1, int(width / res)), lineType=cv2.LINE_8)
+    trail = trail.astype(bool)
+    terrain[trail] = SMOOTH
 
     # Roughness coefficient per cell: a class base times a smooth log-normal field, so the
     # vibration of neighbouring classes overlaps (SPEC: class appearance and feel overlap).
@@ -358,14 +386,17 @@ def generate_world(spec: dict) -> World:
 
     # Vegetation.
     grass = np.zeros(shape, dtype=bool)
+    obstacles: list[Obstacle] = []
     g = spec.get("grass", {})
     for _ in range(int(g.get("count", 0))):
         rr = rng.uniform(*g.get("radius_m", [5, 10]))
         n0 = rng.uniform(north_min + rr, north_max - rr)
         e0 = rng.uniform(east_min + rr, east_max - rr)
         grass |= _blob(rng, shape, res, n0, e0, north_min, east_min, rr)
+        # Rocks in the stand: the grass hides them from the ground camera, not from above.
+        if "boulders" in g:
+            obstacles += _spread(rng, "boulder", int(rng.integers(g["boulders"][0], g["boulders"][1] + 1)), n0, e0, 0.8 * rr)
 
-    obstacles: list[Obstacle] = []
     fo = spec.get("forests", {})
     for _ in range(int(fo.get("count", 0))):
         rr = rng.uniform(*fo.get("radius_m", [8, 14]))
@@ -374,20 +405,23 @@ def generate_world(spec: dict) -> World:
         for _ in range(int(rng.integers(*fo.get("trees", [8, 16])))):
             a = rng.uniform(0, 2 * np.pi)
             d = rr * math.sqrt(rng.uniform(0, 1))
-            obstacles.append(
-                Obstacle("tree", n0 + d * math.cos(a), e0 + d * math.sin(a), rng.uniform(0.15, 0.35), rng.uniform(6, 12), rng.uniform(2.5, 4.5))
-            )
+            tree = Obstacle("tree", n0 + d * math.cos(a), e0 + d * math.sin(a), rng.uniform(0.15, 0.35), rng.uniform(6, 12), rng.uniform(2.5, 4.5))
+            # A trail through a wood is cut clear of trunks; the crowns still close over it.
+            if not trail[_cell_clamped(tree.north_m, tree.east_m, north_min, east_min, res, shape)]:
+                obstacles.append(tree)
+        # Undergrowth: bushes and rocks under the crowns (on the trails too), which the aerial
+        # image cannot show.
+        if "undergrowth" in fo:
+            lo, hi = fo["undergrowth"]
+            obstacles += _spread(rng, "bush", int(rng.integers(lo, hi + 1)), n0, e0, rr)
+            obstacles += _spread(rng, "boulder", int(rng.integers(lo, hi + 1)), n0, e0, rr)
     sc = spec.get("scatter", {})
-    for kind, count, rad, hgt in (
-        ("tree", sc.get("trees", 0), (0.15, 0.3), (5, 10)),
-        ("bush", sc.get("bushes", 0), (0.4, 0.9), (0.8, 1.6)),
-        ("boulder", sc.get("boulders", 0), (0.3, 0.7), (0.3, 0.9)),
-    ):
-        for _ in range(int(count)):
+    for kind, key in (("tree", "trees"), ("bush", "bushes"), ("boulder", "boulders")):
+        for _ in range(int(sc.get(key, 0))):
             n0 = rng.uniform(north_min + 2, north_max - 2)
             e0 = rng.uniform(east_min + 2, east_max - 2)
-            crown = rng.uniform(2.0, 3.5) if kind == "tree" else 0.0
-            obstacles.append(Obstacle(kind, n0, e0, rng.uniform(*rad), rng.uniform(*hgt), crown))
+            obstacles.append(_single(rng, kind, n0, e0))
+    obstacles = [o for o in obstacles if north_min + 1 < o.north_m < north_max - 1 and east_min + 1 < o.east_m < east_max - 1]
     # Keep obstacles apart so there is always a way between them.
     kept: list[Obstacle] = []
     for o in obstacles:
@@ -402,9 +436,9 @@ def generate_world(spec: dict) -> World:
             cv2.circle(canopy, (int(cj), int(ci)), int(o.crown_radius_m / res), 1, thickness=-1)
         # Ground under trunks, bushes and rocks is the obstacle class.
         cv2.circle(terrain, (int(cj), int(ci)), max(1, int(o.radius_m / res)), OBSTACLE, thickness=-1)
-    # Woodland floor is not a groomed trail: under canopy, smooth becomes medium.
+    # Woodland floor is not a groomed trail: under canopy, smooth becomes medium (trails stay).
     under = canopy.astype(bool)
-    terrain[under & (terrain == SMOOTH) & (f_var > -0.5)] = MEDIUM
+    terrain[under & ~trail & (terrain == SMOOTH) & (f_var > -0.5)] = MEDIUM
     roughness = base[terrain] * np.exp(sigma_log * f_var)
 
     mags = []
