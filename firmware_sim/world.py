@@ -291,6 +291,14 @@ def _single(rng, kind: str, north_m: float, east_m: float) -> Obstacle:
     return Obstacle(kind, north_m, east_m, rng.uniform(*rad), rng.uniform(*hgt), c)
 
 
+def _count(rng, part: dict, part_name: str, key: str) -> int:
+    """A count drawn from an inclusive [min, max] range of the world file."""
+    v = part[key]
+    if not (isinstance(v, list) and len(v) == 2 and all(isinstance(x, int) for x in v) and 0 <= v[0] <= v[1]):
+        raise WorldError(f"{part_name}.{key} must be [min, max], whole numbers with 0 <= min <= max; got {v!r}")
+    return int(rng.integers(v[0], v[1] + 1))
+
+
 def _spread(rng, kind: str, count: int, n0: float, e0: float, radius_m: float) -> list[Obstacle]:
     """`count` single obstacles spread uniformly over a disc."""
     out = []
@@ -395,7 +403,7 @@ def generate_world(spec: dict) -> World:
         grass |= _blob(rng, shape, res, n0, e0, north_min, east_min, rr)
         # Rocks in the stand: the grass hides them from the ground camera, not from above.
         if "boulders" in g:
-            obstacles += _spread(rng, "boulder", int(rng.integers(g["boulders"][0], g["boulders"][1] + 1)), n0, e0, 0.8 * rr)
+            obstacles += _spread(rng, "boulder", _count(rng, g, "grass", "boulders"), n0, e0, 0.8 * rr)
 
     fo = spec.get("forests", {})
     for _ in range(int(fo.get("count", 0))):
@@ -412,9 +420,8 @@ def generate_world(spec: dict) -> World:
         # Undergrowth: bushes and rocks under the crowns (on the trails too), which the aerial
         # image cannot show.
         if "undergrowth" in fo:
-            lo, hi = fo["undergrowth"]
-            obstacles += _spread(rng, "bush", int(rng.integers(lo, hi + 1)), n0, e0, rr)
-            obstacles += _spread(rng, "boulder", int(rng.integers(lo, hi + 1)), n0, e0, rr)
+            obstacles += _spread(rng, "bush", _count(rng, fo, "forests", "undergrowth"), n0, e0, rr)
+            obstacles += _spread(rng, "boulder", _count(rng, fo, "forests", "undergrowth"), n0, e0, rr)
     sc = spec.get("scatter", {})
     for kind, key in (("tree", "trees"), ("bush", "bushes"), ("boulder", "boulders")):
         for _ in range(int(sc.get(key, 0))):

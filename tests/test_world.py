@@ -56,3 +56,37 @@ def test_custom_world_file(tmp_path):
     p.write_text(json.dumps(spec))
     w = load_world(str(p))
     assert w.terrain.shape == (400, 300) and w.name == "tiny"
+
+
+def test_woods_have_trails_through_them_and_undergrowth_under_the_crowns():
+    # No smooth patches of its own, so the smooth cells of the world without woods are its trails.
+    spec = {"name": "woods", "size_north_m": 60, "size_east_m": 60, "layout_seed": 3,
+            "terrain": {"smooth_fraction": 0.0, "rough_fraction": 0.2},
+            "trails": {"count": 3, "width_m": [3.0, 3.0]},
+            "grass": {"count": 2, "radius_m": [6, 8], "boulders": [2, 2]},
+            "forests": {"count": 2, "radius_m": [12, 15], "trees": [40, 50], "undergrowth": [4, 4]}}
+    trail = world_from_spec({**spec, "grass": {}, "forests": {}}).terrain == 0
+    w = world_from_spec(spec)
+    cut = trail & w.canopy & (w.terrain != OBSTACLE)
+    assert cut.sum() > 1000  # a trail runs under the crowns (0.1 m cells)
+    assert (w.terrain[cut] == 0).all()  # and stays smooth there
+    assert not (w.canopy & ~trail & (w.terrain == 0)).all()
+    trees = [o for o in w.obstacles if o.kind == "tree"]  # all in the woods: no scatter here
+    assert len(trees) > 40 and not any(trail[w.cell(o.north_m, o.east_m)] for o in trees)
+    hidden_above = [o for o in w.obstacles if o.kind != "tree" and w.under_canopy(o.north_m, o.east_m)]
+    in_grass = [o for o in w.obstacles if o.kind == "boulder" and w.in_grass(o.north_m, o.east_m)]
+    assert len(hidden_above) >= 4 and len(in_grass) >= 2
+    # Without the optional keys a wood is trees only and a stand is grass only.
+    woods = {k: v for k, v in spec["forests"].items() if k != "undergrowth"}
+    plain = world_from_spec({**spec, "grass": {"count": 2, "radius_m": [6, 8]}, "forests": woods})
+    assert {o.kind for o in plain.obstacles} == {"tree"}
+    with pytest.raises(WorldError, match=r"forests.undergrowth must be \[min, max\]"):
+        world_from_spec({**spec, "forests": {**woods, "undergrowth": 3}})
+
+
+def test_named_worlds_are_divided_into_grass_and_woods():
+    train, test = load_world("train"), load_world("test")
+    for w in (train, test):
+        hidden_above = sum(1 for o in w.obstacles if o.kind != "tree" and w.under_canopy(o.north_m, o.east_m))
+        assert w.grass.mean() > 0.15 and hidden_above >= 15
+    assert train.canopy.mean() > 0.2 and 0.4 < test.canopy.mean() / train.canopy.mean() < 0.6

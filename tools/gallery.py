@@ -102,7 +102,11 @@ def find_scenes(w: World, seed: int = 0) -> list[Scene]:
         for y in yaws:
             d = 4.0 + o.radius_m
             n, e = o.north_m - d * math.cos(y), o.east_m - d * math.sin(y)
-            if w.contains(n, e, 5) and w.clearance_m(n, e) > 1.5 and w.under_canopy(n, e) and not w.in_grass(n, e):
+            # Deep in a wood (crowns all around) with no grass between the camera and the trunk.
+            around = [(n + a, e + b) for a in (-3.0, 0.0, 3.0) for b in (-3.0, 0.0, 3.0)]
+            line = [(n + t * d * math.cos(y), e + t * d * math.sin(y)) for t in np.linspace(0, 1, 9)]
+            if (w.contains(n, e, 5) and w.clearance_m(n, e) > 1.5 and all(w.under_canopy(*p) for p in around)
+                    and not any(w.in_grass(*p) for p in line)):
                 found = Scene("ground_tree", n, e, y, caption="under a crown, a trunk 3.3 m ahead of the camera")
                 break
         if found:
