@@ -69,8 +69,9 @@ PROFILES = {
     # (docs/results/paper, paper-no-mirror). End to end on 2 cores: 2 h 27 min.
     "paper": Profile(samples=75_000, train_steps=28_000, eval_every=2_000, episodes=30, episode_s=120.0, k=1024, parity_windows=1000,
                      view_dropout=0.3, mirror=0.5),
-    # Everything scaled down to fit 45 minutes on 2 cores: measured 38 minutes (collection 2.4,
-    # training 28.4 two at a time, evaluation 6.5; docs/results/small). At 20,000 samples and
+    # Everything scaled down to fit 45 minutes on 2 cores: measured 41 minutes on the worlds with
+    # sections of woods and grass (collection 2.8, training 31.9 two at a time, evaluation 5.7;
+    # docs/results/small; 38 minutes on the worlds before). At 20,000 samples and
     # 4,000 steps the models were still learning (fusion 66% accuracy) and fusion drove worse than ground in `test`; 40,000 samples
     # and 8,000 steps fit once training flushed denormal floats (steps had been 3x slower late in
     # a run); 20 episodes per model and world (not 10) narrow the standard error of a mean return by 1.4x.
