@@ -3,6 +3,7 @@ the way anyone can: `offroad sim --tlog` then `offroad log estimator`."""
 
 import json
 import subprocess
+from pathlib import Path
 
 import pytest
 from conftest import offroad_cmd
@@ -10,10 +11,14 @@ from conftest import offroad_cmd
 from protocol.tlog import read_tlog
 from tools.log.estimator import analyse
 
+# `train` without its woods: RTK stays fixed, so a fault's effect is measured against a clean fix
+# (under the crowns the fix is float, ~0.25 m, whatever the EKF does).
+OPEN_WORLD = str(Path(__file__).parent / "worlds" / "open.json")
 
-def sim_run(tmp_path, seconds, *faults, seed=1):
+
+def sim_run(tmp_path, seconds, *faults, seed=1, world="train"):
     tlog = tmp_path / "run.tlog"
-    args = ["sim", "--world", "train", "--seed", str(seed), "--lockstep", "--drive", "explore", "--duration", str(seconds),
+    args = ["sim", "--world", world, "--seed", str(seed), "--lockstep", "--drive", "explore", "--duration", str(seconds),
             "--tlog", str(tlog), "--no-gcs", "--no-peripherals", "--status-period", "0"]
     for f in faults:
         args += ["--fault", f]
@@ -38,7 +43,7 @@ def test_ten_minutes_of_exploration_rtk_fixed_accuracy(tmp_path, seconds):
 
 
 def test_a_ten_metre_glitch_is_rejected(tmp_path):
-    tlog = sim_run(tmp_path, 100, "gps-glitch:at=60,for=3,north=10")
+    tlog = sim_run(tmp_path, 100, "gps-glitch:at=60,for=3,north=10", world=OPEN_WORLD)
     w = analyse(str(tlog), [(60.0, 70.0)])["windows"][0]
     assert w["pos_max_m"] <= 0.2, w
     assert any("GPS position rejected (10" in t for t in texts(tlog))
@@ -46,7 +51,7 @@ def test_a_ten_metre_glitch_is_rejected(tmp_path):
 
 
 def test_a_persistent_offset_is_recovered_from(tmp_path):
-    tlog = sim_run(tmp_path, 100, "gps-offset:at=60,north=3,east=-2")
+    tlog = sim_run(tmp_path, 100, "gps-offset:at=60,north=3,east=-2", world=OPEN_WORLD)
     before, rejecting, after = analyse(str(tlog), [(55.0, 60.0), (60.0, 64.0), (66.0, 75.0)])["windows"]
     assert before["vs_gps_last_s_median_m"] < 0.05
     assert rejecting["pos_max_m"] < 0.2  # first taken for a glitch...

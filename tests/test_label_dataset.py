@@ -93,7 +93,8 @@ def test_truth_labels_are_the_emulators_and_need_its_truth(data, tmp_path):
     truth (as from the field) is skipped with the reason, the rest labelled."""
     from onboard.recorder.drivelog import DriveLog
 
-    src = find_drives(data)[0]
+    # The longest drive: the IMU labels beside the truth need a few hundred moving samples.
+    src = max(find_drives(data), key=lambda d: json.loads((d / "meta.json").read_text())["summary"]["steps"])
     work = tmp_path / "drives"
     shutil.copytree(src, work / "sim")
     shutil.copytree(src, work / "field")

@@ -138,14 +138,16 @@ def test_summary_of_exploration_drives_matches_the_log(drives):
         assert r["frames"]["dropped"] == 0 and r["scans"]["dropped"] == 0
         assert s["duration_s"] == pytest.approx(r["frames"]["count"] / 6.0, abs=0.5)
         board, obc = s["telemetry"]["by_direction"]["board"], s["telemetry"]["by_direction"]["onboard"]
-        assert board["HIGHRES_IMU"]["rate_hz"] == pytest.approx(60, rel=0.03)
-        assert board["LOCAL_POSITION_NED"]["rate_hz"] == pytest.approx(30, rel=0.03)
+        # Rates within 3%, and a few messages either way on a short drive (the collection's last
+        # one ends wherever the sample budget does, as little as a second in).
+        for name, hz in (("HIGHRES_IMU", 60), ("LOCAL_POSITION_NED", 30)):
+            assert board[name]["count"] == pytest.approx(hz * s["duration_s"], rel=0.03, abs=3), name
         assert obc["OBSTACLE_DISTANCE"]["count"] == r["scans"]["count"]  # every scan forwarded to the board
         assert obc["HEARTBEAT"]["rate_hz"] >= 1.0
         assert sum(v["count"] for w in s["telemetry"]["by_direction"].values() for v in w.values()) == meta["counts"]["telemetry"]
         # Distance from the odometer, against the emulator's own.
         assert s["distance_source"] == "WHEEL_DISTANCE"
-        assert s["distance_m"] == pytest.approx(s["truth"]["true_distance_m"], rel=0.05)
+        assert s["distance_m"] == pytest.approx(s["truth"]["true_distance_m"], rel=0.05, abs=0.1)  # abs: WHEEL_DISTANCE comes at 10 Hz
         assert s["steps"]["reasons"] == {"record_only": r["steps"]} and s["steps"]["brake_steps"] == 0
         # The board's alerts, counted straight from the log.
         log = DriveLog(d)

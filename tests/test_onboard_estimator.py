@@ -1,6 +1,7 @@
 """The on-board filterpy estimator, fed the board's telemetry, against the emulator's truth."""
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -9,11 +10,14 @@ from firmware_sim.simulation import SimConfig, Simulation
 from onboard.estimator.estimator import Estimator
 from protocol.dialect import mavlink
 
+# `train` without its woods, for the GPS fault: RTK stays fixed up to it (tests/test_board_estimator.py).
+OPEN_WORLD = str(Path(__file__).parent / "worlds" / "open.json")
 
-def run(seconds, seed=1, faults=()):
+
+def run(seconds, seed=1, faults=(), world="train"):
     from firmware_sim.faults import parse_fault
 
-    sim = Simulation(SimConfig(world="train", seed=seed, drive="explore", on_collision="reset", lidar=False, camera=False,
+    sim = Simulation(SimConfig(world=world, seed=seed, drive="explore", on_collision="reset", lidar=False, camera=False,
                                faults=tuple(parse_fault(f) for f in faults)))
 
     def fresh_estimator():
@@ -73,7 +77,7 @@ def test_ten_minutes_accuracy():
 
 
 def test_gps_loss_and_stale_imu_are_reported():
-    est, rows = run(70, faults=("gps-loss:at=50,for=10",))
+    est, rows = run(70, faults=("gps-loss:at=50,for=10",), world=OPEN_WORLD)
     during = rows[(rows[:, 0] > 53) & (rows[:, 0] < 60)]
     assert not during[:, 4].any()  # it knows it is dead reckoning
     assert during[:, 1].max() < 1.0
