@@ -61,7 +61,7 @@ def test_labels_agree_with_the_truth(data, tmp_path):
     rep = json.loads((tmp_path / "rep" / "labels_report.json").read_text())
     agree = rep["agreement"]
     print("agreement", agree["non_obstacle_agreement"], "obstacle recall", agree["obstacle_recall"])
-    assert agree["non_obstacle_agreement"] >= 0.85  # 20,000 samples reach 0.9 (the slow test below)
+    assert agree["non_obstacle_agreement"] >= 0.85  # 20,000 samples reach 0.92 (`offroad collect --samples 20000`, then `offroad label`)
     assert agree["obstacle_recall"] >= 0.9 or agree["truth_obstacle_samples"] < 20
     assert rep["cluster_energy"] == sorted(rep["cluster_energy"])  # 0 is the smoothest
     assert (tmp_path / "rep" / "rms_vs_speed.png").stat().st_size > 10_000
