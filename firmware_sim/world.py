@@ -281,22 +281,29 @@ def _blob(rng, shape, res_m, n0, e0, north_min, east_min, radius_m, wobble=0.35)
     return mask
 
 
-# Sizes of single obstacles by kind: radius, height, crown radius (m).
-_SINGLE = {"tree": ((0.15, 0.3), (5, 10), (2.0, 3.5)), "bush": ((0.4, 0.9), (0.8, 1.6), None), "boulder": ((0.3, 0.7), (0.3, 0.9), None)}
+# Sizes of single obstacles by kind: radius, height, crown radius (m). The woods' trees have
+# their own sizes and draw order (in generate_world): changing either moves every world.
+_SINGLE = {"tree": ((0.15, 0.3), (5, 10), (2.0, 3.5)), "bush": ((0.4, 0.9), (0.8, 1.6), None),
+           "boulder": ((0.3, 0.7), (0.3, 0.9), None)}
+_MAX_PER_PATCH = 1000  # obstacles one stand or wood may ask for
+_EDGE_CLEAR_M = 1.0  # obstacle centres at least this far inside the world's edge
 
 
 def _single(rng, kind: str, north_m: float, east_m: float) -> Obstacle:
     rad, hgt, crown = _SINGLE[kind]
-    c = rng.uniform(*crown) if crown else 0.0
+    c = rng.uniform(*crown) if crown else 0.0  # drawn first: the order the layout stream has always had
     return Obstacle(kind, north_m, east_m, rng.uniform(*rad), rng.uniform(*hgt), c)
 
 
-def _count(rng, part: dict, part_name: str, key: str) -> int:
-    """A count drawn from an inclusive [min, max] range of the world file."""
+def _count_range(part: dict, part_name: str, key: str) -> tuple[int, int] | None:
+    """An optional inclusive [min, max] count of the world file, checked before any is drawn."""
+    if key not in part:
+        return None
     v = part[key]
-    if not (isinstance(v, list) and len(v) == 2 and all(isinstance(x, int) for x in v) and 0 <= v[0] <= v[1]):
-        raise WorldError(f"{part_name}.{key} must be [min, max], whole numbers with 0 <= min <= max; got {v!r}")
-    return int(rng.integers(v[0], v[1] + 1))
+    if not (isinstance(v, list) and len(v) == 2 and all(isinstance(x, int) and not isinstance(x, bool) for x in v)
+            and 0 <= v[0] <= v[1] <= _MAX_PER_PATCH):
+        raise WorldError(f"{part_name}.{key} must be [min, max], whole numbers with 0 <= min <= max <= {_MAX_PER_PATCH}; got {v!r}")
+    return v[0], v[1]
 
 
 def _spread(rng, kind: str, count: int, n0: float, e0: float, radius_m: float) -> list[Obstacle]:
@@ -396,21 +403,23 @@ def generate_world(spec: dict) -> World:
     grass = np.zeros(shape, dtype=bool)
     obstacles: list[Obstacle] = []
     g = spec.get("grass", {})
+    stand_rocks = _count_range(g, "grass", "boulders")
     for _ in range(int(g.get("count", 0))):
         rr = rng.uniform(*g.get("radius_m", [5, 10]))
         n0 = rng.uniform(north_min + rr, north_max - rr)
         e0 = rng.uniform(east_min + rr, east_max - rr)
         grass |= _blob(rng, shape, res, n0, e0, north_min, east_min, rr)
         # Rocks in the stand: the grass hides them from the ground camera, not from above.
-        if "boulders" in g:
-            obstacles += _spread(rng, "boulder", _count(rng, g, "grass", "boulders"), n0, e0, 0.8 * rr)
+        if stand_rocks:
+            obstacles += _spread(rng, "boulder", int(rng.integers(stand_rocks[0], stand_rocks[1] + 1)), n0, e0, 0.8 * rr)
 
     fo = spec.get("forests", {})
+    undergrowth = _count_range(fo, "forests", "undergrowth")
     for _ in range(int(fo.get("count", 0))):
         rr = rng.uniform(*fo.get("radius_m", [8, 14]))
         n0 = rng.uniform(north_min + rr, north_max - rr)
         e0 = rng.uniform(east_min + rr, east_max - rr)
-        for _ in range(int(rng.integers(*fo.get("trees", [8, 16])))):
+        for _ in range(int(rng.integers(*fo.get("trees", [8, 16])))):  # [min, max): numpy's, as it always was
             a = rng.uniform(0, 2 * np.pi)
             d = rr * math.sqrt(rng.uniform(0, 1))
             tree = Obstacle("tree", n0 + d * math.cos(a), e0 + d * math.sin(a), rng.uniform(0.15, 0.35), rng.uniform(6, 12), rng.uniform(2.5, 4.5))
@@ -419,16 +428,18 @@ def generate_world(spec: dict) -> World:
                 obstacles.append(tree)
         # Undergrowth: bushes and rocks under the crowns (on the trails too), which the aerial
         # image cannot show.
-        if "undergrowth" in fo:
-            obstacles += _spread(rng, "bush", _count(rng, fo, "forests", "undergrowth"), n0, e0, rr)
-            obstacles += _spread(rng, "boulder", _count(rng, fo, "forests", "undergrowth"), n0, e0, rr)
+        if undergrowth:
+            obstacles += _spread(rng, "bush", int(rng.integers(undergrowth[0], undergrowth[1] + 1)), n0, e0, rr)
+            obstacles += _spread(rng, "boulder", int(rng.integers(undergrowth[0], undergrowth[1] + 1)), n0, e0, rr)
     sc = spec.get("scatter", {})
     for kind, key in (("tree", "trees"), ("bush", "bushes"), ("boulder", "boulders")):
         for _ in range(int(sc.get(key, 0))):
             n0 = rng.uniform(north_min + 2, north_max - 2)
             e0 = rng.uniform(east_min + 2, east_max - 2)
             obstacles.append(_single(rng, kind, n0, e0))
-    obstacles = [o for o in obstacles if north_min + 1 < o.north_m < north_max - 1 and east_min + 1 < o.east_m < east_max - 1]
+    # Nothing spread from a stand or wood near the edge may stand in the fence.
+    m = _EDGE_CLEAR_M
+    obstacles = [o for o in obstacles if north_min + m < o.north_m < north_max - m and east_min + m < o.east_m < east_max - m]
     # Keep obstacles apart so there is always a way between them.
     kept: list[Obstacle] = []
     for o in obstacles:

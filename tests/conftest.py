@@ -1,3 +1,4 @@
+import json
 import os
 import shutil
 import socket
@@ -65,6 +66,20 @@ def offroad_in_process(capsys, *args: str) -> tuple[int, str, str]:
     code = main(list(args))
     out = capsys.readouterr()
     return code, out.out, out.err
+
+
+@pytest.fixture(scope="session")
+def woodless_world(tmp_path_factory) -> str:
+    """`train`'s recipe without its woods (and so another layout): RTK stays fixed all over, for
+    the tests that measure a GPS fault's effect against a clean fix (under the crowns the fix is
+    float, ~0.25 m, whatever an estimator does)."""
+    from firmware_sim.world import load_world
+
+    spec = json.loads(json.dumps(load_world("train").spec))
+    spec.update(name="open", forests={"count": 0}, scatter={**spec["scatter"], "trees": 0})
+    path = tmp_path_factory.mktemp("woodless") / "open.json"
+    path.write_text(json.dumps(spec))
+    return str(path)
 
 
 @pytest.fixture(scope="session")

@@ -3,17 +3,12 @@ the way anyone can: `offroad sim --tlog` then `offroad log estimator`."""
 
 import json
 import subprocess
-from pathlib import Path
 
 import pytest
 from conftest import offroad_cmd
 
 from protocol.tlog import read_tlog
 from tools.log.estimator import analyse
-
-# `train` without its woods: RTK stays fixed, so a fault's effect is measured against a clean fix
-# (under the crowns the fix is float, ~0.25 m, whatever the EKF does).
-OPEN_WORLD = str(Path(__file__).parent / "worlds" / "open.json")
 
 
 def sim_run(tmp_path, seconds, *faults, seed=1, world="train"):
@@ -42,16 +37,16 @@ def test_ten_minutes_of_exploration_rtk_fixed_accuracy(tmp_path, seconds):
     assert fixed["heading_rmse_deg"] <= 1.0
 
 
-def test_a_ten_metre_glitch_is_rejected(tmp_path):
-    tlog = sim_run(tmp_path, 100, "gps-glitch:at=60,for=3,north=10", world=OPEN_WORLD)
+def test_a_ten_metre_glitch_is_rejected(tmp_path, woodless_world):
+    tlog = sim_run(tmp_path, 100, "gps-glitch:at=60,for=3,north=10", world=woodless_world)
     w = analyse(str(tlog), [(60.0, 70.0)])["windows"][0]
     assert w["pos_max_m"] <= 0.2, w
     assert any("GPS position rejected (10" in t for t in texts(tlog))
     assert not any("reset onto GPS" in t for t in texts(tlog))
 
 
-def test_a_persistent_offset_is_recovered_from(tmp_path):
-    tlog = sim_run(tmp_path, 100, "gps-offset:at=60,north=3,east=-2", world=OPEN_WORLD)
+def test_a_persistent_offset_is_recovered_from(tmp_path, woodless_world):
+    tlog = sim_run(tmp_path, 100, "gps-offset:at=60,north=3,east=-2", world=woodless_world)
     before, rejecting, after = analyse(str(tlog), [(55.0, 60.0), (60.0, 64.0), (66.0, 75.0)])["windows"]
     assert before["vs_gps_last_s_median_m"] < 0.05
     assert rejecting["pos_max_m"] < 0.2  # first taken for a glitch...
@@ -59,8 +54,8 @@ def test_a_persistent_offset_is_recovered_from(tmp_path):
     assert any("reset onto GPS (3.6 m)" in t for t in texts(tlog))
 
 
-def test_gps_loss_degrades_gracefully(tmp_path):
-    tlog = sim_run(tmp_path, 110, "gps-loss:at=60,for=15")
+def test_gps_loss_degrades_gracefully(tmp_path, woodless_world):
+    tlog = sim_run(tmp_path, 110, "gps-loss:at=60,for=15", world=woodless_world)
     during, back = analyse(str(tlog), [(60.0, 75.0), (95.0, 110.0)])["windows"]
     assert during["pos_max_m"] < 1.0 and during["heading_max_deg"] < 5.0, during  # dead reckoning
     assert back["pos_max_m"] < 0.1, back  # and it converges again once RTK is back
@@ -75,6 +70,6 @@ def test_gps_loss_degrades_gracefully(tmp_path):
 
 @pytest.mark.parametrize("world", ["test"])
 def test_other_world_and_seed(tmp_path, world):
-    tlog = sim_run(tmp_path, 180, seed=5)
+    tlog = sim_run(tmp_path, 180, seed=5, world=world)
     fixed = analyse(str(tlog))["by_fix"]["rtk_fixed"]
     assert fixed["pos_rmse_m"] <= 0.05 and fixed["heading_rmse_deg"] <= 1.0

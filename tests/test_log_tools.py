@@ -147,7 +147,7 @@ def test_summary_of_exploration_drives_matches_the_log(drives):
         assert sum(v["count"] for w in s["telemetry"]["by_direction"].values() for v in w.values()) == meta["counts"]["telemetry"]
         # Distance from the odometer, against the emulator's own.
         assert s["distance_source"] == "WHEEL_DISTANCE"
-        assert s["distance_m"] == pytest.approx(s["truth"]["true_distance_m"], rel=0.05, abs=0.1)  # abs: WHEEL_DISTANCE comes at 10 Hz
+        assert s["distance_m"] == pytest.approx(s["truth"]["true_distance_m"], rel=0.05, abs=0.2)  # abs: one WHEEL_DISTANCE report (10 Hz at 2 m/s)
         assert s["steps"]["reasons"] == {"record_only": r["steps"]} and s["steps"]["brake_steps"] == 0
         # The board's alerts, counted straight from the log.
         log = DriveLog(d)

@@ -1,7 +1,6 @@
 """The on-board filterpy estimator, fed the board's telemetry, against the emulator's truth."""
 
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -9,9 +8,6 @@ import pytest
 from firmware_sim.simulation import SimConfig, Simulation
 from onboard.estimator.estimator import Estimator
 from protocol.dialect import mavlink
-
-# `train` without its woods, for the GPS fault: RTK stays fixed up to it (tests/test_board_estimator.py).
-OPEN_WORLD = str(Path(__file__).parent / "worlds" / "open.json")
 
 
 def run(seconds, seed=1, faults=(), world="train"):
@@ -76,8 +72,8 @@ def test_ten_minutes_accuracy():
     assert within / samples >= 0.99 and not any(c.disagreeing for c in est.all_checks)
 
 
-def test_gps_loss_and_stale_imu_are_reported():
-    est, rows = run(70, faults=("gps-loss:at=50,for=10",), world=OPEN_WORLD)
+def test_gps_loss_and_stale_imu_are_reported(woodless_world):
+    est, rows = run(70, faults=("gps-loss:at=50,for=10",), world=woodless_world)
     during = rows[(rows[:, 0] > 53) & (rows[:, 0] < 60)]
     assert not during[:, 4].any()  # it knows it is dead reckoning
     assert during[:, 1].max() < 1.0

@@ -227,3 +227,24 @@ def test_offroad_sim_writes_the_survey(tmp_path, capsys):
     assert len(rows) == len(load_world("test").landmarks) >= 4
     assert cv2.imread(str(out / SURVEY_IMAGE)) is not None
     assert sim_cli.main(["--world", "nowhere", "--write-survey", str(out)]) == 2
+
+
+def test_a_map_of_another_version_of_its_world_is_made_again(tmp_path, capsys):
+    from trainer.collect import ensure_map
+
+    spec = {"name": "field", "size_north_m": 40, "size_east_m": 40, "layout_seed": 5, "scatter": {"boulders": 3}}
+    world_file = tmp_path / "field.json"
+    world_file.write_text(json.dumps(spec))
+    folder = ensure_map(str(world_file), tmp_path / "map")
+    stamp = json.loads((folder / "world.json").read_text())
+    georef = (folder / "georef.json").read_text()
+    ensure_map(str(world_file), folder)  # the same world: kept
+    assert "making it again" not in capsys.readouterr().err
+    world_file.write_text(json.dumps({**spec, "layout_seed": 6}))  # the world file edited: its landmarks moved
+    ensure_map(str(world_file), folder)
+    assert "made of another version of world" in capsys.readouterr().err
+    assert json.loads((folder / "world.json").read_text())["world_digest"] != stamp["world_digest"]
+    assert (folder / "georef.json").read_text() != georef
+    (folder / "world.json").unlink()  # a map from before maps said what they were made of
+    ensure_map(str(world_file), folder)
+    assert "an unrecorded version of world" in capsys.readouterr().err and (folder / "world.json").exists()

@@ -70,7 +70,7 @@ def test_woods_have_trails_through_them_and_undergrowth_under_the_crowns():
     cut = trail & w.canopy & (w.terrain != OBSTACLE)
     assert cut.sum() > 1000  # a trail runs under the crowns (0.1 m cells)
     assert (w.terrain[cut] == 0).all()  # and stays smooth there
-    assert not (w.canopy & ~trail & (w.terrain == 0)).all()
+    assert all(w.contains(o.north_m, o.east_m, 1.0) for o in w.obstacles)  # none in the fence
     trees = [o for o in w.obstacles if o.kind == "tree"]  # all in the woods: no scatter here
     assert len(trees) > 40 and not any(trail[w.cell(o.north_m, o.east_m)] for o in trees)
     hidden_above = [o for o in w.obstacles if o.kind != "tree" and w.under_canopy(o.north_m, o.east_m)]
@@ -80,8 +80,11 @@ def test_woods_have_trails_through_them_and_undergrowth_under_the_crowns():
     woods = {k: v for k, v in spec["forests"].items() if k != "undergrowth"}
     plain = world_from_spec({**spec, "grass": {"count": 2, "radius_m": [6, 8]}, "forests": woods})
     assert {o.kind for o in plain.obstacles} == {"tree"}
-    with pytest.raises(WorldError, match=r"forests.undergrowth must be \[min, max\]"):
-        world_from_spec({**spec, "forests": {**woods, "undergrowth": 3}})
+    for part, bad in (("forests", {**woods, "undergrowth": 3}), ("forests", {**woods, "undergrowth": [True, 2]}),
+                      ("grass", {"count": 0, "boulders": [2, 1]}), ("grass", {"count": 1, "boulders": [0, 10**9]})):
+        key = "undergrowth" if part == "forests" else "boulders"
+        with pytest.raises(WorldError, match=rf"{part}.{key} must be \[min, max\]"):
+            world_from_spec({**spec, part: bad})
 
 
 def test_named_worlds_are_divided_into_grass_and_woods():

@@ -53,11 +53,29 @@ class CollectConfig:
     proximity_stop: bool = True  # the board brakes for an obstacle BoardParams.proximity_stop_m (1 m) ahead along its path
 
 
+def world_digest_of(world_name: str) -> str:
+    """What a world is (its file and what the generator makes of it), to tell whether maps and
+    drives were made of the same world."""
+    from firmware_sim.appearance import world_digest
+
+    return world_digest(load_world(world_name))
+
+
 def ensure_map(world_name: str, folder: Path) -> Path:
-    """The world's aerial survey, aligned from its landmarks, as the vehicle would have it."""
-    georef = folder / "georef.json"
+    """The world's aerial survey, aligned from its landmarks, as the vehicle would have it. A map
+    made of another version of the world (an edited world file, a changed generator), or one
+    that does not say what it was made of, is made again: its landmarks and obstacles moved."""
+    georef, stamp = folder / "georef.json", folder / "world.json"
+    digest = world_digest_of(world_name)
     if georef.exists():
-        return folder
+        try:
+            made_of = json.loads(stamp.read_text()).get("world_digest")
+        except (OSError, ValueError, AttributeError):
+            made_of = None
+        if made_of == digest:
+            return folder
+        print(f"{folder}: made of {'another version of' if made_of else 'an unrecorded version of'} world {world_name}: "
+              "making it again", file=sys.stderr)
     from firmware_sim.survey import write_survey
     from tools import align
 
@@ -66,6 +84,7 @@ def ensure_map(world_name: str, folder: Path) -> Path:
     code = align.main(["--image", written["image"], "--landmarks", written["landmarks"], "--out", str(folder)])
     if code != 0:
         raise RuntimeError(f"aligning the survey of {world_name} failed")
+    stamp.write_text(json.dumps({"world": world_name, "world_digest": digest}) + "\n")
     return folder
 
 

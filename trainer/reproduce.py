@@ -126,6 +126,7 @@ def check_data_source(src: Path, out: Path, prof: Profile, seed: int) -> dict:
     if missing:
         raise ValueError(f"--data-from {src}: its stages {', '.join(missing)} are not done: continue it first "
                          f"(offroad reproduce --out {src} --profile {before.get('name')})")
+    check_worlds(done["maps"], f"--data-from {src}", "collect this run's data anew (without --data-from)")
     keys = ("samples", "collect_workers", "collect_proximity_stop", "label_source")
     theirs = {"seed": collected.get("seed")} | {k: before.get(k) for k in keys}
     ours = {"seed": seed} | {k: getattr(prof, k) for k in keys}
@@ -133,6 +134,29 @@ def check_data_source(src: Path, out: Path, prof: Profile, seed: int) -> dict:
     if differ:
         raise ValueError(f"--data-from {src}: its data are not what this run would collect: " + ", ".join(differ))
     return {s: done[s] for s in DATA_STAGES}
+
+
+def world_digests() -> dict[str, str]:
+    from trainer.collect import world_digest_of
+
+    return {w: world_digest_of(w) for w in WORLDS}
+
+
+def check_worlds(maps_mark: dict, who: str, instead: str, unrecorded_ok: bool = False) -> None:
+    """Refuse a run whose maps and drives were made of other versions of the worlds than today's:
+    its models would be evaluated in worlds they were not collected in, against maps of other
+    landmarks. A mark from before worlds were recorded cannot be checked: refused where a run
+    would take it as its own data, said and let be where a run continues itself."""
+    was = maps_mark.get("worlds")
+    if was is None:
+        if not unrecorded_ok:
+            raise ValueError(f"{who}: its maps do not record which worlds they were made of (a run from before they did): {instead}")
+        print(f"[reproduce] {who}: its maps do not record which worlds they were made of (a run from before they did): "
+              "continuing without that check", flush=True)
+        return
+    changed = [w for w, d in world_digests().items() if was.get(w) != d]
+    if changed:
+        raise ValueError(f"{who}: made of other versions of the worlds {', '.join(changed)} than today's: {instead}")
 
 
 def take_data(out: Path, src: Path, entries: dict, st: Stage) -> None:
@@ -230,6 +254,8 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
             was, now = ("on", "off") if was_on else ("off", "on")
             raise ValueError(f"{out} holds a run collected with the proximity stop {was}: pass --proximity-stop {was} to "
                              f"continue it, or use another --out for --proximity-stop {now}")
+    if st.done("maps") and st.state["done"]["maps"].get("from") is None:
+        check_worlds(st.state["done"]["maps"], str(out), "use another --out", unrecorded_ok=True)
     if entries is not None:
         take_data(out, Path(data_from), entries, st)
     saved.write_text(json.dumps({"name": profile_name, **asdict(prof)}, indent=2) + "\n")
@@ -247,7 +273,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     if stage("maps"):
         for w in WORLDS:
             ensure_map(w, maps[w])
-        st.mark("maps")
+        st.mark("maps", {"worlds": world_digests()})
     if stage("collect"):
         if data.exists():
             shutil.rmtree(data)  # an interrupted collection starts over (it is the shortest stage)
