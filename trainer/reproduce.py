@@ -254,7 +254,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
             was, now = ("on", "off") if was_on else ("off", "on")
             raise ValueError(f"{out} holds a run collected with the proximity stop {was}: pass --proximity-stop {was} to "
                              f"continue it, or use another --out for --proximity-stop {now}")
-    if st.done("maps") and st.state["done"]["maps"].get("from") is None:
+    if st.done("maps"):  # its own maps, or those it took with --data-from (the mark is copied)
         check_worlds(st.state["done"]["maps"], str(out), "use another --out", unrecorded_ok=True)
     if entries is not None:
         take_data(out, Path(data_from), entries, st)
