@@ -1,7 +1,8 @@
-"""Shared helpers of the benchmarks: machine description and JSON output."""
+"""Shared helpers of the benchmarks: machine description, JSON output, training step times."""
 
 from __future__ import annotations
 
+import csv
 import json
 import os
 import platform
@@ -70,3 +71,11 @@ def pin_to_one_core(core: int | None = None) -> int | None:
     core = cores[0] if core is None else core
     os.sched_setaffinity(0, {core})
     return core
+
+
+def step_times(run_dir: Path, skip: int) -> tuple[list[float], list[float]]:
+    """Per optimiser step, the seconds waiting for data and computing, from a training's
+    metrics.csv (trainer/train.py), past its first `skip` steps (start-up)."""
+    with open(Path(run_dir) / "metrics.csv") as f:
+        rows = list(csv.DictReader(f))[skip:]
+    return [float(r["data_wait_s"]) for r in rows], [float(r["compute_s"]) for r in rows]

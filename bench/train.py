@@ -12,7 +12,6 @@ given): the fusion model at batch 32 with the data loader in the training proces
 from __future__ import annotations
 
 import argparse
-import csv
 import sys
 import tempfile
 from pathlib import Path
@@ -20,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import machine, write  # noqa: E402
+from common import machine, step_times, write  # noqa: E402
 
 
 def measure(data: str, run_dir: Path, steps: int, workers: int, variant: str) -> dict:
@@ -31,11 +30,9 @@ def measure(data: str, run_dir: Path, steps: int, workers: int, variant: str) ->
                        "--no-progress", "--no-tensorboard", "--no-auto-resume"])
     if code != 0:
         raise RuntimeError("training failed")
-    rows = list(csv.DictReader(open(run_dir / "metrics.csv")))[10:]  # past the first steps' warm-up
-    wait = np.array([float(r["data_wait_s"]) for r in rows])
-    comp = np.array([float(r["compute_s"]) for r in rows])
+    wait, comp = map(np.array, step_times(run_dir, 10))  # past the first steps' warm-up
     step = wait + comp
-    return {"num_workers": workers, "steps_timed": len(rows), "median_step_s": round(float(np.median(step)), 4),
+    return {"num_workers": workers, "steps_timed": len(step), "median_step_s": round(float(np.median(step)), 4),
             "samples_per_s": round(32 / float(np.median(step)), 1), "data_wait_share": round(float(wait.sum() / step.sum()), 4),
             "median_data_wait_s": round(float(np.median(wait)), 5)}
 

@@ -14,7 +14,6 @@ are left out (start-up). The profile estimates count steps only, not validations
 from __future__ import annotations
 
 import argparse
-import csv
 import os
 import subprocess
 import sys
@@ -25,7 +24,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import machine, write  # noqa: E402
+from common import machine, step_times, write  # noqa: E402
 
 VARIANTS = ("fusion", "ground", "air")
 
@@ -41,14 +40,16 @@ def dataset_name(data: str) -> dict:
     """The dataset's hash and size as trainer/dataset.py wrote them (dataset.json), where it did."""
     import json
 
-    f = Path(data) / "dataset.json"
+    from trainer.dataset import INFO
+
+    f = Path(data) / INFO
     info = json.loads(f.read_text()) if f.exists() else {}
     return {k: info[k] for k in ("dataset_hash", "train_windows", "val_windows") if k in info}
 
 
 def steps_per_s(run_dir: Path, skip: int) -> dict:
-    rows = list(csv.DictReader(open(run_dir / "metrics.csv")))[skip:]
-    step = np.array([float(r["data_wait_s"]) + float(r["compute_s"]) for r in rows])
+    wait, compute = step_times(run_dir, skip)
+    step = np.array(wait) + np.array(compute)
     if step.size == 0:
         raise RuntimeError(f"{run_dir}: no steps past the first {skip}")
     return {"steps_timed": int(step.size), "median_step_s": round(float(np.median(step)), 4),

@@ -306,6 +306,10 @@ def _count_range(part: dict, part_name: str, key: str) -> tuple[int, int] | None
     return v[0], v[1]
 
 
+def _draw_count(rng, lo_hi: tuple[int, int]) -> int:
+    return int(rng.integers(lo_hi[0], lo_hi[1] + 1))
+
+
 def _spread(rng, kind: str, count: int, n0: float, e0: float, radius_m: float) -> list[Obstacle]:
     """`count` single obstacles spread uniformly over a disc."""
     out = []
@@ -411,7 +415,7 @@ def generate_world(spec: dict) -> World:
         grass |= _blob(rng, shape, res, n0, e0, north_min, east_min, rr)
         # Rocks in the stand: the grass hides them from the ground camera, not from above.
         if stand_rocks:
-            obstacles += _spread(rng, "boulder", int(rng.integers(stand_rocks[0], stand_rocks[1] + 1)), n0, e0, 0.8 * rr)
+            obstacles += _spread(rng, "boulder", _draw_count(rng, stand_rocks), n0, e0, 0.8 * rr)
 
     fo = spec.get("forests", {})
     undergrowth = _count_range(fo, "forests", "undergrowth")
@@ -429,8 +433,8 @@ def generate_world(spec: dict) -> World:
         # Undergrowth: bushes and rocks under the crowns (on the trails too), which the aerial
         # image cannot show.
         if undergrowth:
-            obstacles += _spread(rng, "bush", int(rng.integers(undergrowth[0], undergrowth[1] + 1)), n0, e0, rr)
-            obstacles += _spread(rng, "boulder", int(rng.integers(undergrowth[0], undergrowth[1] + 1)), n0, e0, rr)
+            obstacles += _spread(rng, "bush", _draw_count(rng, undergrowth), n0, e0, rr)
+            obstacles += _spread(rng, "boulder", _draw_count(rng, undergrowth), n0, e0, rr)
     sc = spec.get("scatter", {})
     for kind, key in (("tree", "trees"), ("bush", "bushes"), ("boulder", "boulders")):
         for _ in range(int(sc.get(key, 0))):

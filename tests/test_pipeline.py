@@ -155,16 +155,16 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     # refused, continued or taken; one from before the maps recorded their worlds is continued
     # with a warning, and not taken.
     state_file = (out / "state.json").read_text()
-    marks = json.loads(state_file)
-    assert set(marks["done"]["maps"]["worlds"]) == {"train", "test"}
-    marks["done"]["maps"]["worlds"]["test"] = "another"
-    (out / "state.json").write_text(json.dumps(marks))
+    tampered = json.loads(state_file)
+    assert set(tampered["done"]["maps"]["worlds"]) == {"train", "test"}
+    tampered["done"]["maps"]["worlds"]["test"] = "another"
+    (out / "state.json").write_text(json.dumps(tampered))
     with pytest.raises(ValueError, match="other versions of the worlds test than today's: use another --out"):
         reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5)
     with pytest.raises(ValueError, match="other versions of the worlds test than today's: collect this run's data anew"):
         reproduce(tmp_path / "fourth", "smoke", data_from=out)
-    del marks["done"]["maps"]["worlds"]
-    (out / "state.json").write_text(json.dumps(marks))
+    del tampered["done"]["maps"]["worlds"]
+    (out / "state.json").write_text(json.dumps(tampered))
     with pytest.raises(ValueError, match="do not record which worlds"):
         reproduce(tmp_path / "fourth", "smoke", data_from=out)
     capfd.readouterr()
