@@ -67,7 +67,7 @@ class World:
     north_min_m: float
     east_min_m: float
     terrain: np.ndarray  # uint8 class per cell
-    roughness: np.ndarray  # float32 road roughness coefficient per cell (1e-6 m^3)
+    roughness: np.ndarray  # float32 road roughness per cell, in units of SuspensionParams.roughness_unit_m3 (4e-6 m^3)
     grass: np.ndarray  # bool: tall grass
     canopy: np.ndarray  # bool: tree crowns overhead
     obstacles: list[Obstacle]
