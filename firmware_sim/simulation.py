@@ -179,7 +179,7 @@ class Simulation:
             return None
         o = self.world.obstacles[s.collided_with] if s.collided_with >= 0 else None
         n, e = (o.north_m, o.east_m) if o is not None else self.vehicle.centre()  # off the map: its nearest cell
-        return "canopy" if self.world.under_canopy(n, e) else "grass" if self.world.in_grass(n, e) else "open"
+        return self.world.place(n, e)
 
     def true_class(self) -> int:
         if self.vehicle.s.collided:

@@ -143,6 +143,11 @@ class World:
         i, j = self.cell(north_m, east_m)
         return bool(self.canopy[i, j])
 
+    def place(self, north_m: float, east_m: float) -> str:
+        """Which view is blind here: "canopy" (under a crown, hidden from the aerial image; it wins
+        where a crown overhangs grass), "grass" (in tall grass, hidden from the ground camera), or "open"."""
+        return "canopy" if self.under_canopy(north_m, east_m) else "grass" if self.in_grass(north_m, east_m) else "open"
+
     def obstacles_near(self, north_m: float, east_m: float) -> tuple[tuple[int, float, float, float], ...]:
         """(index, north, east, radius) of obstacles that may touch a vehicle whose reference point is here."""
         return self._buckets.get((int(math.floor(north_m / _BUCKET_M)), int(math.floor(east_m / _BUCKET_M))), ())

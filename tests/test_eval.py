@@ -11,6 +11,7 @@ import pytest
 from conftest import offroad_cmd, offroad_in_process
 
 from firmware_sim.simulation import SimConfig, Simulation
+from firmware_sim.world import load_world
 from tools.log.summary import episode_return
 
 
@@ -20,6 +21,7 @@ def run(*args, timeout=900):
 
 def test_random_and_model_episodes_and_their_returns_from_the_logs(tmp_path, model_and_map):
     model, _ = model_and_map
+    world = load_world("test")
     for name, who in (("random", ["--policy", "random"]), ("model", ["--model", str(model), "--k", "64"])):
         out = run("eval", *who, "--world", "test", "--episodes", "2", "--episode-s", "10", "--json", str(tmp_path / f"{name}.json"),
                   "--plots", str(tmp_path / "plots"))
@@ -30,11 +32,16 @@ def test_random_and_model_episodes_and_their_returns_from_the_logs(tmp_path, mod
         assert sum(kinds.values()) == res["totals"]["collisions"] and set(kinds) <= {"tree", "bush", "boulder", "edge"}
         places = res["totals"]["collisions_where"]
         assert sum(places.values()) == res["totals"]["collisions"] and set(places) <= {"canopy", "grass", "open"}
+        shares = res["totals"]["place_shares"]
+        assert set(shares) == {"canopy", "grass", "open"} and sum(shares.values()) == pytest.approx(1.0, abs=1e-3)
         for ep in res["episodes"]:
             assert ep["engaged"] and 0 < ep["steps"] <= 60
             assert ep["steps"] == 60 or ep["collided"]
             assert (ep["collided_with"] is None) == (not ep["collided"]) == (ep["collided_where"] is None)
             assert ep["collided_with"] != "tree" or ep["collided_where"] == "canopy"  # a trunk stands under its crown
+            assert sum(ep["place_steps"].values()) == ep["steps"]
+            assert ep["place_steps"]["canopy"] == sum(world.under_canopy(n, e) for n, e, _ in ep["track"])
+            assert ep["place_steps"]["grass"] == sum(world.in_grass(n, e) and not world.under_canopy(n, e) for n, e, _ in ep["track"])
             again = episode_return(ep["log"], 4)
             assert again["return"] == ep["return"] and again["steps_counted"] == ep["steps"], (again, ep["return"], ep["steps"])
     # two processes share the episodes out and give the same ones (each is seeded and in lockstep)

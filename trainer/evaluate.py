@@ -146,6 +146,15 @@ def _planner(cfg: EvalConfig, threads: int, seed: int):
     return Planner(s, PlannerConfig(k=cfg.k, sampler=cfg.sampler, seed=seed, class_costs=cfg.class_costs)), s.info.image_inputs
 
 
+PLACES = ("canopy", "grass", "open")  # World.place: which view is blind where the vehicle stands
+
+
+def place_steps(world, track) -> dict[str, int]:
+    """Steps of an episode's track under canopy, in tall grass and in the open."""
+    counts = Counter(world.place(n, e) for n, e, _ in track)
+    return {k: int(counts[k]) for k in PLACES}
+
+
 def run_episode(cfg: EvalConfig, episode: int, planner, inputs, amap, world) -> dict:
     seed = cfg.seed * 100_000 + episode
     board = BoardParams()
@@ -202,6 +211,7 @@ def run_episode(cfg: EvalConfig, episode: int, planner, inputs, amap, world) -> 
         "collided_where": collided_where, "distance_m": round(distance, 2),
         "class_steps": {CLASS_NAMES[i]: int(counts[i]) for i in range(c)},
         "class_shares": {CLASS_NAMES[i]: round(float(shares[i]), 4) for i in range(c)},
+        "place_steps": place_steps(world, track),
         "wall_s": round(time.perf_counter() - t0, 2), "track": track,
         "log": str(Path(cfg.logs_dir) / f"ep{episode:04d}") if cfg.logs_dir else None,
     }
@@ -266,6 +276,7 @@ def totals(episodes: list[dict], max_steps: int = 720) -> dict:
     returns = np.array([e["return"] for e in episodes], dtype=float)
     steps = sum(e["steps"] for e in episodes)
     class_steps = {c: sum(e["class_steps"][c] for e in episodes) for c in CLASS_NAMES}
+    places = {k: sum(e["place_steps"][k] for e in episodes) for k in PLACES} if all("place_steps" in e for e in episodes) else None
     return {
         "episodes": len(episodes),
         "return_mean": round(float(returns.mean()), 1),
@@ -277,6 +288,8 @@ def totals(episodes: list[dict], max_steps: int = 720) -> dict:
         "collisions_with": dict(sorted(Counter(e["collided_with"] for e in episodes if e.get("collided_with")).items())),
         # where it stood: under canopy (hidden from the aerial image), in tall grass (from the camera), in the open
         "collisions_where": dict(sorted(Counter(e["collided_where"] for e in episodes if e.get("collided_where")).items())),
+        # where it drove, as a share of steps (None for episodes from before it was kept)
+        "place_shares": {k: round(places[k] / max(1, steps), 4) for k in PLACES} if places is not None else None,
         "distance_m_mean": round(float(np.mean([e["distance_m"] for e in episodes])), 1),
         "steps": int(steps),
         "not_engaged": int(sum(not e["engaged"] for e in episodes)),
@@ -407,7 +420,7 @@ def main(argv: list[str] | None = None) -> int:
         plot_shares({result["model"]["variant"]: result}, p / f"shares-{result['model']['variant']}-{cfg.world}.png")
     t = result["totals"]
     print(json.dumps({"variant": result["model"]["variant"], "world": cfg.world, **{k: t[k] for k in
-                      ("episodes", "return_mean", "return_std", "class_shares", "collisions", "distance_m_mean")}}))
+                      ("episodes", "return_mean", "return_std", "class_shares", "place_shares", "collisions", "distance_m_mean")}}))
     return 0 if math.isfinite(t["return_mean"]) else 1
 
 

@@ -35,7 +35,7 @@ from pathlib import Path
 
 import numpy as np
 
-from firmware_sim.world import CLASS_NAMES
+from firmware_sim.world import CLASS_NAMES, load_world
 from onboard.recorder.drivelog import find_drives, write_json_atomic
 
 VARIANTS = ("fusion", "ground", "air")
@@ -66,7 +66,8 @@ PROFILES = {
     # 30+ episodes of up to two minutes per model and world.
     # View dropout: fusion 80.7% mean validation accuracy at 75,000 samples, 77.9% without. The
     # mirror: 81.1 / 79.3 / 79.7% for fusion / ground / air, against 80.7 / 78.2 / 78.5% without
-    # (docs/results/paper, paper-no-mirror). End to end on 2 cores: 2 h 27 min.
+    # (docs/results/paper-old-worlds, paper-no-mirror: the worlds before woods and grass sections).
+    # End to end on 2 cores: 2 h 27 min then, about 2 h 42 min on today's worlds (docs/results/paper).
     "paper": Profile(samples=75_000, train_steps=28_000, eval_every=2_000, episodes=30, episode_s=120.0, k=1024, parity_windows=1000,
                      view_dropout=0.3, mirror=0.5),
     # Everything scaled down to fit 45 minutes on 2 cores: measured 41 minutes on the worlds with
@@ -409,10 +410,19 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from trainer.evaluate import PAPER_TABLE_I, PAPER_TEST_SHARES, plot_shares
+    from trainer.evaluate import PAPER_TABLE_I, PAPER_TEST_SHARES, place_steps, plot_shares, totals
     from trainer.train import BLINDED_SUBSETS, exported_evaluation
 
     results = {(p, w): json.loads((out / "eval" / f"{p}-{w}.json").read_text()) for p in POLICIES for w in WORLDS}
+    for w in WORLDS:  # evaluations from before episodes kept where they drove: from their tracks
+        world = None
+        for p in POLICIES:
+            r = results[(p, w)]
+            if r["totals"].get("place_shares") is None:
+                world = world or load_world(w)
+                for e in r["episodes"]:
+                    e.setdefault("place_steps", place_steps(world, e["track"]))
+                r["totals"] = totals(r["episodes"], r["totals"]["max_return_per_episode"] // (len(CLASS_NAMES) - 1))
     acc = {v: exported_evaluation(out / "runs" / v) for v in VARIANTS}
     base = _label_baselines(out)
     majority = base["majority"]
@@ -469,16 +479,19 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     max_ret = results[("fusion", "test")]["totals"]["max_return_per_episode"]
     lines += [f"(The most an episode can return is {max_ret}: {prof.episode_s:g} s at 6 Hz, 3 per step.)", ""]
     lines += ["## Terrain traversed on policy (% of steps)", "",
-              "| world | policy | smooth | medium | rough | obstacle | collisions | under canopy / in grass / in the open | distance (m) |",
-              "|---|---|---|---|---|---|---|---|---|"]
+              "| world | policy | smooth | medium | rough | obstacle | steps under canopy / in grass | collisions | "
+              "under canopy / in grass / in the open | distance (m) |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
     for w in WORLDS:
         for p in POLICIES:
             t = results[(p, w)]["totals"]
             s = t["class_shares"]
             where = t.get("collisions_where")  # evaluations before it was kept: not known
             places = " / ".join(str(where.get(k, 0)) for k in ("canopy", "grass", "open")) if where is not None else ""
+            ps = t["place_shares"]
             lines.append(f"| {w} | {p} | {100 * s['smooth']:.1f} | {100 * s['medium']:.1f} | {100 * s['rough']:.2f} | {100 * s['obstacle']:.2f} | "
-                         f"{t['collisions']}/{t['episodes']} | {places} | {t['distance_m_mean']:.0f} |")
+                         f"{100 * ps['canopy']:.1f} / {100 * ps['grass']:.1f} | {t['collisions']}/{t['episodes']} | {places} | "
+                         f"{t['distance_m_mean']:.0f} |")
     fs, gs = results[("fusion", "test")]["totals"]["class_shares"], results[("ground", "test")]["totals"]["class_shares"]
     ratio = gs["rough"] / fs["rough"] if fs["rough"] > 0 else float("inf")
     lines += ["", f"Test world: fusion keeps {100 * fs['smooth']:.1f}% of steps on smooth terrain (paper {100 * PAPER_TEST_SHARES['fusion_smooth']:.0f}%), "
@@ -522,6 +535,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     path.write_text("\n".join(lines) + "\n")
     summary = {"profile": profile_name, "table_i": {w: {p: results[(p, w)]["totals"]["return_mean"] for p in POLICIES} for w in WORLDS},
                "test_shares": {p: results[(p, "test")]["totals"]["class_shares"] for p in POLICIES},
+               "place_shares": {w: {p: results[(p, w)]["totals"]["place_shares"] for p in POLICIES} for w in WORLDS},
                "horizon_accuracy": {v: acc[v]["horizon_accuracy"] for v in VARIANTS},
                "turn_horizon_accuracy": {v: acc[v].get("turn_horizon_accuracy") for v in VARIANTS},
                "class_recall": {v: acc[v].get("class_recall") for v in VARIANTS},
