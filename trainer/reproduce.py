@@ -35,7 +35,7 @@ from pathlib import Path
 
 import numpy as np
 
-from firmware_sim.world import CLASS_NAMES, load_world
+from firmware_sim.world import CLASS_NAMES
 from onboard.recorder.drivelog import find_drives, write_json_atomic
 
 VARIANTS = ("fusion", "ground", "air")
@@ -410,19 +410,10 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from trainer.evaluate import PAPER_TABLE_I, PAPER_TEST_SHARES, place_steps, plot_shares, totals
+    from trainer.evaluate import PAPER_TABLE_I, PAPER_TEST_SHARES, plot_shares
     from trainer.train import BLINDED_SUBSETS, exported_evaluation
 
     results = {(p, w): json.loads((out / "eval" / f"{p}-{w}.json").read_text()) for p in POLICIES for w in WORLDS}
-    for w in WORLDS:  # evaluations from before episodes kept where they drove: from their tracks
-        world = None
-        for p in POLICIES:
-            r = results[(p, w)]
-            if r["totals"].get("place_shares") is None:
-                world = world or load_world(w)
-                for e in r["episodes"]:
-                    e.setdefault("place_steps", place_steps(world, e["track"]))
-                r["totals"] = totals(r["episodes"], r["totals"]["max_return_per_episode"] // (len(CLASS_NAMES) - 1))
     acc = {v: exported_evaluation(out / "runs" / v) for v in VARIANTS}
     base = _label_baselines(out)
     majority = base["majority"]
@@ -488,9 +479,10 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
             s = t["class_shares"]
             where = t.get("collisions_where")  # evaluations before it was kept: not known
             places = " / ".join(str(where.get(k, 0)) for k in ("canopy", "grass", "open")) if where is not None else ""
-            ps = t["place_shares"]
+            ps = t.get("place_shares")  # evaluations before it was kept: not known
+            driven = f"{100 * ps['canopy']:.1f} / {100 * ps['grass']:.1f}" if ps else ""
             lines.append(f"| {w} | {p} | {100 * s['smooth']:.1f} | {100 * s['medium']:.1f} | {100 * s['rough']:.2f} | {100 * s['obstacle']:.2f} | "
-                         f"{100 * ps['canopy']:.1f} / {100 * ps['grass']:.1f} | {t['collisions']}/{t['episodes']} | {places} | "
+                         f"{driven} | {t['collisions']}/{t['episodes']} | {places} | "
                          f"{t['distance_m_mean']:.0f} |")
     fs, gs = results[("fusion", "test")]["totals"]["class_shares"], results[("ground", "test")]["totals"]["class_shares"]
     ratio = gs["rough"] / fs["rough"] if fs["rough"] > 0 else float("inf")
@@ -535,7 +527,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     path.write_text("\n".join(lines) + "\n")
     summary = {"profile": profile_name, "table_i": {w: {p: results[(p, w)]["totals"]["return_mean"] for p in POLICIES} for w in WORLDS},
                "test_shares": {p: results[(p, "test")]["totals"]["class_shares"] for p in POLICIES},
-               "place_shares": {w: {p: results[(p, w)]["totals"]["place_shares"] for p in POLICIES} for w in WORLDS},
+               "place_shares": {w: {p: results[(p, w)]["totals"].get("place_shares") for p in POLICIES} for w in WORLDS},
                "horizon_accuracy": {v: acc[v]["horizon_accuracy"] for v in VARIANTS},
                "turn_horizon_accuracy": {v: acc[v].get("turn_horizon_accuracy") for v in VARIANTS},
                "class_recall": {v: acc[v].get("class_recall") for v in VARIANTS},
