@@ -77,6 +77,17 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     assert r.returncode == 0, r.stderr[-3000:]
     assert "[reproduce] train-fusion: done already" in r.stdout and "[reproduce] eval-random-test ..." in r.stdout
     assert "[reproduce] eval-fusion-test: done already" in r.stdout and (out / "report.md").exists()
+    # --redo-eval evaluates every model again, the evaluations before kept beside; episodes are seeded and in lockstep
+    capfd.readouterr()
+    reproduce(out, "smoke", redo_eval=True, class_weights="1,1,1,2", mirror=0.5, torch_threads=threads)
+    said = capfd.readouterr().out
+    assert "[reproduce] train-fusion: done already" in said and all(f"[reproduce] eval-{p}-{w} ..." in said
+                                                                    for p in ("fusion", "random") for w in ("train", "test"))
+    (before,) = out.glob("eval-before-*")
+    assert len(list(before.glob("*.json"))) == 8  # 4 policies x 2 worlds
+    for f in before.glob("*.json"):
+        was, now = (json.loads(g.read_text())["episodes"] for g in (f, out / "eval" / f.name))
+        assert [(e["return"], e["track"]) for e in was] == [(e["return"], e["track"]) for e in now], f.name
     # one of two trainings at once fails (its run folder holds another variant's newer checkpoint):
     # the other's mark is kept, the error names the one that failed, and a rerun resumes it from
     # its last checkpoint of its own, on the threads it started on, to the weights it had

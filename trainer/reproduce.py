@@ -102,6 +102,11 @@ class Stage:
         self.state["done"][name] = {"at_unix_s": time.time(), **(info or {})}
         write_json_atomic(self.state_path, self.state)
 
+    def forget(self, names: list[str]) -> None:
+        for name in names:
+            self.state["done"].pop(name, None)
+        write_json_atomic(self.state_path, self.state)
+
 
 def saved_profile(path: Path) -> dict:
     """A run's profile.json, with Profile's defaults for the fields it lacks: a run from before an
@@ -209,7 +214,7 @@ def _train(argv: list[str]) -> int:
 def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | None = None, class_weights: str | None = None,
               collect_proximity_stop: bool | None = None, mirror: float | None = None, view_dropout: float | None = None,
               data_from: Path | None = None, train_jobs: int | None = None, device: str = "cpu",
-              torch_threads: int | None = None) -> Path:
+              torch_threads: int | None = None, redo_eval: bool = False) -> Path:
     from trainer.collect import CollectConfig, collect, ensure_map
     from trainer.dataset import open_dataset
     from trainer.label import LabelConfig, label_drives
@@ -339,6 +344,12 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
             st.mark(name)
     from trainer.evaluate import EvalConfig, evaluate, plot_trajectories
 
+    evals = [f"eval-{p}-{w}" for w in WORLDS for p in POLICIES]
+    if redo_eval and any(st.done(n) for n in evals):  # after a change to the evaluation: nothing of the old one lost
+        kept = out / f"eval-before-{int(time.time())}"
+        (out / "eval").rename(kept)
+        st.forget(evals + ["report"])
+        print(f"[reproduce] evaluating again; the evaluations before are in {kept}", flush=True)
     (out / "eval").mkdir(exist_ok=True)
     for w in WORLDS:
         for p in POLICIES:
@@ -562,6 +573,8 @@ def main(argv: list[str] | None = None) -> int:
                     help=f"models trained at once, the cores shared between them [one per core, up to 3: {default_train_jobs()} here]")
     ap.add_argument("--torch-threads", type=int, default=None, metavar="N",
                     help="torch threads per training [the CPUs divided by --train-jobs]; the weights depend on it (docs/training.md)")
+    ap.add_argument("--redo-eval", action="store_true",
+                    help="evaluate the models again (after a change to the evaluation); the evaluations before are kept in eval-before-TIME/")
     ap.add_argument("--device", default="cpu",
                     help="where the models train: cpu, cuda, cuda:N or auto (offroad train --device) [cpu]")
     args = ap.parse_args(argv)
@@ -579,7 +592,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         stop = None if args.proximity_stop is None else args.proximity_stop == "on"
         report = reproduce(out, args.profile, args.seed, args.labels, args.class_weights, stop, args.mirror, args.view_dropout,
-                           args.data_from and Path(args.data_from), args.train_jobs, args.device, args.torch_threads)
+                           args.data_from and Path(args.data_from), args.train_jobs, args.device, args.torch_threads,
+                           args.redo_eval)
     except (ValueError, RuntimeError) as e:
         print(f"offroad reproduce: {e}", file=sys.stderr)
         return 2
