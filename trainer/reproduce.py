@@ -347,7 +347,8 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     evals = [f"eval-{p}-{w}" for w in WORLDS for p in POLICIES]
     if redo_eval and any(st.done(n) for n in evals):  # after a change to the evaluation: nothing of the old one lost
         kept = out / f"eval-before-{int(time.time())}"
-        (out / "eval").rename(kept)
+        if (out / "eval").exists():
+            (out / "eval").rename(kept)
         st.forget(evals + ["report"])
         print(f"[reproduce] evaluating again; the evaluations before are in {kept}", flush=True)
     (out / "eval").mkdir(exist_ok=True)
