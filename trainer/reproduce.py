@@ -350,7 +350,8 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
         if (out / "eval").exists():
             (out / "eval").rename(kept)
         st.forget(evals + ["report"])
-        print(f"[reproduce] evaluating again; the evaluations before are in {kept}", flush=True)
+        print("[reproduce] evaluating again; " + (f"the evaluations before are in {kept}" if kept.exists() else "no evaluations were left"),
+              flush=True)
     (out / "eval").mkdir(exist_ok=True)
     for w in WORLDS:
         for p in POLICIES:
