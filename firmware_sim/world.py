@@ -146,7 +146,8 @@ class World:
     def place(self, north_m: float, east_m: float) -> str:
         """Which view is blind here: "canopy" (under a crown, hidden from the aerial image; it wins
         where a crown overhangs grass), "grass" (in tall grass, hidden from the ground camera), or "open"."""
-        return "canopy" if self.under_canopy(north_m, east_m) else "grass" if self.in_grass(north_m, east_m) else "open"
+        i, j = self.cell(north_m, east_m)
+        return "canopy" if self.canopy[i, j] else "grass" if self.grass[i, j] else "open"
 
     def obstacles_near(self, north_m: float, east_m: float) -> tuple[tuple[int, float, float, float], ...]:
         """(index, north, east, radius) of obstacles that may touch a vehicle whose reference point is here."""

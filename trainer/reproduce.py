@@ -423,7 +423,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from trainer.evaluate import PAPER_TABLE_I, PAPER_TEST_SHARES, plot_shares
+    from trainer.evaluate import PAPER_TABLE_I, PAPER_TEST_SHARES, PLACES, plot_shares
     from trainer.train import BLINDED_SUBSETS, exported_evaluation
 
     results = {(p, w): json.loads((out / "eval" / f"{p}-{w}.json").read_text()) for p in POLICIES for w in WORLDS}
@@ -491,7 +491,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
             t = results[(p, w)]["totals"]
             s = t["class_shares"]
             where = t.get("collisions_where")  # evaluations before it was kept: not known
-            places = " / ".join(str(where.get(k, 0)) for k in ("canopy", "grass", "open")) if where is not None else ""
+            places = " / ".join(str(where.get(k, 0)) for k in PLACES) if where is not None else ""
             ps = t.get("place_shares")  # evaluations before it was kept: not known
             driven = f"{100 * ps['canopy']:.1f} / {100 * ps['grass']:.1f}" if ps else ""
             lines.append(f"| {w} | {p} | {100 * s['smooth']:.1f} | {100 * s['medium']:.1f} | {100 * s['rough']:.2f} | {100 * s['obstacle']:.2f} | "
