@@ -181,6 +181,23 @@ class Simulation:
         n, e = (o.north_m, o.east_m) if o is not None else self.vehicle.centre()  # off the map: its nearest cell
         return self.world.place(n, e)
 
+    def collided_bearing_deg(self) -> float | None:
+        """Where the contact was, seen from the vehicle: the bearing (degrees, right positive,
+        -180..180) from its heading to the obstacle's centre, or to the nearest side of the
+        world's fence, from the footprint's centre. None if nothing."""
+        s = self.vehicle.s
+        if not s.collided:
+            return None
+        n, e = self.vehicle.centre()
+        if s.collided_with >= 0:
+            o = self.world.obstacles[s.collided_with]
+            to = math.atan2(o.east_m - e, o.north_m - n)
+        else:
+            w = self.world
+            sides = {0.0: w.north_max_m - n, math.pi: n - w.north_min_m, math.pi / 2: w.east_max_m - e, -math.pi / 2: e - w.east_min_m}
+            to = min(sides, key=sides.get)
+        return round(math.degrees(math.remainder(to - s.yaw_rad, 2 * math.pi)), 1)
+
     def true_class(self) -> int:
         if self.vehicle.s.collided:
             return 3

@@ -4,6 +4,7 @@ refusals before any work (the evaluation issue's points 4 and 5)."""
 from __future__ import annotations
 
 import json
+import math
 import subprocess
 import time
 
@@ -32,12 +33,13 @@ def test_random_and_model_episodes_and_their_returns_from_the_logs(tmp_path, mod
         assert sum(kinds.values()) == res["totals"]["collisions"] and set(kinds) <= {"tree", "bush", "boulder", "edge"}
         places = res["totals"]["collisions_where"]
         assert sum(places.values()) == res["totals"]["collisions"] and set(places) <= {"canopy", "grass", "open"}
+        assert sum(res["totals"]["collisions_ahead_side"].values()) == res["totals"]["collisions"]
         shares = res["totals"]["place_shares"]
         assert set(shares) == {"canopy", "grass", "open"} and sum(shares.values()) == pytest.approx(1.0, abs=1e-3)
         for ep in res["episodes"]:
             assert ep["engaged"] and 0 < ep["steps"] <= 60
             assert ep["steps"] == 60 or ep["collided"]
-            assert (ep["collided_with"] is None) == (not ep["collided"]) == (ep["collided_where"] is None)
+            assert (ep["collided_with"] is None) == (not ep["collided"]) == (ep["collided_where"] is None) == (ep["collided_bearing_deg"] is None)
             assert ep["collided_with"] != "tree" or ep["collided_where"] == "canopy"  # a trunk stands under its crown
             assert sum(ep["place_steps"].values()) == ep["steps"]
             assert ep["place_steps"]["canopy"] == sum(world.under_canopy(n, e) for n, e, _ in ep["track"])
@@ -98,3 +100,20 @@ def test_a_collision_says_which_view_hid_what_it_ran_into():
     s.collided_with = -2  # the fence: where the vehicle stands
     n, e = sim.vehicle.centre()
     assert sim.collided_where() == ("canopy" if w.under_canopy(n, e) else "grass" if w.in_grass(n, e) else "open")
+
+
+def test_a_collision_says_where_round_the_vehicle_the_contact_was():
+    sim = Simulation(SimConfig(world="train", seed=0, lidar=False, camera=False))
+    w, s = sim.world, sim.vehicle.s
+    assert sim.collided_bearing_deg() is None  # nothing hit yet
+    s.collided, s.collided_with = True, 0
+    o = w.obstacles[0]
+    off = sim.vehicle.p.centre_offset_m
+    for yaw_deg, bearing in ((0, 90.0), (90, 0.0), (180, -90.0), (-90, 180.0)):  # the obstacle 1 m east of the footprint's centre
+        s.yaw_rad = math.radians(yaw_deg)
+        s.north_m, s.east_m = o.north_m - off * math.cos(s.yaw_rad), o.east_m - 1.0 - off * math.sin(s.yaw_rad)
+        got = sim.collided_bearing_deg()
+        assert (abs(got) if bearing == 180.0 else got) == pytest.approx(bearing, abs=0.2), (yaw_deg, got)
+    s.collided_with = -2  # the fence: the nearest side, here the north one, to the left of a vehicle heading east
+    s.north_m, s.east_m, s.yaw_rad = w.north_max_m - 0.5, 0.0, math.pi / 2
+    assert sim.collided_bearing_deg() == pytest.approx(-90.0, abs=0.1)

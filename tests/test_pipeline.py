@@ -36,9 +36,10 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     assert all(marks[f"train-{v}"]["torch_threads"] == threads and marks[f"train-{v}"]["device"] == "cpu" for v in ("fusion", "ground", "air"))
     assert "Trained on cpu, " in report
     line = next(ln for ln in report.splitlines() if ln.startswith("| test | fusion | "))  # where the collisions stood
-    driven, collisions, places = line.split(" | ")[6:9]
+    driven, collisions, places, sides = line.split(" | ")[6:10]
     assert 0 <= sum(map(float, driven.split(" / "))) <= 100, line  # % of steps under canopy / in grass
     assert sum(map(int, places.split(" / "))) == int(collisions.split("/")[0]), line
+    assert sum(map(int, sides.split(" / "))) == int(collisions.split("/")[0]), line  # ahead / to the side
     assert "Table I" in report and "| test (paper) |" in report and "majority class" in report
     for png in ("horizon_accuracy.png", "terrain_shares_test.png", "terrain_shares_train.png", "eval/trajectories-fusion-test.png"):
         assert (out / png).read_bytes()[:4] == b"\x89PNG", png

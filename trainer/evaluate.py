@@ -147,6 +147,9 @@ def _planner(cfg: EvalConfig, threads: int, seed: int):
 
 
 PLACES = ("canopy", "grass", "open")  # World.place: which view is blind where the vehicle stands
+# A contact further round than this from the heading was outside the ground camera's view
+# (CameraParams.hfov_deg, 90): the vehicle swept into it while turning.
+VIEW_HALF_DEG = 45.0
 
 
 def place_steps(world, track) -> dict[str, int]:
@@ -202,13 +205,14 @@ def run_episode(cfg: EvalConfig, episode: int, planner, inputs, amap, world) -> 
     distance = ro.sim.vehicle.s.odometer_m - (odo0 or 0.0)
     collided_with = ro.sim.collided_with() if collided else None
     collided_where = ro.sim.collided_where() if collided else None
+    collided_bearing = ro.sim.collided_bearing_deg() if collided else None
     if rec is not None:
         rec.close({"return": int(ret), "steps": steps, "collided": collided})
     shares = counts / max(1, steps)
     return {
         "episode": episode, "seed": seed, "start": [round(v, 3) for v in start], "engaged": steps > 0,
         "return": int(ret), "steps": steps, "collided": collided, "collided_with": collided_with,
-        "collided_where": collided_where, "distance_m": round(distance, 2),
+        "collided_where": collided_where, "collided_bearing_deg": collided_bearing, "distance_m": round(distance, 2),
         "class_steps": {CLASS_NAMES[i]: int(counts[i]) for i in range(c)},
         "class_shares": {CLASS_NAMES[i]: round(float(shares[i]), 4) for i in range(c)},
         "place_steps": place_steps(world, track),
@@ -272,6 +276,15 @@ def evaluate(cfg: EvalConfig, progress: bool = True) -> dict:
             "wall_s": round(time.monotonic() - t0, 1)}
 
 
+def contact_sides(episodes: list[dict]) -> dict[str, int] | None:
+    """Collisions ahead of the vehicle (within the camera's view) and to its side."""
+    hit = [e for e in episodes if e["collided"]]
+    if not all("collided_bearing_deg" in e for e in hit):
+        return None
+    side = sum(abs(e["collided_bearing_deg"]) > VIEW_HALF_DEG for e in hit)
+    return {"ahead": len(hit) - side, "side": side}
+
+
 def totals(episodes: list[dict], max_steps: int = 720) -> dict:
     returns = np.array([e["return"] for e in episodes], dtype=float)
     steps = sum(e["steps"] for e in episodes)
@@ -288,6 +301,8 @@ def totals(episodes: list[dict], max_steps: int = 720) -> dict:
         "collisions_with": dict(sorted(Counter(e["collided_with"] for e in episodes if e.get("collided_with")).items())),
         # where it stood: under canopy (hidden from the aerial image), in tall grass (from the camera), in the open
         "collisions_where": dict(sorted(Counter(e["collided_where"] for e in episodes if e.get("collided_where")).items())),
+        # ahead (within the camera's view) or to the side (swept into while turning); None for episodes from before it was kept
+        "collisions_ahead_side": contact_sides(episodes),
         # where it drove, as a share of steps (None for episodes from before it was kept)
         "place_shares": {k: round(places[k] / max(1, steps), 4) for k in PLACES} if places is not None else None,
         "distance_m_mean": round(float(np.mean([e["distance_m"] for e in episodes])), 1),
@@ -420,7 +435,7 @@ def main(argv: list[str] | None = None) -> int:
         plot_shares({result["model"]["variant"]: result}, p / f"shares-{result['model']['variant']}-{cfg.world}.png")
     t = result["totals"]
     print(json.dumps({"variant": result["model"]["variant"], "world": cfg.world, **{k: t[k] for k in
-                      ("episodes", "return_mean", "return_std", "class_shares", "place_shares", "collisions", "distance_m_mean")}}))
+                      ("episodes", "return_mean", "return_std", "class_shares", "place_shares", "collisions", "collisions_ahead_side", "distance_m_mean")}}))
     return 0 if math.isfinite(t["return_mean"]) else 1
 
 

@@ -423,7 +423,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from trainer.evaluate import PAPER_TABLE_I, PAPER_TEST_SHARES, PLACES, plot_shares
+    from trainer.evaluate import PAPER_TABLE_I, PAPER_TEST_SHARES, PLACES, VIEW_HALF_DEG, plot_shares
     from trainer.train import BLINDED_SUBSETS, exported_evaluation
 
     results = {(p, w): json.loads((out / "eval" / f"{p}-{w}.json").read_text()) for p in POLICIES for w in WORLDS}
@@ -484,8 +484,8 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     lines += [f"(The most an episode can return is {max_ret}: {prof.episode_s:g} s at 6 Hz, 3 per step.)", ""]
     lines += ["## Terrain traversed on policy (% of steps)", "",
               "| world | policy | smooth | medium | rough | obstacle | steps under canopy / in grass | collisions | "
-              "under canopy / in grass / in the open | distance (m) |",
-              "|---|---|---|---|---|---|---|---|---|---|"]
+              "under canopy / in grass / in the open | ahead / to the side | distance (m) |",
+              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for w in WORLDS:
         for p in POLICIES:
             t = results[(p, w)]["totals"]
@@ -494,11 +494,15 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
             places = " / ".join(str(where.get(k, 0)) for k in PLACES) if where is not None else ""
             ps = t.get("place_shares")  # evaluations before it was kept: not known
             driven = f"{100 * ps['canopy']:.1f} / {100 * ps['grass']:.1f}" if ps else ""
+            sides = t.get("collisions_ahead_side")  # evaluations before it was kept: not known
+            side = f"{sides['ahead']} / {sides['side']}" if sides else ""
             lines.append(f"| {w} | {p} | {100 * s['smooth']:.1f} | {100 * s['medium']:.1f} | {100 * s['rough']:.2f} | {100 * s['obstacle']:.2f} | "
-                         f"{driven} | {t['collisions']}/{t['episodes']} | {places} | "
+                         f"{driven} | {t['collisions']}/{t['episodes']} | {places} | {side} | "
                          f"{t['distance_m_mean']:.0f} |")
     fs, gs = results[("fusion", "test")]["totals"]["class_shares"], results[("ground", "test")]["totals"]["class_shares"]
     ratio = gs["rough"] / fs["rough"] if fs["rough"] > 0 else float("inf")
+    lines += ["", f"Ahead / to the side: where a collision's contact was, within {2 * VIEW_HALF_DEG:g}° of the heading "
+              "(in the ground camera's view) or further round (swept into while turning)."]
     lines += ["", f"Test world: fusion keeps {100 * fs['smooth']:.1f}% of steps on smooth terrain (paper {100 * PAPER_TEST_SHARES['fusion_smooth']:.0f}%), "
               f"{100 * fs['rough']:.2f}% on rough (paper {100 * PAPER_TEST_SHARES['fusion_rough']:.2f}%), against {100 * gs['rough']:.2f}% for "
               f"ground-only (paper {100 * PAPER_TEST_SHARES['ground_rough']:.2f}%): {ratio:.1f}x less rough (paper 6.1x).", ""]
