@@ -184,6 +184,16 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5)
     assert "continuing without that check" in capfd.readouterr().out
     (out / "state.json").write_text(state_file)
+    # another planner sampler for the evaluations: refused on evaluations planned with another, done with --redo-eval
+    with pytest.raises(ValueError, match="planned with --sampler uniform: pass it"):
+        reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, sampler="held")
+    reproduce(out, "smoke", redo_eval=True, class_weights="1,1,1,2", mirror=0.5, sampler="held")
+    assert all(json.loads(f.read_text())["config"]["sampler"] == "held" for f in (out / "eval").glob("*.json"))
+    assert "drawn by the 'held' sampler" in (out / "report.md").read_text() and len(list(out.glob("eval-before-*"))) == 2
+    with pytest.raises(ValueError, match="planned with --sampler held: pass it"):
+        reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5)
+    with pytest.raises(ValueError, match="--sampler must be one of uniform, held"):
+        reproduce(tmp_path / "new", "smoke", sampler="zigzag")
 
 
 def test_training_line_says_how_each_model_trained():

@@ -59,6 +59,7 @@ class Profile:
     class_weights: str | None = None  # trainer.train.TrainConfig.class_weights, for all three models ("1,1,1,4")
     mirror: float = 0.0  # trainer.train.TrainConfig.mirror, for all three models: a share of samples mirrored left-right
     collect_proximity_stop: bool = True  # trainer.collect.CollectConfig.proximity_stop: off, exploration drives end in collisions
+    sampler: str = "uniform"  # the evaluations' planner (onboard.plan.PlannerConfig.sampler): uniform per step, the paper's
 
 
 PROFILES = {
@@ -214,7 +215,7 @@ def _train(argv: list[str]) -> int:
 def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | None = None, class_weights: str | None = None,
               collect_proximity_stop: bool | None = None, mirror: float | None = None, view_dropout: float | None = None,
               data_from: Path | None = None, train_jobs: int | None = None, device: str = "cpu",
-              torch_threads: int | None = None, redo_eval: bool = False) -> Path:
+              torch_threads: int | None = None, redo_eval: bool = False, sampler: str | None = None) -> Path:
     from trainer.collect import CollectConfig, collect, ensure_map
     from trainer.dataset import open_dataset
     from trainer.label import LabelConfig, label_drives
@@ -235,6 +236,12 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     if view_dropout is not None:
         check_view_dropout(view_dropout)  # refused here, not after the collection
         prof = replace(prof, view_dropout=view_dropout)
+    if sampler is not None:
+        from onboard.plan.config import SAMPLERS
+
+        if sampler not in SAMPLERS:
+            raise ValueError(f"--sampler must be one of {', '.join(SAMPLERS)}, not {sampler!r}")
+        prof = replace(prof, sampler=sampler)
     device = str(pick_device(device))  # "auto" resolved, and no CUDA refused here, not after the collection
     entries = check_data_source(Path(data_from), out, prof, seed) if data_from is not None else None
     out.mkdir(parents=True, exist_ok=True)
@@ -264,6 +271,10 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
         check_worlds(st.state["done"]["maps"], str(out), "use another --out", unrecorded_ok=True)
     if entries is not None:
         take_data(out, Path(data_from), entries, st)
+    planned = sorted({m.get("sampler", "uniform") for n, m in st.state["done"].items() if n.startswith("eval-")} - {prof.sampler})
+    if planned and not redo_eval:  # an evaluation's mark names its sampler; those from before it was kept planned uniform
+        raise ValueError(f"{out} holds evaluations planned with --sampler {', '.join(planned)}: pass it to continue them, "
+                         f"or --redo-eval to evaluate the models again with --sampler {prof.sampler}")
     saved.write_text(json.dumps({"name": profile_name, **asdict(prof)}, indent=2) + "\n")
     t0 = time.monotonic()
     data = out / "data"
@@ -362,11 +373,11 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
                     shutil.rmtree(logs)
                 cfg = EvalConfig(model=None if p == "random" else str(out / "models" / f"{p}.onnx"), policy="random" if p == "random" else "model",
                                  world=w, episodes=prof.episodes, episode_s=prof.episode_s, seed=seed, workers=prof.eval_workers, k=prof.k,
-                                 map_dir=str(maps[w]), logs_dir=str(logs))
+                                 sampler=prof.sampler, map_dir=str(maps[w]), logs_dir=str(logs))
                 result = evaluate(cfg)
                 (out / "eval" / f"{p}-{w}.json").write_text(json.dumps(result, indent=1) + "\n")
                 plot_trajectories(result, out / "eval" / f"trajectories-{p}-{w}.png")
-                st.mark(name, {"return_mean": result["totals"]["return_mean"]})
+                st.mark(name, {"return_mean": result["totals"]["return_mean"], "sampler": prof.sampler})
     report = write_report(out, profile_name, prof)
     st.mark("report", {"total_wall_s_this_invocation": round(time.monotonic() - t0, 1)})
     return report
@@ -453,6 +464,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     lines = [f"# Reproduction of the paper's simulation results ({profile_name} profile)", ""]
     lines += [f"Profile: {prof.samples:,} exploration samples, {prof.train_steps:,} training steps at batch 32, {prof.episodes} episodes "
               f"of up to {prof.episode_s:g} s per model and world, K = {prof.k} sequences per planning step"
+              + (f" drawn by the '{prof.sampler}' sampler (the paper's: uniform per step)" if prof.sampler != "uniform" else "")
               + (f"; fusion trained with view dropout {prof.view_dropout:g}" if prof.view_dropout else "")
               + (f"; all three trained with a share {prof.mirror:g} of their samples mirrored left-right" if prof.mirror else "")
               + (f"; all three trained with class weights {prof.class_weights} ({', '.join(CLASS_NAMES)})" if prof.class_weights else "")
@@ -501,8 +513,8 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
                          f"{t['distance_m_mean']:.0f} |")
     fs, gs = results[("fusion", "test")]["totals"]["class_shares"], results[("ground", "test")]["totals"]["class_shares"]
     ratio = gs["rough"] / fs["rough"] if fs["rough"] > 0 else float("inf")
-    lines += ["", f"Ahead / to the side: where a collision's contact was, within {2 * VIEW_HALF_DEG:g}° of the heading "
-              "(in the ground camera's view) or further round (swept into while turning)."]
+    lines += ["", f"Ahead / to the side: where a collision's contact was, within {VIEW_HALF_DEG:g}° either side of the heading "
+              f"(in the ground camera's {2 * VIEW_HALF_DEG:g}° view) or further round (swept into while turning)."]
     lines += ["", f"Test world: fusion keeps {100 * fs['smooth']:.1f}% of steps on smooth terrain (paper {100 * PAPER_TEST_SHARES['fusion_smooth']:.0f}%), "
               f"{100 * fs['rough']:.2f}% on rough (paper {100 * PAPER_TEST_SHARES['fusion_rough']:.2f}%), against {100 * gs['rough']:.2f}% for "
               f"ground-only (paper {100 * PAPER_TEST_SHARES['ground_rough']:.2f}%): {ratio:.1f}x less rough (paper 6.1x).", ""]
@@ -581,6 +593,9 @@ def main(argv: list[str] | None = None) -> int:
                     help="torch threads per training [the CPUs divided by --train-jobs]; the weights depend on it (docs/training.md)")
     ap.add_argument("--redo-eval", action="store_true",
                     help="evaluate the models again (after a change to the evaluation); the evaluations before are kept in eval-before-TIME/")
+    ap.add_argument("--sampler", default=None,
+                    help="the evaluations' planner sampler: uniform (the paper's), held, cem or mppi (offroad eval --sampler); "
+                         "on a run already evaluated, with --redo-eval [uniform]")
     ap.add_argument("--device", default="cpu",
                     help="where the models train: cpu, cuda, cuda:N or auto (offroad train --device) [cpu]")
     args = ap.parse_args(argv)
@@ -599,7 +614,7 @@ def main(argv: list[str] | None = None) -> int:
         stop = None if args.proximity_stop is None else args.proximity_stop == "on"
         report = reproduce(out, args.profile, args.seed, args.labels, args.class_weights, stop, args.mirror, args.view_dropout,
                            args.data_from and Path(args.data_from), args.train_jobs, args.device, args.torch_threads,
-                           args.redo_eval)
+                           args.redo_eval, args.sampler)
     except (ValueError, RuntimeError) as e:
         print(f"offroad reproduce: {e}", file=sys.stderr)
         return 2
