@@ -14,6 +14,7 @@ import torch
 from conftest import offroad_cmd
 
 from tools.log.summary import episode_return
+from tools.turn_accuracy import main as turn_main
 from trainer.dataset import heading_change_deg, open_dataset
 from trainer.reproduce import _training_line, default_train_jobs, reproduce, train_threads
 
@@ -66,6 +67,16 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     turning = [(now, fut) for now, fut, turn in windows if turn]
     assert rep["current_class_held_turn"] == (pytest.approx([np.mean([fut[i] == now for now, fut in turning]) for i in range(h)])
                                               if turning else None)
+    # accuracy by heading change (tools/turn_accuracy): its range from 45 degrees is the training's turning windows
+    assert turn_main([str(out), "--bins", "0,45,180", "--json", str(out / "turns.json"), "--png", str(out / "turns.png")]) == 0
+    turns = json.loads((out / "turns.json").read_text())
+    for v in ("fusion", "ground", "air"):
+        doc = json.loads((out / "runs" / v / "val_accuracy.json").read_text())
+        ev = next(e for e in doc["evaluations"] if e["step"] == doc["best"]["step"])
+        assert turns["windows"][1] == ev["turn_windows"] and turns["windows"][0] <= ev["straight_windows"], (turns, v)  # no heading: neither
+        if ev["turn_windows"]:
+            assert turns["accuracy"][v][1] == pytest.approx(np.mean(ev["turn_horizon_accuracy"]), abs=1e-4), v
+    assert (out / "turns.png").read_bytes()[:4] == b"\x89PNG"
     # each episode's return recomputed from its drive log (the evaluation issue's point 4)
     for f in (out / "eval").glob("*.json"):
         for ep in json.loads(f.read_text())["episodes"]:
