@@ -182,20 +182,22 @@ class Simulation:
         return self.world.place(n, e)
 
     def collided_bearing_deg(self) -> float | None:
-        """Where the contact was, seen from the vehicle: the bearing (degrees, right positive,
-        -180..180) from its heading to the obstacle's centre, or to the nearest side of the
-        world's fence, from the footprint's centre. None if nothing."""
-        s = self.vehicle.s
-        if not s.collided:
+        """Where the contact was, seen from the footprint's centre: the bearing (degrees, right
+        positive, -180..180) from the heading to the obstacle's centre, or towards the side of the
+        world's fence the footprint crossed. None if nothing (or nothing known)."""
+        s, p = self.vehicle.s, self.vehicle.p
+        if not s.collided or s.collided_with == -1:
             return None
         n, e = self.vehicle.centre()
         if s.collided_with >= 0:
             o = self.world.obstacles[s.collided_with]
             to = math.atan2(o.east_m - e, o.north_m - n)
         else:
-            w = self.world
-            sides = {0.0: w.north_max_m - n, math.pi: n - w.north_min_m, math.pi / 2: w.east_max_m - e, -math.pi / 2: e - w.east_min_m}
-            to = min(sides, key=sides.get)
+            # The side the footprint reaches furthest past: its gap less the footprint's reach
+            # towards it (near a corner the nearest side to the centre may not be the one crossed).
+            w, half_len = self.world, 0.5 * (p.front_reach_m + p.rear_overhang_m)
+            gaps = {0.0: w.north_max_m - n, math.pi: n - w.north_min_m, math.pi / 2: w.east_max_m - e, -math.pi / 2: e - w.east_min_m}
+            to = min(gaps, key=lambda d: gaps[d] - half_len * abs(math.cos(d - s.yaw_rad)) - p.half_width_m * abs(math.sin(d - s.yaw_rad)))
         return round(math.degrees(math.remainder(to - s.yaw_rad, 2 * math.pi)), 1)
 
     def true_class(self) -> int:

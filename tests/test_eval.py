@@ -14,6 +14,7 @@ from conftest import offroad_cmd, offroad_in_process
 from firmware_sim.simulation import SimConfig, Simulation
 from firmware_sim.world import load_world
 from tools.log.summary import episode_return
+from trainer.evaluate import VIEW_HALF_DEG, contact_sides
 
 
 def run(*args, timeout=900):
@@ -114,6 +115,25 @@ def test_a_collision_says_where_round_the_vehicle_the_contact_was():
         s.north_m, s.east_m = o.north_m - off * math.cos(s.yaw_rad), o.east_m - 1.0 - off * math.sin(s.yaw_rad)
         got = sim.collided_bearing_deg()
         assert (abs(got) if bearing == 180.0 else got) == pytest.approx(bearing, abs=0.2), (yaw_deg, got)
-    s.collided_with = -2  # the fence: the nearest side, here the north one, to the left of a vehicle heading east
-    s.north_m, s.east_m, s.yaw_rad = w.north_max_m - 0.5, 0.0, math.pi / 2
-    assert sim.collided_bearing_deg() == pytest.approx(-90.0, abs=0.1)
+    s.collided_with = -2  # the fence: the side the footprint crossed, each of the four
+    for n, e, yaw_deg, bearing in ((w.north_max_m - 0.2, 0.0, 90, -90.0), (w.north_min_m + 0.2, 0.0, 90, 90.0),
+                                   (0.0, w.east_max_m - 0.7, 90, 0.0), (0.0, w.east_min_m + 0.2, 0, -90.0)):
+        s.north_m, s.east_m, s.yaw_rad = n, e, math.radians(yaw_deg)
+        assert sim.vehicle.collision(n, e, s.yaw_rad) == -2 and sim.collided_bearing_deg() == pytest.approx(bearing, abs=0.1), (n, e)
+    # near the north-east corner, nose against the east fence: the north one is nearer the
+    # footprint's centre, but the east one is where it crossed
+    s.north_m, s.east_m, s.yaw_rad = w.north_max_m - 0.3, w.east_max_m - 0.75, math.pi / 2
+    assert sim.vehicle.collision(s.north_m, s.east_m, s.yaw_rad) == -2
+    assert w.north_max_m - sim.vehicle.centre()[0] < w.east_max_m - sim.vehicle.centre()[1]
+    assert sim.collided_bearing_deg() == pytest.approx(0.0, abs=0.1)
+    s.collided_with = -1  # a collision with nothing known
+    assert sim.collided_bearing_deg() is None
+
+
+def test_collisions_count_ahead_within_the_cameras_half_view_and_beside_beyond_it():
+    def ep(bearing, collided=True):
+        return {"collided": collided, "collided_bearing_deg": bearing}
+
+    eps = [ep(44.9), ep(45.0), ep(-45.1), ep(-90.0), ep(180.0), ep(None), ep(None, collided=False)]
+    assert VIEW_HALF_DEG == 45.0 and contact_sides(eps) == {"ahead": 2, "side": 3}
+    assert contact_sides([{"collided": True}]) is None  # an episode from before the bearing was kept

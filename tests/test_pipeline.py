@@ -14,6 +14,7 @@ import torch
 from conftest import offroad_cmd
 
 from tools.log.summary import episode_return
+from tools.turn_accuracy import bin_masks, parse_bins
 from tools.turn_accuracy import main as turn_main
 from trainer.dataset import heading_change_deg, open_dataset
 from trainer.reproduce import _training_line, default_train_jobs, reproduce, train_threads
@@ -195,14 +196,21 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5)
     assert "continuing without that check" in capfd.readouterr().out
     (out / "state.json").write_text(state_file)
-    # another planner sampler for the evaluations: refused on evaluations planned with another, done with --redo-eval
+    # another planner sampler for the evaluations: refused on evaluations planned with another
+    # (the profile left as it was), done with --redo-eval; a run continued without it keeps its own
     with pytest.raises(ValueError, match="planned with --sampler uniform: pass it"):
         reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, sampler="held")
+    assert json.loads((out / "profile.json").read_text())["sampler"] == "uniform"
     reproduce(out, "smoke", redo_eval=True, class_weights="1,1,1,2", mirror=0.5, sampler="held")
-    assert all(json.loads(f.read_text())["config"]["sampler"] == "held" for f in (out / "eval").glob("*.json"))
-    assert "drawn by the 'held' sampler" in (out / "report.md").read_text() and len(list(out.glob("eval-before-*"))) == 2
+    planned = json.loads((out / "eval" / "fusion-test.json").read_text())["config"]["sampler"]
+    assert planned == "held" and "drawn by the 'held' sampler" in (out / "report.md").read_text()
+    assert len(list(out.glob("eval-before-*"))) == 2
+    marks = json.loads((out / "state.json").read_text())["done"]
+    assert marks["eval-ground-train"]["sampler"] == "held" and "sampler" not in marks["eval-random-train"]  # random plans nothing
+    reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5)
+    assert json.loads((out / "profile.json").read_text())["sampler"] == "held"
     with pytest.raises(ValueError, match="planned with --sampler held: pass it"):
-        reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5)
+        reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, sampler="uniform")
     with pytest.raises(ValueError, match="--sampler must be one of uniform, held"):
         reproduce(tmp_path / "new", "smoke", sampler="zigzag")
 
@@ -232,3 +240,13 @@ def test_demo_end_to_end(tmp_path):
     assert "| fusion |" in (out / "report.md").read_text()
     ep = json.loads((out / "eval" / "fusion.json").read_text())["episodes"][0]
     assert episode_return(ep["log"], 4)["return"] == ep["return"]
+
+
+def test_turn_ranges_hold_each_window_once_the_last_edge_included(tmp_path):
+    turn = np.array([0.0, 44.9, 45.0, 179.9, 180.0, np.nan])
+    masks = bin_masks(turn, parse_bins("0,45,180"))
+    assert [m.tolist() for m in masks] == [[True, True, False, False, False, False], [False, False, True, True, True, False]]
+    for bad in ("45,0", "0", "0,200", "-5,90"):
+        with pytest.raises(ValueError, match="--bins must rise"):
+            parse_bins(bad)
+    assert turn_main([str(tmp_path)]) == 2  # not a reproduce folder: said, no traceback

@@ -31,6 +31,12 @@ def parse_bins(text: str) -> list[float]:
     return bins
 
 
+def bin_masks(turn_deg: np.ndarray, bins: list[float]) -> list[np.ndarray]:
+    """A mask of the windows in each range [lo, hi), the last one [lo, hi]; NaN in none."""
+    last = len(bins) - 2
+    return [(turn_deg >= lo) & ((turn_deg < hi) if k < last else (turn_deg <= hi)) for k, (lo, hi) in enumerate(zip(bins, bins[1:]))]
+
+
 def window_accuracy(run_dir: Path, val, progress: bool) -> tuple[np.ndarray, int]:
     """Each validation window's accuracy over the horizon under the run's best checkpoint."""
     import torch
@@ -59,7 +65,7 @@ def turn_accuracy(out: Path, bins: list[float], progress: bool = True) -> dict:
 
     _, val, info = open_dataset(out / "data", progress=progress)
     turn = np.array([heading_change_deg(val.drives[d], int(j), info.horizon) for d, j in val.index])
-    ranges = [(turn >= lo) & (turn < hi if k < len(bins) - 2 else turn <= hi) for k, (lo, hi) in enumerate(zip(bins, bins[1:]))]
+    ranges = bin_masks(turn, bins)
     result = {"run": str(out), "bins_deg": bins, "windows": [int(m.sum()) for m in ranges], "accuracy": {}, "checkpoint_step": {}}
     # The yardstick of the report's "current class held": the window's own label for its whole
     # horizon (windows whose own label is known). Near it, the terrain ahead is the terrain of now.
@@ -124,7 +130,11 @@ def main(argv: list[str] | None = None) -> int:
     except ImportError:
         print("turn_accuracy: needs torch (pip install -e '.[train]')", file=sys.stderr)
         return 2
-    result = turn_accuracy(out, bins)
+    try:
+        result = turn_accuracy(out, bins)
+    except (FileNotFoundError, OSError, ValueError) as e:  # no checkpoints, no labelled drives
+        print(f"turn_accuracy: {e}", file=sys.stderr)
+        return 2
     text = json.dumps(result, indent=1)
     if args.json:
         Path(args.json).write_text(text + "\n")

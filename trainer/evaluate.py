@@ -30,6 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from firmware_sim.board.params import BoardParams
+from firmware_sim.sensors.camera import CameraParams
 from firmware_sim.simulation import SimConfig
 from firmware_sim.world import CLASS_NAMES, WorldError, load_world
 from onboard.estimator.estimator import Estimator
@@ -147,9 +148,9 @@ def _planner(cfg: EvalConfig, threads: int, seed: int):
 
 
 PLACES = ("canopy", "grass", "open")  # World.place: which view is blind where the vehicle stands
-# A contact further round than this from the heading was outside the ground camera's view
-# (CameraParams.hfov_deg, 90): the vehicle swept into it while turning.
-VIEW_HALF_DEG = 45.0
+# A contact further round than this from the heading (seen from the footprint's centre) was
+# beside the vehicle rather than in front of its camera: swept into while turning.
+VIEW_HALF_DEG = CameraParams.hfov_deg / 2
 
 
 def place_steps(world, track) -> dict[str, int]:
@@ -277,12 +278,13 @@ def evaluate(cfg: EvalConfig, progress: bool = True) -> dict:
 
 
 def contact_sides(episodes: list[dict]) -> dict[str, int] | None:
-    """Collisions ahead of the vehicle (within the camera's view) and to its side."""
+    """Collisions ahead of the vehicle (within the camera's half field of view of the heading)
+    and to its side; a collision whose bearing is not known counts in neither."""
     hit = [e for e in episodes if e["collided"]]
     if not all("collided_bearing_deg" in e for e in hit):
         return None
-    side = sum(abs(e["collided_bearing_deg"]) > VIEW_HALF_DEG for e in hit)
-    return {"ahead": len(hit) - side, "side": side}
+    bearings = [abs(e["collided_bearing_deg"]) for e in hit if e["collided_bearing_deg"] is not None]
+    return {"ahead": sum(b <= VIEW_HALF_DEG for b in bearings), "side": sum(b > VIEW_HALF_DEG for b in bearings)}
 
 
 def totals(episodes: list[dict], max_steps: int = 720) -> dict:

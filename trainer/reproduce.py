@@ -262,6 +262,8 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
             if was != now:
                 flag = "--" + field.replace("_", "-")
                 raise ValueError(f"{out} holds {what} {flag} {was:g}: pass it to continue the run, or use another --out for {flag} {now:g}")
+        if sampler is None:  # an evaluation option: a run goes on with the sampler it was given
+            prof = replace(prof, sampler=before["sampler"])
         was_on = before["collect_proximity_stop"]
         if was_on != prof.collect_proximity_stop:
             was, now = ("on", "off") if was_on else ("off", "on")
@@ -271,8 +273,11 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
         check_worlds(st.state["done"]["maps"], str(out), "use another --out", unrecorded_ok=True)
     if entries is not None:
         take_data(out, Path(data_from), entries, st)
-    planned = sorted({m.get("sampler", "uniform") for n, m in st.state["done"].items() if n.startswith("eval-")} - {prof.sampler})
-    if planned and not redo_eval:  # an evaluation's mark names its sampler; those from before it was kept planned uniform
+    # An evaluation's mark names its planner's sampler (those from before it was kept planned
+    # uniform); the random policy plans nothing.
+    planned = sorted({m.get("sampler", "uniform") for n, m in st.state["done"].items()
+                      if n.startswith("eval-") and not n.startswith("eval-random-")} - {prof.sampler})
+    if planned and not redo_eval:
         raise ValueError(f"{out} holds evaluations planned with --sampler {', '.join(planned)}: pass it to continue them, "
                          f"or --redo-eval to evaluate the models again with --sampler {prof.sampler}")
     saved.write_text(json.dumps({"name": profile_name, **asdict(prof)}, indent=2) + "\n")
@@ -377,7 +382,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
                 result = evaluate(cfg)
                 (out / "eval" / f"{p}-{w}.json").write_text(json.dumps(result, indent=1) + "\n")
                 plot_trajectories(result, out / "eval" / f"trajectories-{p}-{w}.png")
-                st.mark(name, {"return_mean": result["totals"]["return_mean"], "sampler": prof.sampler})
+                st.mark(name, {"return_mean": result["totals"]["return_mean"]} | ({} if p == "random" else {"sampler": prof.sampler}))
     report = write_report(out, profile_name, prof)
     st.mark("report", {"total_wall_s_this_invocation": round(time.monotonic() - t0, 1)})
     return report
@@ -513,8 +518,9 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
                          f"{t['distance_m_mean']:.0f} |")
     fs, gs = results[("fusion", "test")]["totals"]["class_shares"], results[("ground", "test")]["totals"]["class_shares"]
     ratio = gs["rough"] / fs["rough"] if fs["rough"] > 0 else float("inf")
-    lines += ["", f"Ahead / to the side: where a collision's contact was, within {VIEW_HALF_DEG:g}° either side of the heading "
-              f"(in the ground camera's {2 * VIEW_HALF_DEG:g}° view) or further round (swept into while turning)."]
+    lines += ["", f"Ahead / to the side: where a collision's contact was, seen from the footprint's centre: within {VIEW_HALF_DEG:g}° "
+              "either side of the heading (the ground camera's half field of view) or further round (beside the vehicle: swept into "
+              "while turning)."]
     lines += ["", f"Test world: fusion keeps {100 * fs['smooth']:.1f}% of steps on smooth terrain (paper {100 * PAPER_TEST_SHARES['fusion_smooth']:.0f}%), "
               f"{100 * fs['rough']:.2f}% on rough (paper {100 * PAPER_TEST_SHARES['fusion_rough']:.2f}%), against {100 * gs['rough']:.2f}% for "
               f"ground-only (paper {100 * PAPER_TEST_SHARES['ground_rough']:.2f}%): {ratio:.1f}x less rough (paper 6.1x).", ""]
@@ -595,7 +601,7 @@ def main(argv: list[str] | None = None) -> int:
                     help="evaluate the models again (after a change to the evaluation); the evaluations before are kept in eval-before-TIME/")
     ap.add_argument("--sampler", default=None,
                     help="the evaluations' planner sampler: uniform (the paper's), held, cem or mppi (offroad eval --sampler); "
-                         "on a run already evaluated, with --redo-eval [uniform]")
+                         "another on a run already evaluated needs --redo-eval [uniform; a run's own when continued]")
     ap.add_argument("--device", default="cpu",
                     help="where the models train: cpu, cuda, cuda:N or auto (offroad train --device) [cpu]")
     args = ap.parse_args(argv)
