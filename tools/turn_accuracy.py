@@ -61,17 +61,15 @@ def window_accuracy(run_dir: Path, val, progress: bool) -> tuple[np.ndarray, int
 
 
 def turn_accuracy(out: Path, bins: list[float], progress: bool = True) -> dict:
-    from trainer.dataset import heading_change_deg, open_dataset
+    from trainer.dataset import open_dataset
 
-    _, val, info = open_dataset(out / "data", progress=progress)
-    turn = np.array([heading_change_deg(val.drives[d], int(j), info.horizon) for d, j in val.index])
+    _, val, _ = open_dataset(out / "data", progress=progress)
+    labels, now, turn = val.horizon_labels()
     ranges = bin_masks(turn, bins)
     result = {"run": str(out), "bins_deg": bins, "windows": [int(m.sum()) for m in ranges], "accuracy": {}, "checkpoint_step": {}}
     # The yardstick of the report's "current class held": the window's own label for its whole
     # horizon (windows whose own label is known). Near it, the terrain ahead is the terrain of now.
-    h = info.horizon
-    held = np.array([np.mean(val.drives[d].labels[j + 1 : j + 1 + h] == val.drives[d].labels[j]) if val.drives[d].labels[j] >= 0 else np.nan
-                     for d, j in val.index])
+    held = np.where(now >= 0, (labels == now[:, None]).mean(1), np.nan)
     result["current_class_held"] = [round(float(np.nanmean(held[m])), 4) if np.isfinite(held[m]).any() else None for m in ranges]
     for v in VARIANTS:
         if not (out / "runs" / v).is_dir():

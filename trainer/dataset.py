@@ -154,6 +154,16 @@ class WindowSet:
             out[k] = raw.reshape(h, w, 3).transpose(2, 0, 1)
         return out
 
+    def horizon_labels(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Per window, in index order and without reading an image: the labels of its horizon
+        [N, H], its own sample's label [N] (-1 unknown) and its heading change in degrees [N]
+        (NaN where the pose was not known)."""
+        h = self.cfg.horizon
+        labels = np.array([self.drives[d].labels[j + 1 : j + 1 + h] for d, j in self.index], dtype=np.int64).reshape(-1, h)
+        now = np.array([self.drives[d].labels[j] for d, j in self.index], dtype=np.int64)
+        turn = np.array([heading_change_deg(self.drives[d], int(j), h) for d, j in self.index], dtype=float)
+        return labels, now, turn
+
     def __getitem__(self, i: int) -> dict:
         d, j = self.index[i]
         dw = self.drives[d]

@@ -396,14 +396,13 @@ def _label_baselines(out: Path) -> dict:
     and the class at the window's own sample held over the horizon ("held": it needs the label
     of now, which the models are not given, so it is a yardstick of how much the terrain changes
     within a horizon rather than a model), also over the turning windows."""
-    from trainer.dataset import heading_change_deg, open_dataset
+    from trainer.dataset import open_dataset
     from trainer.model import ModelConfig
 
     _, val, info = open_dataset(out / "data", progress=False)
     h = info.horizon
-    labels = np.array([dw.labels[j + 1 : j + 1 + h] for dw in val.drives for j in dw.starts])
-    now = np.array([dw.labels[j] for dw in val.drives for j in dw.starts])
-    turn = np.array([heading_change_deg(dw, int(j), h) >= val.cfg.turn_deg for dw in val.drives for j in dw.starts], dtype=bool)
+    labels, now, turn_deg = val.horizon_labels()
+    turn = turn_deg >= val.cfg.turn_deg  # NaN (no heading): not turning
     known = now >= 0  # the held class needs the window's own label (the models' windows need only the horizon's)
     held = labels[known] == now[known, None]
     return {"majority": [float(np.bincount(labels[:, i]).max() / len(labels)) for i in range(h)],
