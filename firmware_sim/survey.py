@@ -42,7 +42,8 @@ from firmware_sim.world import World
 
 SURVEY_IMAGE = "SURVEY.png"
 LANDMARKS_CSV = "LANDMARKS.csv"
-MARGIN_M = 4.0  # the mosaic reaches this far beyond the world's boundary
+MARGIN_M = 18.0  # the mosaic reaches this far beyond the world's boundary: past the farthest corner of any
+# aerial patch (onboard.aerial.PATCHES; the `sim` one reaches 17.2 m) cut anywhere in the world
 PATCH_SHAPE = (72, 128)  # rows (along the heading), columns (across)
 PATCH_LENGTH_M = 9.0
 PATCH_WIDTH_M = 12.0

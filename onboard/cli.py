@@ -73,7 +73,7 @@ def load_model(args):
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
-    from onboard.aerial import AerialMapError, load_map
+    from onboard.aerial import AerialMapError, PatchSpec, load_map
     from onboard.infer import ModelError
     from onboard.recorder.drivelog import DriveLogError, DriveLogWriter
     from protocol.links import LinkError
@@ -94,16 +94,20 @@ def main(argv: list[str] | None = None) -> int:
             signing = SigningConfig(load_key(args.signing_key), require=args.require_signing)
         elif args.require_signing:
             raise KeyFileError("--require-signing needs --signing-key")
+        # The model's aerial patch (record only: the SPEC's, which a dataset of these drives then has).
+        patch = PatchSpec.from_meta((model_meta or {}).get("aerial_patch"))
         recorder = None
         if args.log_dir != "none":
             folder = Path(args.log_dir) / time.strftime("%Y%m%d-%H%M%S")
             recorder = DriveLogWriter(folder, {"source": "onboard", "lockstep": args.lockstep, "model": model_meta,
                                                "aerial_map": str(Path(args.map).resolve()) if args.map else None,
+                                               "aerial_patch": patch.to_meta(),
                                                "link": args.link, "camera": args.camera})
         cfg = DaemonConfig(link=args.link, peripherals=args.peripherals, camera=args.camera, lockstep=args.lockstep,
                            duration_s=args.duration, signing=signing, status_period_s=args.status_period,
                            pilot=PilotConfig(throttle=args.throttle, engage=not args.no_engage,
-                                             reengage_after_failsafe=args.reengage_after_failsafe))
+                                             reengage_after_failsafe=args.reengage_after_failsafe,
+                                             patch=patch))
         daemon = Daemon(cfg, planner, amap, recorder, inputs)
     except (ModelError, AerialMapError, DriveLogError, LinkError, KeyFileError, ValueError, OSError) as e:
         print(f"offroad onboard: {e}", file=sys.stderr)

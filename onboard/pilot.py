@@ -17,6 +17,7 @@ from enum import Enum
 import numpy as np
 
 from onboard import events as ev
+from onboard.aerial.patch import PatchCutter, PatchSpec
 from onboard.camera.source import Frame
 from onboard.camera.stack import FrameStacker
 from onboard.estimator.estimator import Estimator
@@ -48,6 +49,8 @@ class PilotConfig:
     max_frame_age_s: float = 0.3  # a frame this much older than the newest telemetry is stale
     retry_period_s: float = 1.0  # between arming / engaging attempts
     record_patches: bool = True
+    # The aerial patch's geometry: the model's (its metadata), or the SPEC's for collection.
+    patch: PatchSpec = field(default_factory=PatchSpec)
 
 
 @dataclass
@@ -152,9 +155,7 @@ class Pilot:
         pose = self.est.pose_at(t)
         status = self.est.status()
         if self.cutter is None and self.aerial_map is not None and self.est.home is not None:
-            from onboard.aerial.patch import PatchCutter
-
-            self.cutter = PatchCutter(self.aerial_map.in_frame(self.est.home))
+            self.cutter = PatchCutter(self.aerial_map.in_frame(self.est.home), self.cfg.patch)
         patch = None
         if pose is not None and self.cutter is not None:
             patch = self.cutter.cut(pose.north_m, pose.east_m, pose.yaw_rad, t, pose.pos_sigma_m)

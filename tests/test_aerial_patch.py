@@ -11,9 +11,9 @@ import cv2
 import numpy as np
 import pytest
 
-from firmware_sim.survey import LANDMARKS_CSV, SURVEY_IMAGE, ortho_for, truth_patch, write_survey
+from firmware_sim.survey import LANDMARKS_CSV, MARGIN_M, SURVEY_IMAGE, ortho_for, truth_patch, write_survey
 from firmware_sim.world import load_world
-from onboard.aerial import AerialMapError, PatchCutter, load_map, patch_at
+from onboard.aerial import PATCHES, AerialMapError, PatchCutter, PatchSpec, load_map, patch_at, patch_spec
 from onboard.aerial.patch import FILL
 from onboard.estimator.history import Pose, PoseHistory
 from tools import align
@@ -52,6 +52,47 @@ def test_patch_matches_the_truth_within_a_pixel(aligned):
     shifts = np.array(shifts)
     print(f"\npatch misregistration over 200 poses: median {np.median(shifts):.3f} px, max {shifts.max():.3f} px")
     assert shifts.max() <= 1.0
+
+
+def test_every_named_patch_is_whole_anywhere_in_the_world_and_registered(aligned):
+    """The paper's simulated aerial camera (`sim`: 15 m up, 90 degree field of view) sees 30 m
+    across; the mosaic reaches far enough past the fence that even its corners stay on it."""
+    world, mdir = aligned
+    assert PATCHES["field"] == PatchSpec()
+    sim = PATCHES["sim"]
+    assert (sim.width_m, sim.ahead_m) == (30.0, 0.0) and sim.resolution_m == pytest.approx(0.234, abs=1e-3)
+    amap = load_map(mdir)
+    rng = np.random.default_rng(3)
+    win = cv2.createHanningWindow((128, 72), cv2.CV_32F)
+    for name, spec in PATCHES.items():
+        assert spec.reach_m < MARGIN_M, name
+        cutter = PatchCutter(amap, spec)
+        inset = 0.5  # the vehicle's reference point stays this far inside the fence at least
+        for n in (world.north_min_m + inset, world.north_max_m - inset):
+            for e in (world.east_min_m + inset, world.east_max_m - inset):
+                for yaw_deg in (0, 45, 130, -100):
+                    assert cutter.cut(n, e, math.radians(yaw_deg)).complete, (name, n, e, yaw_deg)
+        shifts = []
+        for _ in range(40):
+            n, e = rng.uniform(-50, 50, size=2)
+            yaw = rng.uniform(-math.pi, math.pi)
+            truth = truth_patch(world, n, e, yaw, width_m=spec.width_m, length_m=spec.length_m, ahead_m=spec.ahead_m)
+            (dx, dy), _ = cv2.phaseCorrelate(gray(cutter.cut(n, e, yaw).image), gray(truth), win)
+            shifts.append(math.hypot(dx, dy))
+        assert max(shifts) <= 1.0, (name, max(shifts))
+
+
+def test_patch_geometry_round_trips_and_checks(aligned):
+    sim = PATCHES["sim"]
+    assert PatchSpec.from_meta(sim.to_meta()) == sim
+    assert PatchSpec.from_meta(None) == PatchSpec()  # drives and models from before it was recorded
+    assert patch_spec("sim") is sim
+    with pytest.raises(ValueError, match="unknown aerial patch"):
+        patch_spec("wide")
+    with pytest.raises(ValueError, match="aerial patch geometry"):
+        PatchSpec.from_meta({"width_m": 30.0})
+    with pytest.raises(ValueError, match="positive"):
+        PatchSpec(width_m=0.0)
 
 
 def test_patch_orientation_convention(aligned):

@@ -137,3 +137,14 @@ def test_collisions_count_ahead_within_the_cameras_half_view_and_beside_beyond_i
     eps = [ep(44.9), ep(45.0), ep(-45.1), ep(-90.0), ep(180.0), ep(None), ep(None, collided=False)]
     assert VIEW_HALF_DEG == 45.0 and contact_sides(eps) == {"ahead": 2, "side": 3}
     assert contact_sides([{"collided": True}]) is None  # an episode from before the bearing was kept
+
+
+def test_default_map_dir_is_named_after_the_world():
+    from pathlib import Path
+
+    from trainer.evaluate import default_map_dir
+
+    assert default_map_dir("test", None) == Path("runs/map-test")
+    # A world file's path names one folder beside the logs, not a tree of its directories.
+    assert default_map_dir("/data/worlds/hills.json", "out/logs") == Path("out/map-hills")
+    assert default_map_dir("worlds/hills.json", None) == Path("runs/map-hills")

@@ -13,6 +13,7 @@ import torch
 from conftest import REPO, offroad_cmd, offroad_in_process
 from model_helpers import export, images_np, sharp_model
 
+from onboard.infer.errors import ModelContractError
 from onboard.infer.session import parse_metadata
 from trainer.export import META_PREFIX, PARITY_TARGET, parity_check, random_windows, to_onnx
 from trainer.model import ModelConfig
@@ -151,3 +152,29 @@ def test_cli_export_of_a_training_run(tmp_path, capsys):
     assert out.exists() and report["bytes"] == out.stat().st_size
     code, _, stderr = offroad_in_process(capsys, "export", str(tmp_path / "nope"), "--out", str(out))
     assert code == 2 and "no checkpoints" in stderr
+
+
+def test_metadata_carries_the_aerial_patch(fusion, tmp_path):
+    """A model's aerial patch geometry travels in its metadata: the SPEC's when it learnt from
+    that, the paper's simulated camera's when it learnt from that; none for ground-only."""
+    from onboard.aerial import PATCHES, PatchSpec
+
+    _, _, path, _ = fusion
+    props = {p.key: p.value for p in onnx.load(str(path)).metadata_props}
+    assert json.loads(props[META_PREFIX + "aerial_patch"]) == PatchSpec().to_meta()
+    assert parse_metadata(str(path), props).aerial_patch == PatchSpec()
+    # a model from before the key existed learnt from the SPEC's patch
+    old = {k: v for k, v in props.items() if k != META_PREFIX + "aerial_patch"}
+    assert parse_metadata(str(path), old).aerial_patch == PatchSpec()
+    sim = PATCHES["sim"]
+    cfg = ModelConfig(variant="air", aerial_patch_m=(sim.width_m, sim.length_m, sim.ahead_m))
+    _, air, _ = export(tmp_path, cfg, name="air.onnx", parity_ks=(1,))
+    props = {p.key: p.value for p in onnx.load(str(air)).metadata_props}
+    assert parse_metadata(str(air), props).aerial_patch == sim
+    assert ModelConfig.from_dict(json.loads(props[META_PREFIX + "model_config"])) == cfg
+    _, ground, _ = export(tmp_path, ModelConfig(variant="ground"), name="ground.onnx", parity_ks=(1,))
+    props = {p.key: p.value for p in onnx.load(str(ground)).metadata_props}
+    assert META_PREFIX + "aerial_patch" not in props and parse_metadata(str(ground), props).aerial_patch is None
+    bad = {**old, META_PREFIX + "aerial_patch": json.dumps({"width_m": 30.0})}
+    with pytest.raises(ModelContractError, match="aerial patch"):
+        parse_metadata(str(path), bad)

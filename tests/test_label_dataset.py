@@ -179,3 +179,34 @@ def test_windows_split_by_drive_and_named_by_hash(data):
     # The labels name the dataset: relabelling with another class list is another dataset.
     assert label(data / "drives", "--classes", "smooth,medium,rough,obstacle").returncode == 0
     assert open_dataset(data, progress=False)[2].dataset_hash == info.dataset_hash
+
+
+def test_a_dataset_holds_one_aerial_patch_geometry(data, tmp_path):
+    """Each drive records the aerial patch its frames were paired with; a dataset keeps to its
+    first drive's and skips, with the reason, a drive of another; the geometry names the dataset."""
+    from onboard.aerial import PATCHES, PatchSpec
+
+    drives = find_drives(data)
+    assert json.loads((drives[0] / "meta.json").read_text())["aerial_patch"] == PatchSpec().to_meta()
+    work = tmp_path / "col"
+    for d in drives:
+        shutil.copytree(d, work / "drives" / d.name)
+    assert label(work / "drives").returncode == 0
+    field_hash = open_dataset(work, progress=False)[2].dataset_hash
+
+    def record(folders, spec):
+        for f in folders:
+            meta = json.loads((f / "meta.json").read_text())
+            (f / "meta.json").write_text(json.dumps({**meta, "aerial_patch": spec.to_meta()}))
+
+    copies = find_drives(work)
+    record(copies[-1:], PATCHES["sim"])
+    train, val, info = open_dataset(work, progress=False)
+    built = json.loads((work / "dataset.json").read_text())
+    assert {d.name for d in train.drives + val.drives} == {c.name for c in copies[:-1]}
+    assert any(s["drive"].endswith(copies[-1].name) and "aerial patches" in s["reason"] for s in built["skipped"])
+    assert info.aerial_patch == PatchSpec().to_meta()
+    record(copies, PATCHES["sim"])
+    train, val, info = open_dataset(work, progress=False)
+    assert len(train.drives) + len(val.drives) == len(copies)
+    assert info.aerial_patch == PATCHES["sim"].to_meta() and info.dataset_hash != field_hash

@@ -248,3 +248,10 @@ def test_a_map_of_another_version_of_its_world_is_made_again(tmp_path, capsys):
     (folder / "world.json").unlink()  # a map from before maps said what they were made of
     ensure_map(str(world_file), folder)
     assert "an unrecorded version of world" in capsys.readouterr().err and (folder / "world.json").exists()
+    # A map from before the mosaic reached past the widest patch's corners (its stamp names no
+    # margin): too narrow for the `sim` patch near the fence, so made again.
+    stamp = json.loads((folder / "world.json").read_text())
+    (folder / "world.json").write_text(json.dumps({k: v for k, v in stamp.items() if k != "margin_m"}))
+    ensure_map(str(world_file), folder)
+    assert "reaches 4.0 m beyond the world" in capsys.readouterr().err
+    assert json.loads((folder / "world.json").read_text()) == stamp

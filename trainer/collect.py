@@ -31,6 +31,7 @@ from firmware_sim.explore import ExploreParams
 from firmware_sim.simulation import SimConfig
 from firmware_sim.vehicle import VehicleParams
 from firmware_sim.world import WorldError, load_world
+from onboard.aerial.patch import PATCHES, patch_spec
 from onboard.estimator.estimator import Estimator
 from onboard.pilot import Pilot, PilotConfig
 from onboard.recorder.drivelog import DriveLogWriter
@@ -51,6 +52,7 @@ class CollectConfig:
     hold_mean_s: float = ExploreParams.hold_mean_s  # exploration: how long a random steering is held
     hold_std_s: float = ExploreParams.hold_std_s
     proximity_stop: bool = True  # the board brakes for an obstacle BoardParams.proximity_stop_m (1 m) ahead along its path
+    aerial_patch: str = "field"  # the aerial patch's geometry (onboard.aerial.PATCHES); each drive's meta.json records it
 
 
 def world_digest_of(world_name: str) -> str:
@@ -64,27 +66,32 @@ def world_digest_of(world_name: str) -> str:
 def ensure_map(world_name: str, folder: Path) -> Path:
     """The world's aerial survey, aligned from its landmarks, as the vehicle would have it. A map
     made of another version of the world (an edited world file, a changed generator), or one
-    that does not say what it was made of, is made again: its landmarks and obstacles moved."""
+    that does not say what it was made of, is made again: its landmarks and obstacles moved. So
+    is one that reaches less far beyond the world than the survey's MARGIN_M: a wide aerial
+    patch cut near the fence would run off it."""
+    from firmware_sim.survey import MARGIN_M, write_survey
+    from tools import align
+
     georef, stamp = folder / "georef.json", folder / "world.json"
     digest = world_digest_of(world_name)
     if georef.exists():
         try:
-            made_of = json.loads(stamp.read_text()).get("world_digest")
+            made = json.loads(stamp.read_text())
+            made_of, margin = made.get("world_digest"), made.get("margin_m", 4.0)  # 4 m: maps from before it was kept
         except (OSError, ValueError, AttributeError):
-            made_of = None
-        if made_of == digest:
+            made_of, margin = None, None
+        if made_of == digest and margin == MARGIN_M:
             return folder
-        print(f"{folder}: made of {'another version of' if made_of else 'an unrecorded version of'} world {world_name}: "
-              "making it again", file=sys.stderr)
-    from firmware_sim.survey import write_survey
-    from tools import align
+        why = (f"reaches {margin} m beyond the world, not {MARGIN_M} m (the widest aerial patch's corners)" if made_of == digest
+               else f"made of {'another version of' if made_of else 'an unrecorded version of'} world {world_name}")
+        print(f"{folder}: {why}: making it again", file=sys.stderr)
 
     survey = folder / "survey"
     written = write_survey(load_world(world_name), survey)
     code = align.main(["--image", written["image"], "--landmarks", written["landmarks"], "--out", str(folder)])
     if code != 0:
         raise RuntimeError(f"aligning the survey of {world_name} failed")
-    stamp.write_text(json.dumps({"world": world_name, "world_digest": digest}) + "\n")
+    stamp.write_text(json.dumps({"world": world_name, "world_digest": digest, "margin_m": MARGIN_M}) + "\n")
     return folder
 
 
@@ -97,6 +104,7 @@ def _worker(cfg: CollectConfig, worker: int, quota: int, map_dir: str, progress)
         cv2.setNumThreads(1)  # one core per worker: OpenCV's own threads would fight the other workers
 
     amap = load_map(map_dir)
+    patch = patch_spec(cfg.aerial_patch)
     world = load_world(cfg.world)
     seed = cfg.seed * 1000 + worker
     board = BoardParams() if cfg.proximity_stop else BoardParams(proximity_stop_m=0.0)
@@ -110,8 +118,9 @@ def _worker(cfg: CollectConfig, worker: int, quota: int, map_dir: str, progress)
     while recorded < quota:
         folder = out / f"w{worker}-e{episode:04d}"
         rec = DriveLogWriter(folder, {"source": "sim", "world": cfg.world, "seed": seed, "worker": worker, "episode": episode,
-                                      "aerial_map": str(Path(map_dir).resolve()), "policy": "explore"})
-        pilot = Pilot(PilotConfig(engage=False), Estimator(), planner=None, aerial_map=amap, recorder=rec)
+                                      "aerial_map": str(Path(map_dir).resolve()), "aerial_patch": patch.to_meta(),
+                                      "policy": "explore"})
+        pilot = Pilot(PilotConfig(engage=False, patch=patch), Estimator(), planner=None, aerial_map=amap, recorder=rec)
         if rollout is None:
             rollout = Rollout(sim_cfg, pilot, rec, world=world)
         else:
@@ -153,6 +162,7 @@ def collect(cfg: CollectConfig, progress_bar: bool = True) -> dict:
     from tqdm import tqdm
 
     load_world(cfg.world)  # a bad world name fails here, before any work
+    patch_spec(cfg.aerial_patch)  # and so does an unknown aerial patch
     out = Path(cfg.out)
     out.mkdir(parents=True, exist_ok=True)
     if (out / "drives").exists() and any((out / "drives").iterdir()):
@@ -217,6 +227,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--proximity-stop", choices=("on", "off"), default="on",
                     help="the board's stop for an obstacle 1 m ahead along the path (PRX_STOP_DIST); off: drives end in "
                          "collisions, as in the paper's simulation [on]")
+    ap.add_argument("--aerial-patch", choices=tuple(PATCHES), default="field",
+                    help="the aerial patch cut for every frame: field = the SPEC's 12 m x 9 m, 1.5 m ahead; sim = the "
+                         "paper's simulated aerial camera, 30 m x 16.9 m centred on the vehicle (docs/aerial-map.md) [field]")
     args = ap.parse_args(argv)
     if args.samples < 1 or args.workers < 1:
         print("offroad collect: --samples and --workers must be positive", file=sys.stderr)
@@ -226,7 +239,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     cfg = CollectConfig(args.world, args.seed, args.samples, args.out, args.workers, args.map, args.episode_s,
                         cruise_speed_mps=args.cruise_speed, hold_mean_s=args.hold_mean_s, hold_std_s=args.hold_std_s,
-                        proximity_stop=args.proximity_stop == "on")
+                        proximity_stop=args.proximity_stop == "on", aerial_patch=args.aerial_patch)
     try:
         summary = collect(cfg)
     except (WorldError, FileExistsError, OSError, RuntimeError) as e:

@@ -29,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
+from onboard.aerial.patch import PatchSpec
 from onboard.recorder.drivelog import DriveLog, DriveLogError, find_drives
 from onboard.recorder.store import KIND_AERIAL, StoreError
 from protocol.dialect import mavlink as mav
@@ -69,10 +70,22 @@ class DriveWindows:
     hidden: np.ndarray  # [S] int8 at the sample: bit 0 in tall grass, bit 1 under canopy (-1: no truth)
 
 
-def _scan_drive(folder: Path, cfg: DatasetConfig, classes: tuple[str, ...]) -> DriveWindows:
+def drive_patch(folder: Path) -> dict:
+    """The aerial patch geometry a drive's frames were paired with (its meta.json; a drive from
+    before it was recorded used the SPEC's)."""
+    try:
+        meta = json.loads((folder / "meta.json").read_text())
+    except (OSError, ValueError):
+        meta = {}
+    return PatchSpec.from_meta(meta.get("aerial_patch") if isinstance(meta, dict) else None).to_meta()
+
+
+def _scan_drive(folder: Path, cfg: DatasetConfig, classes: tuple[str, ...], patch: dict | None = None) -> DriveWindows:
     lab = np.load(folder / LABELS, allow_pickle=False)
     if tuple(str(c) for c in lab["classes"]) != classes:
         raise DriveLogError(f"{folder}: labelled with classes {list(lab['classes'])}, the dataset uses {list(classes)}")
+    if patch is not None and "aerial" in cfg.views and drive_patch(folder) != patch:
+        raise DriveLogError(f"{folder}: aerial patches of {drive_patch(folder)}, the dataset's are {patch}")
     log = DriveLog(folder)
     entries = log.store.entries
     cam_idx = [i for i, e in enumerate(entries) if e.kind == KIND_CAMERA and e.stream == 0]
@@ -212,7 +225,16 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
     if not folders:
         raise DriveLogError(f"no labelled drive logs under {root} (run offroad label first)")
     classes = tuple(str(c) for c in np.load(folders[0] / LABELS)["classes"])
-    digest = hashlib.sha256((_labels_digest(folders) + json.dumps(asdict(cfg), sort_keys=True)).encode()).hexdigest()[:16]
+    # One patch geometry per dataset: the first drive's; a model learns what its patches show.
+    patches = {f.name: drive_patch(f) for f in folders} if "aerial" in cfg.views else {}
+    patch = patches[folders[0].name] if patches else None
+    key = _labels_digest(folders) + json.dumps(asdict(cfg), sort_keys=True)
+    # Drives of another geometry than the SPEC's name the dataset too (all of the SPEC's: the
+    # hash it had before drives recorded their geometry).
+    other = {n: p for n, p in patches.items() if p != PatchSpec().to_meta()}
+    if other:
+        key += json.dumps(other, sort_keys=True)
+    digest = hashlib.sha256(key.encode()).hexdigest()[:16]
     info_path = root / INFO
     if info_path.exists():
         info = json.loads(info_path.read_text())
@@ -221,7 +243,7 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
     drives, skipped = [], [{"drive": d, "reason": "not labelled"} for d in unlabelled]
     for f in tqdm(folders, desc="indexing drives", unit="drive", disable=not progress):
         try:
-            drives.append(_scan_drive(f, cfg, classes))
+            drives.append(_scan_drive(f, cfg, classes, patch))
         except (DriveLogError, StoreError, OSError, ValueError, KeyError) as e:
             skipped.append({"drive": str(f), "reason": str(e)})
     # 3:1 by drive: drives in the order of their name's hash go to validation until it holds a
@@ -240,6 +262,7 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
         "history": cfg.history,
         "image_hw": list(cfg.image_hw),
         "views": list(cfg.views),
+        "aerial_patch": patch,
         "config": asdict(cfg),
         "drives": [{"name": d.name, "folder": str(d.folder.resolve()), "validation": bool(d.validation), "windows": int(len(d.starts))}
                    for d in drives],
@@ -265,5 +288,6 @@ def open_dataset(path: str | Path, cfg: DatasetConfig | None = None, progress: b
         drives.append(DriveWindows(Path(d["folder"]), d["name"], d["validation"], *arrays, hidden))
     train = WindowSet([d for d in drives if not d.validation], cfg)
     val = WindowSet([d for d in drives if d.validation], cfg)
-    dinfo = DatasetInfo(info["dataset_hash"], tuple(info["class_names"]), cfg.horizon, cfg.history, cfg.image_hw, cfg.views)
+    dinfo = DatasetInfo(info["dataset_hash"], tuple(info["class_names"]), cfg.horizon, cfg.history, cfg.image_hw, cfg.views,
+                        info.get("aerial_patch"))
     return train, val, dinfo

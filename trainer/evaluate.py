@@ -33,6 +33,7 @@ from firmware_sim.board.params import BoardParams
 from firmware_sim.sensors.camera import CameraParams
 from firmware_sim.simulation import SimConfig
 from firmware_sim.world import CLASS_NAMES, WorldError, load_world
+from onboard.aerial.patch import PatchSpec
 from onboard.estimator.estimator import Estimator
 from onboard.obstacles import StopConfig
 from onboard.pilot import Engage, Pilot, PilotConfig
@@ -139,12 +140,13 @@ def ensure_writable(folder: Path) -> None:
 
 def _planner(cfg: EvalConfig, threads: int, seed: int):
     if cfg.policy == "random":
-        return RandomPolicy(cfg.horizon, seed), ()
+        return RandomPolicy(cfg.horizon, seed), (), PatchSpec()
     from onboard.infer import InferConfig, ModelSession
     from onboard.plan import Planner, PlannerConfig
 
     s = ModelSession(InferConfig(cfg.model, intra_op_threads=threads, warmup_k=cfg.k))
-    return Planner(s, PlannerConfig(k=cfg.k, sampler=cfg.sampler, seed=seed, class_costs=cfg.class_costs)), s.info.image_inputs
+    planner = Planner(s, PlannerConfig(k=cfg.k, sampler=cfg.sampler, seed=seed, class_costs=cfg.class_costs))
+    return planner, s.info.image_inputs, s.info.aerial_patch or PatchSpec()  # the patch the model learnt from
 
 
 PLACES = ("canopy", "grass", "open")  # World.place: which view is blind where the vehicle stands
@@ -159,7 +161,7 @@ def place_steps(world, track) -> dict[str, int]:
     return {k: int(counts[k]) for k in PLACES}
 
 
-def run_episode(cfg: EvalConfig, episode: int, planner, inputs, amap, world) -> dict:
+def run_episode(cfg: EvalConfig, episode: int, planner, inputs, amap, world, patch: PatchSpec = PatchSpec()) -> dict:
     seed = cfg.seed * 100_000 + episode
     board = BoardParams()
     if not cfg.proximity_stop:
@@ -171,9 +173,10 @@ def run_episode(cfg: EvalConfig, episode: int, planner, inputs, amap, world) -> 
     rec = None
     if cfg.logs_dir:
         rec = DriveLogWriter(Path(cfg.logs_dir) / f"ep{episode:04d}", {"source": "sim", "world": cfg.world, "seed": seed, "episode": episode,
-                                                                         "policy": cfg.policy, "model": cfg.model, "aerial_map": cfg.map_dir})
+                                                                         "policy": cfg.policy, "model": cfg.model, "aerial_map": cfg.map_dir,
+                                                                         "aerial_patch": patch.to_meta()})
     stop = StopConfig() if cfg.proximity_stop else StopConfig(stop_distance_m=-1.0)
-    pilot = Pilot(PilotConfig(stop=stop), Estimator(), planner, amap, rec, inputs)
+    pilot = Pilot(PilotConfig(stop=stop, patch=patch), Estimator(), planner, amap, rec, inputs)
     if hasattr(planner, "reset"):
         planner.reset(seed)
     ro = Rollout(sim_cfg, pilot, rec, world=world)
@@ -234,13 +237,21 @@ def _worker(args) -> list[dict]:
     """The episodes of one process; `done` (a queue's put, or a progress bar's update) after each."""
     cfg, episodes, threads, done = args
     world = load_world(cfg.world)
-    planner, inputs = _planner(cfg, threads, cfg.seed)
+    planner, inputs, patch = _planner(cfg, threads, cfg.seed)
     amap = _load_map(cfg)
     out = []
     for ep in episodes:
-        out.append(run_episode(cfg, ep, planner, inputs, amap, world))
+        out.append(run_episode(cfg, ep, planner, inputs, amap, world, patch))
         done(1)
     return out
+
+
+def default_map_dir(world: str, logs_dir: str | None) -> Path:
+    """Where an evaluation without --map keeps the world's aerial map: beside its logs, named
+    after the world (a world file by its stem: its path would nest folders). The map records the
+    world's digest, so two world files of one name cannot share it (ensure_map remakes it)."""
+    label = Path(world).stem if world.endswith(".json") else world
+    return Path(logs_dir or "runs/maps").parent / f"map-{label}"
 
 
 def evaluate(cfg: EvalConfig, progress: bool = True) -> dict:
@@ -250,7 +261,7 @@ def evaluate(cfg: EvalConfig, progress: bool = True) -> dict:
     if info["variant"] in ("fusion", "air") and not cfg.map_dir:  # the session checked the inputs match it
         from trainer.collect import ensure_map
 
-        cfg = replace(cfg, map_dir=str(ensure_map(cfg.world, Path(cfg.logs_dir or "runs/maps").parent / f"map-{cfg.world}")))
+        cfg = replace(cfg, map_dir=str(ensure_map(cfg.world, default_map_dir(cfg.world, cfg.logs_dir))))
     t0 = time.monotonic()
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
     workers = min(cfg.workers, cfg.episodes)

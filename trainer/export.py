@@ -211,6 +211,10 @@ def git_revision(repo: Path | None = None) -> str:
 def metadata(config: ModelConfig, dataset_hash: str, git_rev: str, rollout_chunk: int) -> dict[str, str]:
     """The metadata properties (all strings; JSON for lists and objects). docs/model.md."""
     inputs = (["ground"] if config.uses_ground else []) + (["aerial"] if config.uses_aerial else []) + ["actions"]
+    patch = {}
+    if config.uses_aerial:  # the geometry the on-board stack must cut (None in the config: the SPEC's)
+        w, length, ahead = config.aerial_patch_m or (12.0, 9.0, 1.5)
+        patch = {"aerial_patch": json.dumps({"width_m": w, "length_m": length, "ahead_m": ahead})}
     return {
         "format_version": str(FORMAT_VERSION),
         "variant": config.variant,
@@ -227,6 +231,7 @@ def metadata(config: ModelConfig, dataset_hash: str, git_rev: str, rollout_chunk
         "hidden_size": str(config.hidden_size),
         "rollout_chunk": str(rollout_chunk),
         "model_config": config.to_json(),
+        **patch,
     }
 
 

@@ -75,6 +75,9 @@ class ModelConfig:
     bounded_state: bool = True
     steer_max_rad: float = math.radians(30.0)  # action +1 = this much right steering
     control_period_s: float = 1.0 / 6.0  # one LSTM step = one control step
+    # The aerial patches it learnt from: (width_m, length_m, ahead_m) of onboard.aerial.PatchSpec;
+    # None: the SPEC's. The on-board stack must cut the same, so it travels in the metadata.
+    aerial_patch_m: tuple[float, float, float] | None = None
 
     def __post_init__(self) -> None:
         if self.variant not in VARIANTS:
@@ -95,6 +98,10 @@ class ModelConfig:
         # tuples survive a JSON round trip as lists; keep the dataclass hashable and comparable
         object.__setattr__(self, "class_names", tuple(self.class_names))
         object.__setattr__(self, "image_hw", tuple(int(v) for v in self.image_hw))
+        if self.aerial_patch_m is not None:
+            if len(self.aerial_patch_m) != 3:
+                raise ValueError(f"aerial_patch_m must be (width_m, length_m, ahead_m), not {self.aerial_patch_m}")
+            object.__setattr__(self, "aerial_patch_m", tuple(float(v) for v in self.aerial_patch_m))
 
     @property
     def num_classes(self) -> int:
@@ -116,6 +123,8 @@ class ModelConfig:
         d = asdict(self)
         d["class_names"] = list(self.class_names)
         d["image_hw"] = list(self.image_hw)
+        if self.aerial_patch_m is not None:
+            d["aerial_patch_m"] = list(self.aerial_patch_m)
         return d
 
     @classmethod

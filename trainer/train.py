@@ -34,6 +34,7 @@ import torch.nn.functional as F
 from torch.nn.parallel import DistributedDataParallel
 from torch.utils.data import DataLoader, DistributedSampler
 
+from onboard.aerial.patch import PatchSpec
 from trainer.batch import HIDDEN_CANOPY, HIDDEN_GRASS, DatasetInfo, check_item, collate
 from trainer.model import DEFAULT_HIDDEN_SIZE, ModelConfig, TerrainModel, frames_to_input, l2_penalty
 
@@ -455,6 +456,16 @@ def parse_class_weights(text: str | None, class_names: tuple[str, ...]) -> torch
     return torch.tensor(w, dtype=torch.float32)
 
 
+def _patch_m(patch: dict | None, variant: str) -> tuple[float, float, float] | None:
+    """The dataset's aerial patch geometry for the model config: None for a model without the
+    aerial view and for the SPEC's geometry (so configs and checkpoints made before it was
+    recorded stay equal)."""
+    if patch is None or variant == "ground":
+        return None
+    spec = PatchSpec.from_meta(patch)
+    return None if spec == PatchSpec() else (spec.width_m, spec.length_m, spec.ahead_m)
+
+
 def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     """Train (or resume) in config.run_dir. Runs under torchrun when WORLD_SIZE > 1. Returns the model."""
     # --- processes: torchrun sets WORLD_SIZE / RANK; gloo runs DDP on CPU
@@ -476,7 +487,7 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     history = info.history or int(np.asarray(first.get("ground", first.get("aerial"))).shape[0])
     mc = ModelConfig(variant=config.variant, class_names=info.class_names, horizon=horizon, history=history,
                      image_hw=info.image_hw, hidden_size=config.hidden_size, dropout=config.dropout,
-                     view_dropout=config.view_dropout)
+                     view_dropout=config.view_dropout, aerial_patch_m=_patch_m(info.aerial_patch, config.variant))
     weights = parse_class_weights(config.class_weights, mc.class_names)
     if weights is not None:
         weights = weights.to(device)

@@ -1,9 +1,10 @@
-"""The aerial patch: a 12 m x 9 m window of the aligned aerial map, oriented with the vehicle and
-centred 1.5 m ahead of it, resampled to 72x128 in one cv2.warpAffine.
+"""The aerial patch: a window of the aligned aerial map, oriented with the vehicle, resampled to
+72x128 in one cv2.warpAffine. By default (the SPEC, the paper's field setup) 12 m x 9 m centred
+1.5 m ahead of the vehicle; `PATCHES` names the paper's simulated aerial camera's too.
 
-Convention (docs/aerial-map.md): the 128 columns span 12 m across the vehicle, left to right;
-the 72 rows span 9 m along the heading, forward at the top: row 0 is 6 m ahead of the vehicle's
-reference point, the last row 3 m behind it. Parts of the window off the map (or where the map
+Convention (docs/aerial-map.md): the 128 columns span the width across the vehicle, left to
+right; the 72 rows span the length along the heading, forward at the top (by default row 0 is
+6 m ahead of the vehicle's reference point, the last row 3 m behind it). Parts of the window off the map (or where the map
 has no data) are filled with mid-grey and counted: `coverage` is the fraction of the patch the
 map covers.
 """
@@ -29,6 +30,52 @@ class PatchSpec:
     length_m: float = 9.0
     width_m: float = 12.0
     ahead_m: float = 1.5  # window centre ahead of the reference point
+
+    def __post_init__(self) -> None:
+        if not (self.rows > 0 and self.cols > 0 and self.length_m > 0 and self.width_m > 0 and math.isfinite(self.ahead_m)):
+            raise ValueError(f"an aerial patch needs positive rows, columns and sides and a finite offset, got {self}")
+
+    @property
+    def reach_m(self) -> float:
+        """How far from the vehicle's reference point the patch's farthest corner lies: the map
+        must reach this far beyond wherever the vehicle may drive."""
+        return math.hypot(abs(self.ahead_m) + self.length_m / 2, self.width_m / 2)
+
+    @property
+    def resolution_m(self) -> float:
+        return max(self.width_m / self.cols, self.length_m / self.rows)
+
+    def to_meta(self) -> dict[str, float]:
+        """The geometry as drive logs and model metadata carry it (docs/aerial-map.md)."""
+        return {"width_m": self.width_m, "length_m": self.length_m, "ahead_m": self.ahead_m}
+
+    @classmethod
+    def from_meta(cls, meta: dict | None, rows: int = 72, cols: int = 128) -> PatchSpec:
+        """The geometry a drive log or model recorded; one that records none was made with the
+        SPEC's (the field setup's) 12 m x 9 m, 1.5 m ahead."""
+        if meta is None:
+            return cls(rows, cols)
+        try:
+            return cls(rows, cols, float(meta["length_m"]), float(meta["width_m"]), float(meta["ahead_m"]))
+        except (KeyError, TypeError, ValueError) as e:
+            raise ValueError(f"not an aerial patch geometry (width_m, length_m, ahead_m): {meta!r}") from e
+
+
+# The named geometries. `field`: the SPEC's, the paper's field setup (a 12 m x 9 m window of an
+# 80 m drone mosaic, centred 1.5 m ahead). `sim`: the paper's simulation, whose aerial camera
+# flies 15 m above the vehicle with a 90 degree field of view: 30 m across (2 x 15 m x tan 45),
+# 16.875 m along at the image's 128:72, centred on the vehicle, ~0.23 m per pixel.
+PATCHES = {
+    "field": PatchSpec(),
+    "sim": PatchSpec(length_m=30.0 * 72 / 128, width_m=30.0, ahead_m=0.0),
+}
+
+
+def patch_spec(name: str) -> PatchSpec:
+    try:
+        return PATCHES[name]
+    except KeyError:
+        raise ValueError(f"unknown aerial patch {name!r}: use one of {', '.join(PATCHES)}") from None
 
 
 @dataclass(frozen=True)

@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import onnxruntime as ort
 
+from onboard.aerial.patch import PatchSpec
 from onboard.infer.config import InferConfig
 from onboard.infer.errors import (
     InferenceInputError,
@@ -53,6 +54,9 @@ class ModelInfo:
     input_normalisation: str
     image_inputs: tuple[str, ...]
     raw: dict[str, str] = field(repr=False, default_factory=dict)
+    # The aerial patch it expects (metadata `aerial_patch`; a model without it learnt from the
+    # SPEC's); None for a model without the aerial view.
+    aerial_patch: PatchSpec | None = None
 
     @property
     def num_classes(self) -> int:
@@ -81,6 +85,8 @@ def parse_metadata(path: str, props: dict[str, str]) -> ModelInfo:
             image_inputs=tuple(n for n, use in (("ground", meta["variant"] in ("fusion", "ground")),
                                                 ("aerial", meta["variant"] in ("fusion", "air"))) if use),
             raw=meta,
+            aerial_patch=PatchSpec.from_meta(json.loads(meta["aerial_patch"]) if "aerial_patch" in meta else None, *image_hw)
+            if meta["variant"] in ("fusion", "air") else None,
         )
     except (ValueError, TypeError, json.JSONDecodeError) as e:
         raise ModelContractError(path, f"malformed metadata: {e}") from e
@@ -276,6 +282,7 @@ class ModelSession:
         return {"path": os.path.abspath(self.config.model_path), "variant": self.info.variant,
                 "classes": list(self.info.class_names), "horizon": self.info.horizon,
                 "dataset_hash": self.info.dataset_hash, "git_revision": self.info.git_revision,
+                "aerial_patch": self.info.aerial_patch.to_meta() if self.info.aerial_patch else None,
                 "providers": list(self.active_providers), "unavailable_providers": list(self.unavailable_providers),
                 "intra_op_threads": self.config.intra_op_threads, "allow_spinning": self.config.allow_spinning,
                 "stop_spinning_between_calls": self.config.stop_spinning_between_calls,
