@@ -9,6 +9,7 @@ import shutil
 import subprocess
 
 import numpy as np
+import onnx
 import pytest
 import torch
 from conftest import offroad_cmd
@@ -57,6 +58,20 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
         assert cfg["train"]["class_weights"] == "1,1,1,2" and cfg["train"]["mirror"] == 0.5  # all three
     assert ("fusion trained with view dropout 0.3; all three trained with a share 0.5 of their samples mirrored left-right; "
             "all three trained with class weights 1,1,1,2") in report
+    # The profile's aerial patch (the paper's simulated aerial camera): cut at collection, named
+    # by the dataset, carried by the models that see it, and what their evaluations cut.
+    from onboard.aerial import PATCHES
+    from onboard.infer.session import parse_metadata
+
+    sim = PATCHES["sim"].to_meta()
+    assert "aerial patches 30 m x 16.875 m centred on the vehicle" in report
+    assert json.loads(next((out / "data" / "drives").iterdir()).joinpath("meta.json").read_text())["aerial_patch"] == sim
+    for v in ("fusion", "air", "ground"):
+        props = {p.key: p.value for p in onnx.load(str(out / "models" / f"{v}.onnx")).metadata_props}
+        patch = parse_metadata(v, props).aerial_patch
+        assert (patch is None) if v == "ground" else (patch.to_meta() == sim), v
+    episode = next((out / "eval" / "fusion-test-episodes").iterdir())
+    assert json.loads((episode / "meta.json").read_text())["aerial_patch"] == sim
     # the held-class yardstick: each validation window's own label against the labels of its horizon
     _, val, info = open_dataset(out / "data", progress=False)
     h = info.horizon
@@ -213,6 +228,12 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
         reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, sampler="uniform")
     with pytest.raises(ValueError, match="--sampler must be one of uniform, held"):
         reproduce(tmp_path / "new", "smoke", sampler="zigzag")
+    # the aerial patch is the collection's: a continued run keeps its own, another is refused
+    with pytest.raises(ValueError, match="collected with --aerial-patch sim: pass it"):
+        reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, aerial_patch="field")
+    with pytest.raises(ValueError, match="unknown aerial patch"):
+        reproduce(tmp_path / "new", "smoke", aerial_patch="wide")
+    assert not (tmp_path / "new").exists()
 
 
 def test_training_line_says_how_each_model_trained():

@@ -36,6 +36,7 @@ from pathlib import Path
 import numpy as np
 
 from firmware_sim.world import CLASS_NAMES
+from onboard.aerial.patch import PATCHES, patch_spec
 from onboard.recorder.drivelog import find_drives, write_json_atomic
 
 VARIANTS = ("fusion", "ground", "air")
@@ -60,6 +61,9 @@ class Profile:
     mirror: float = 0.0  # trainer.train.TrainConfig.mirror, for all three models: a share of samples mirrored left-right
     collect_proximity_stop: bool = True  # trainer.collect.CollectConfig.proximity_stop: off, exploration drives end in collisions
     sampler: str = "uniform"  # the evaluations' planner (onboard.plan.PlannerConfig.sampler): uniform per step, the paper's
+    # The aerial patch cut at collection (onboard.aerial.PATCHES): a run from before it was kept
+    # had the SPEC's `field` one, which its saved profile then gets.
+    aerial_patch: str = "field"
 
 
 PROFILES = {
@@ -70,7 +74,7 @@ PROFILES = {
     # (docs/results/paper-old-worlds, paper-no-mirror: the worlds before woods and grass sections).
     # End to end on 2 cores: 2 h 27 min then, about 2 h 42 min on today's worlds (docs/results/paper).
     "paper": Profile(samples=75_000, train_steps=28_000, eval_every=2_000, episodes=30, episode_s=120.0, k=1024, parity_windows=1000,
-                     view_dropout=0.3, mirror=0.5),
+                     view_dropout=0.3, mirror=0.5, aerial_patch="sim"),
     # Everything scaled down to fit 45 minutes on 2 cores: measured 41 minutes on the worlds with
     # sections of woods and grass (collection 2.8, training 31.9 two at a time, evaluation 5.7;
     # docs/results/small; 38 minutes on the worlds before). At 20,000 samples and
@@ -82,10 +86,10 @@ PROFILES = {
     # View dropout, as the paper profile: fusion's `test` return 943 / 682 / 822 at seeds 1 / 2 / 3
     # against 837 / 718 / 582 without (ground 868 / 765 / 736; docs/training.md).
     "small": Profile(samples=40_000, train_steps=8_000, eval_every=1_000, episodes=20, episode_s=60.0, k=512, parity_windows=200,
-                     view_dropout=0.3, mirror=0.5),
+                     view_dropout=0.3, mirror=0.5, aerial_patch="sim"),
     # Every stage and the report on minimal sizes, to check the pipeline (the test suite runs it).
     "smoke": Profile(samples=900, train_steps=20, eval_every=10, episodes=1, episode_s=6.0, k=32, parity_windows=8, eval_workers=1,
-                     view_dropout=0.3),
+                     view_dropout=0.3, aerial_patch="sim"),
 }
 
 
@@ -115,6 +119,13 @@ def saved_profile(path: Path) -> dict:
     return {f.name: f.default for f in fields(Profile) if f.default is not MISSING} | json.loads(path.read_text())
 
 
+def _patch_words(name: str) -> str:
+    spec = patch_spec(name)
+    where = "centred on the vehicle" if spec.ahead_m == 0 else f"centred {spec.ahead_m:g} m ahead"
+    what = "the paper's simulated aerial camera's" if name == "sim" else "the SPEC's"
+    return f"; aerial patches {spec.width_m:g} m x {spec.length_m:g} m {where}, {spec.resolution_m:.2f} m per pixel ({what}, '{name}')"
+
+
 DATA_STAGES = ("maps", "collect", "label", "dataset")  # what --data-from takes from another run
 
 
@@ -134,7 +145,7 @@ def check_data_source(src: Path, out: Path, prof: Profile, seed: int) -> dict:
         raise ValueError(f"--data-from {src}: its stages {', '.join(missing)} are not done: continue it first "
                          f"(offroad reproduce --out {src} --profile {before.get('name')})")
     check_worlds(done["maps"], f"--data-from {src}", "collect this run's data anew (without --data-from)")
-    keys = ("samples", "collect_workers", "collect_proximity_stop", "label_source")
+    keys = ("samples", "collect_workers", "collect_proximity_stop", "label_source", "aerial_patch")
     theirs = {"seed": collected.get("seed")} | {k: before.get(k) for k in keys}
     ours = {"seed": seed} | {k: getattr(prof, k) for k in keys}
     differ = [f"{k} {theirs[k]} (this run's {ours[k]})" for k in ours if theirs[k] != ours[k]]
@@ -215,7 +226,8 @@ def _train(argv: list[str]) -> int:
 def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | None = None, class_weights: str | None = None,
               collect_proximity_stop: bool | None = None, mirror: float | None = None, view_dropout: float | None = None,
               data_from: Path | None = None, train_jobs: int | None = None, device: str = "cpu",
-              torch_threads: int | None = None, redo_eval: bool = False, sampler: str | None = None) -> Path:
+              torch_threads: int | None = None, redo_eval: bool = False, sampler: str | None = None,
+              aerial_patch: str | None = None) -> Path:
     from trainer.collect import CollectConfig, collect, ensure_map
     from trainer.dataset import open_dataset
     from trainer.label import LabelConfig, label_drives
@@ -236,6 +248,9 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     if view_dropout is not None:
         check_view_dropout(view_dropout)  # refused here, not after the collection
         prof = replace(prof, view_dropout=view_dropout)
+    if aerial_patch is not None:
+        patch_spec(aerial_patch)  # refused here, not after the maps
+        prof = replace(prof, aerial_patch=aerial_patch)
     if sampler is not None:
         from onboard.plan.config import SAMPLERS
 
@@ -264,6 +279,11 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
                 raise ValueError(f"{out} holds {what} {flag} {was:g}: pass it to continue the run, or use another --out for {flag} {now:g}")
         if sampler is None:  # an evaluation option: a run goes on with the sampler it was given
             prof = replace(prof, sampler=before["sampler"])
+        # and with the aerial patch it was collected with (a run from before it was kept: the SPEC's)
+        if aerial_patch is not None and aerial_patch != before["aerial_patch"]:
+            raise ValueError(f"{out} holds a run collected with --aerial-patch {before['aerial_patch']}: pass it (or nothing) to "
+                             f"continue it, or use another --out for --aerial-patch {aerial_patch}")
+        prof = replace(prof, aerial_patch=before["aerial_patch"])
         was_on = before["collect_proximity_stop"]
         if was_on != prof.collect_proximity_stop:
             was, now = ("on", "off") if was_on else ("off", "on")
@@ -300,7 +320,8 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
         if data.exists():
             shutil.rmtree(data)  # an interrupted collection starts over (it is the shortest stage)
         s = collect(CollectConfig(world="train", seed=seed, samples=prof.samples, out=str(data), workers=prof.collect_workers,
-                                  map_dir=str(maps["train"]), proximity_stop=prof.collect_proximity_stop))
+                                  map_dir=str(maps["train"]), proximity_stop=prof.collect_proximity_stop,
+                                  aerial_patch=prof.aerial_patch))
         st.mark("collect", {"samples": s["samples"], "episodes": s["episodes"], "wall_s": s["wall_s"]})
     if stage("label"):
         rep = label_drives(find_drives(data), LabelConfig(source=prof.label_source), out / "labels")
@@ -474,6 +495,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
               + (f"; all three trained with class weights {prof.class_weights} ({', '.join(CLASS_NAMES)})" if prof.class_weights else "")
               + ("; collected without the board's proximity stop (exploration drives end in collisions)"
                  if not prof.collect_proximity_stop else "")
+              + _patch_words(prof.aerial_patch)
               + ".", ""]
     lines += _training_line(st)
     if st.get("collect", {}).get("from"):
@@ -601,6 +623,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--sampler", default=None,
                     help="the evaluations' planner sampler: uniform (the paper's), held, cem or mppi (offroad eval --sampler); "
                          "another on a run already evaluated needs --redo-eval [uniform; a run's own when continued]")
+    ap.add_argument("--aerial-patch", choices=tuple(PATCHES), default=None,
+                    help="the aerial patch cut at collection (offroad collect --aerial-patch): sim = the paper's simulated aerial "
+                         "camera, field = the SPEC's [the profile's: sim; a run's own when continued]")
     ap.add_argument("--device", default="cpu",
                     help="where the models train: cpu, cuda, cuda:N or auto (offroad train --device) [cpu]")
     args = ap.parse_args(argv)
@@ -619,7 +644,7 @@ def main(argv: list[str] | None = None) -> int:
         stop = None if args.proximity_stop is None else args.proximity_stop == "on"
         report = reproduce(out, args.profile, args.seed, args.labels, args.class_weights, stop, args.mirror, args.view_dropout,
                            args.data_from and Path(args.data_from), args.train_jobs, args.device, args.torch_threads,
-                           args.redo_eval, args.sampler)
+                           args.redo_eval, args.sampler, args.aerial_patch)
     except (ValueError, RuntimeError) as e:
         print(f"offroad reproduce: {e}", file=sys.stderr)
         return 2
