@@ -210,3 +210,10 @@ def test_a_dataset_holds_one_aerial_patch_geometry(data, tmp_path):
     train, val, info = open_dataset(work, progress=False)
     assert len(train.drives) + len(val.drives) == len(copies)
     assert info.aerial_patch == PATCHES["sim"].to_meta() and info.dataset_hash != field_hash
+    # a drive whose meta.json holds no readable geometry is skipped too, the rest used
+    meta = json.loads((copies[0] / "meta.json").read_text())
+    (copies[0] / "meta.json").write_text(json.dumps({**meta, "aerial_patch": {"width_m": "wide"}}))
+    train, val, info = open_dataset(work, progress=False)
+    built = json.loads((work / "dataset.json").read_text())
+    assert len(train.drives) + len(val.drives) == len(copies) - 1 and info.aerial_patch == PATCHES["sim"].to_meta()
+    assert any(s["drive"].endswith(copies[0].name) and "aerial patch geometry" in s["reason"] for s in built["skipped"])

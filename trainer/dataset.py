@@ -77,15 +77,18 @@ def drive_patch(folder: Path) -> dict:
         meta = json.loads((folder / "meta.json").read_text())
     except (OSError, ValueError):
         meta = {}
-    return PatchSpec.from_meta(meta.get("aerial_patch") if isinstance(meta, dict) else None).to_meta()
+    try:
+        return PatchSpec.from_meta(meta.get("aerial_patch") if isinstance(meta, dict) else None).to_meta()
+    except ValueError as e:
+        raise DriveLogError(f"{folder}: meta.json: {e}") from e
 
 
 def _scan_drive(folder: Path, cfg: DatasetConfig, classes: tuple[str, ...], patch: dict | None = None) -> DriveWindows:
     lab = np.load(folder / LABELS, allow_pickle=False)
     if tuple(str(c) for c in lab["classes"]) != classes:
         raise DriveLogError(f"{folder}: labelled with classes {list(lab['classes'])}, the dataset uses {list(classes)}")
-    if patch is not None and "aerial" in cfg.views and drive_patch(folder) != patch:
-        raise DriveLogError(f"{folder}: aerial patches of {drive_patch(folder)}, the dataset's are {patch}")
+    if patch is not None and "aerial" in cfg.views and (own := drive_patch(folder)) != patch:
+        raise DriveLogError(f"{folder}: aerial patches of {own}, the dataset's are {patch}")
     log = DriveLog(folder)
     entries = log.store.entries
     cam_idx = [i for i, e in enumerate(entries) if e.kind == KIND_CAMERA and e.stream == 0]
@@ -226,12 +229,17 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
         raise DriveLogError(f"no labelled drive logs under {root} (run offroad label first)")
     classes = tuple(str(c) for c in np.load(folders[0] / LABELS)["classes"])
     # One patch geometry per dataset: the first drive's; a model learns what its patches show.
-    patches = {f.name: drive_patch(f) for f in folders} if "aerial" in cfg.views else {}
-    patch = patches[folders[0].name] if patches else None
+    patches = {}
+    for f in folders if "aerial" in cfg.views else ():
+        try:
+            patches[f.name] = drive_patch(f)
+        except ValueError:
+            patches[f.name] = None  # skipped below, with the reason
+    patch = next((p for p in patches.values() if p is not None), None)
     key = _labels_digest(folders) + json.dumps(asdict(cfg), sort_keys=True)
     # Drives of another geometry than the SPEC's name the dataset too (all of the SPEC's: the
     # hash it had before drives recorded their geometry).
-    other = {n: p for n, p in patches.items() if p != PatchSpec().to_meta()}
+    other = {n: p for n, p in patches.items() if p is not None and p != PatchSpec().to_meta()}
     if other:
         key += json.dumps(other, sort_keys=True)
     digest = hashlib.sha256(key.encode()).hexdigest()[:16]
