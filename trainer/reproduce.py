@@ -61,8 +61,11 @@ class Profile:
     mirror: float = 0.0  # trainer.train.TrainConfig.mirror, for all three models: a share of samples mirrored left-right
     collect_proximity_stop: bool = True  # trainer.collect.CollectConfig.proximity_stop: off, exploration drives end in collisions
     sampler: str = "uniform"  # the evaluations' planner (onboard.plan.PlannerConfig.sampler): uniform per step, the paper's
-    # The aerial patch cut at collection (onboard.aerial.PATCHES): a run from before it was kept
-    # had the SPEC's `field` one, which its saved profile then gets.
+    # The aerial patch cut at collection (onboard.aerial.PATCHES): the SPEC's `field` (also what a
+    # run from before it was kept had). The paper's simulated camera (`sim`, ~0.23 m per pixel)
+    # hides the terrain's texture: on the small profile fusion then drove 5.9% rough in `test`
+    # and gained 1.3 points of validation accuracy over ground-only, none in tall grass
+    # (docs/results/small-sim), so it is not the default.
     aerial_patch: str = "field"
 
 
@@ -74,7 +77,7 @@ PROFILES = {
     # (docs/results/paper-old-worlds, paper-no-mirror: the worlds before woods and grass sections).
     # End to end on 2 cores: 2 h 27 min then, about 2 h 42 min on today's worlds (docs/results/paper).
     "paper": Profile(samples=75_000, train_steps=28_000, eval_every=2_000, episodes=30, episode_s=120.0, k=1024, parity_windows=1000,
-                     view_dropout=0.3, mirror=0.5, aerial_patch="sim"),
+                     view_dropout=0.3, mirror=0.5),
     # Everything scaled down to fit 45 minutes on 2 cores: measured 41 minutes on the worlds with
     # sections of woods and grass (collection 2.8, training 31.9 two at a time, evaluation 5.7;
     # docs/results/small; 38 minutes on the worlds before). At 20,000 samples and
@@ -86,8 +89,9 @@ PROFILES = {
     # View dropout, as the paper profile: fusion's `test` return 943 / 682 / 822 at seeds 1 / 2 / 3
     # against 837 / 718 / 582 without (ground 868 / 765 / 736; docs/training.md).
     "small": Profile(samples=40_000, train_steps=8_000, eval_every=1_000, episodes=20, episode_s=60.0, k=512, parity_windows=200,
-                     view_dropout=0.3, mirror=0.5, aerial_patch="sim"),
-    # Every stage and the report on minimal sizes, to check the pipeline (the test suite runs it).
+                     view_dropout=0.3, mirror=0.5),
+    # Every stage and the report on minimal sizes, to check the pipeline (the test suite runs it),
+    # on the `sim` aerial patch so that its path is checked too.
     "smoke": Profile(samples=900, train_steps=20, eval_every=10, episodes=1, episode_s=6.0, k=32, parity_windows=8, eval_workers=1,
                      view_dropout=0.3, aerial_patch="sim"),
 }
@@ -625,7 +629,7 @@ def main(argv: list[str] | None = None) -> int:
                          "another on a run already evaluated needs --redo-eval [uniform; a run's own when continued]")
     ap.add_argument("--aerial-patch", choices=tuple(PATCHES), default=None,
                     help="the aerial patch cut at collection (offroad collect --aerial-patch): sim = the paper's simulated aerial "
-                         "camera, field = the SPEC's [the profile's: sim; a run's own when continued]")
+                         "camera, field = the SPEC's [field; a run's own when continued]")
     ap.add_argument("--device", default="cpu",
                     help="where the models train: cpu, cuda, cuda:N or auto (offroad train --device) [cpu]")
     args = ap.parse_args(argv)
