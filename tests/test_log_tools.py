@@ -157,7 +157,8 @@ def test_summary_of_exploration_drives_matches_the_log(drives):
         lab = np.load(d / "labels.npz")
         assert sum(s["labels"]["histogram"].values()) == len(lab["label"])
         assert s["labels"]["histogram"]["smooth"] == int(np.sum(lab["label"] == 0))
-        assert sum(s["truth"]["step_class_shares"].values()) == pytest.approx(1.0)
+        # each of the four shares is rounded to 4 decimals: their sum is 1 within 4 x 0.00005
+        assert sum(s["truth"]["step_class_shares"].values()) == pytest.approx(1.0, abs=2e-4)
         total_steps += r["steps"]
     assert total_steps == 600
     # The exploration ran into the Lidar's proximity stop at least once in these drives.
