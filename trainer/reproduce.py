@@ -80,7 +80,7 @@ PROFILES = {
                      view_dropout=0.3, mirror=0.5),
     # Everything scaled down to fit 45 minutes on 2 cores: measured 41 minutes on the worlds with
     # sections of woods and grass (collection 2.8, training 31.9 two at a time, evaluation 5.7;
-    # docs/results/small; 38 minutes on the worlds before). At 20,000 samples and
+    # docs/results/small-smooth028; 38 minutes on the worlds before; 43 minutes at smooth_fraction 0.6, docs/results/small-sim). At 20,000 samples and
     # 4,000 steps the models were still learning (fusion 66% accuracy) and fusion drove worse than ground in `test`; 40,000 samples
     # and 8,000 steps fit once training flushed denormal floats (steps had been 3x slower late in
     # a run); 20 episodes per model and world (not 10) narrow the standard error of a mean return by 1.4x.
