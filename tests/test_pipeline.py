@@ -271,3 +271,18 @@ def test_turn_ranges_hold_each_window_once_the_last_edge_included(tmp_path):
         with pytest.raises(ValueError, match="--bins must rise"):
             parse_bins(bad)
     assert turn_main([str(tmp_path)]) == 2  # not a reproduce folder: said, no traceback
+
+
+def test_reproduce_reports_an_os_error_and_stops(tmp_path, monkeypatch, capsys):
+    """A full disk mid-run (collection, training) is a message and exit 2, not a traceback;
+    the stages done are kept, so a rerun continues once there is room."""
+    import errno
+
+    import trainer.reproduce as rp
+
+    def full(*a, **k):
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(rp, "reproduce", full)
+    assert rp.main(["--out", str(tmp_path / "run"), "--profile", "smoke"]) == 2
+    assert "offroad reproduce: [Errno 28] No space left on device" in capsys.readouterr().err

@@ -205,6 +205,16 @@ def test_resume_gives_the_uninterrupted_result(tmp_path):
     other = train(small(tmp_path / "other", max_steps=12, checkpoint_every=5, dropout=0.3,
                         resume=str(tmp_path / "full" / "checkpoints" / "step_00000005.pt")), tr, va, info)
     assert same_weights(full.state_dict(), other.state_dict())
+    # a checkpoint from before a config field existed (here aerial_patch_m) resumes: the field's
+    # default is what it was trained with
+    old = tmp_path / "old"
+    train(small(old, max_steps=5, checkpoint_every=5, dropout=0.3), tr, va, info)
+    ck_path = checkpoint_paths(old)[-1]
+    ck = load_checkpoint(ck_path)
+    del ck["model_config"]["aerial_patch_m"]
+    torch.save(ck, ck_path)
+    resumed_old = train(small(old, max_steps=12, checkpoint_every=5, dropout=0.3), tr, va, info)
+    assert same_weights(full.state_dict(), resumed_old.state_dict())
     # a mismatched run directory is refused
     with pytest.raises(ValueError, match="model config"):
         train(small(part, max_steps=13, hidden_size=16), tr, va, info)

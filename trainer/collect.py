@@ -67,8 +67,8 @@ def ensure_map(world_name: str, folder: Path) -> Path:
     """The world's aerial survey, aligned from its landmarks, as the vehicle would have it. A map
     made of another version of the world (an edited world file, a changed generator), or one
     that does not say what it was made of, is made again: its landmarks and obstacles moved. So
-    is one that reaches less far beyond the world than the survey's MARGIN_M: a wide aerial
-    patch cut near the fence would run off it."""
+    is one whose mosaic reaches another distance beyond the world than the survey's MARGIN_M
+    (older maps: 4 m, where a wide aerial patch cut near the fence would run off it)."""
     from firmware_sim.survey import MARGIN_M, write_survey
     from tools import align
 

@@ -229,12 +229,13 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
         raise DriveLogError(f"no labelled drive logs under {root} (run offroad label first)")
     classes = tuple(str(c) for c in np.load(folders[0] / LABELS)["classes"])
     # One patch geometry per dataset: the first drive's; a model learns what its patches show.
-    patches = {}
+    patches = {}  # by the drive's path under root: two collections may both hold a w0-e0000
     for f in folders if "aerial" in cfg.views else ():
+        key = str(f.relative_to(root)) if f.is_relative_to(root) else str(f)
         try:
-            patches[f.name] = drive_patch(f)
+            patches[key] = drive_patch(f)
         except ValueError:
-            patches[f.name] = None  # skipped below, with the reason
+            patches[key] = None  # skipped below, with the reason
     patch = next((p for p in patches.values() if p is not None), None)
     key = _labels_digest(folders) + json.dumps(asdict(cfg), sort_keys=True)
     # Drives of another geometry than the SPEC's name the dataset too (all of the SPEC's: the

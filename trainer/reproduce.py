@@ -649,7 +649,7 @@ def main(argv: list[str] | None = None) -> int:
         report = reproduce(out, args.profile, args.seed, args.labels, args.class_weights, stop, args.mirror, args.view_dropout,
                            args.data_from and Path(args.data_from), args.train_jobs, args.device, args.torch_threads,
                            args.redo_eval, args.sampler, args.aerial_patch)
-    except (ValueError, RuntimeError) as e:
+    except (ValueError, RuntimeError, OSError) as e:  # OSError: a full disk, say; rerun to continue once mended
         print(f"offroad reproduce: {e}", file=sys.stderr)
         return 2
     print(f"offroad reproduce: report in {report}")

@@ -520,7 +520,9 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
             raise FileNotFoundError(f"--resume: no checkpoint in {run_dir / 'checkpoints'}")
     if found is not None:
         path, ck = found
-        if ck["model_config"] != mc.to_dict():
+        # Compared as configs, not dicts: a checkpoint from before a field existed lacks its key,
+        # and from_dict gives it the default it was trained with.
+        if ModelConfig.from_dict(ck["model_config"]) != mc:
             raise ValueError(f"{path}: checkpoint model config {ck['model_config']} differs from this run's {mc.to_dict()}")
         if ck["dataset_hash"] != info.dataset_hash:
             raise ValueError(f"{path}: trained on dataset {ck['dataset_hash']}, this run has {info.dataset_hash}")
