@@ -83,12 +83,10 @@ def drive_patch(folder: Path) -> dict:
         raise DriveLogError(f"{folder}: meta.json: {e}") from e
 
 
-def _scan_drive(folder: Path, cfg: DatasetConfig, classes: tuple[str, ...], patch: dict | None = None) -> DriveWindows:
+def _scan_drive(folder: Path, cfg: DatasetConfig, classes: tuple[str, ...]) -> DriveWindows:
     lab = np.load(folder / LABELS, allow_pickle=False)
     if tuple(str(c) for c in lab["classes"]) != classes:
         raise DriveLogError(f"{folder}: labelled with classes {list(lab['classes'])}, the dataset uses {list(classes)}")
-    if patch is not None and "aerial" in cfg.views and (own := drive_patch(folder)) != patch:
-        raise DriveLogError(f"{folder}: aerial patches of {own}, the dataset's are {patch}")
     log = DriveLog(folder)
     entries = log.store.entries
     cam_idx = [i for i, e in enumerate(entries) if e.kind == KIND_CAMERA and e.stream == 0]
@@ -229,18 +227,20 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
         raise DriveLogError(f"no labelled drive logs under {root} (run offroad label first)")
     classes = tuple(str(c) for c in np.load(folders[0] / LABELS)["classes"])
     # One patch geometry per dataset: the first drive's; a model learns what its patches show.
-    patches = {}  # by the drive's path under root: two collections may both hold a w0-e0000
+    # Read once per drive, by its path under root (two collections may both hold a w0-e0000);
+    # an unreadable one is the reason its drive is skipped below.
+    patches: dict[Path, dict | str] = {}
     for f in folders if "aerial" in cfg.views else ():
-        key = str(f.relative_to(root)) if f.is_relative_to(root) else str(f)
         try:
-            patches[key] = drive_patch(f)
-        except ValueError:
-            patches[key] = None  # skipped below, with the reason
-    patch = next((p for p in patches.values() if p is not None), None)
+            patches[f] = drive_patch(f)
+        except ValueError as e:
+            patches[f] = str(e)
+    patch = next((p for p in patches.values() if isinstance(p, dict)), None)
     key = _labels_digest(folders) + json.dumps(asdict(cfg), sort_keys=True)
     # Drives of another geometry than the SPEC's name the dataset too (all of the SPEC's: the
     # hash it had before drives recorded their geometry).
-    other = {n: p for n, p in patches.items() if p is not None and p != PatchSpec().to_meta()}
+    other = {str(f.relative_to(root)) if f.is_relative_to(root) else str(f): p for f, p in patches.items()
+             if isinstance(p, dict) and p != PatchSpec().to_meta()}
     if other:
         key += json.dumps(other, sort_keys=True)
     digest = hashlib.sha256(key.encode()).hexdigest()[:16]
@@ -251,8 +251,13 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
             return info
     drives, skipped = [], [{"drive": d, "reason": "not labelled"} for d in unlabelled]
     for f in tqdm(folders, desc="indexing drives", unit="drive", disable=not progress):
+        own = patches.get(f, patch)
+        if own != patch:
+            why = own if isinstance(own, str) else f"{f}: aerial patches of {own}, the dataset's are {patch}"
+            skipped.append({"drive": str(f), "reason": why})
+            continue
         try:
-            drives.append(_scan_drive(f, cfg, classes, patch))
+            drives.append(_scan_drive(f, cfg, classes))
         except (DriveLogError, StoreError, OSError, ValueError, KeyError) as e:
             skipped.append({"drive": str(f), "reason": str(e)})
     # 3:1 by drive: drives in the order of their name's hash go to validation until it holds a
