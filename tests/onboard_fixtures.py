@@ -31,3 +31,28 @@ def make_map(world: str, folder: Path) -> Path:
     assert out.returncode == 0, out.stderr
     return folder / "map"
 
+
+
+def short_map(src: Path, dst: Path, world_name: str, beyond_m: float) -> Path:
+    """A copy of an aligned map whose mosaic stops `beyond_m` south of the world's fence (alpha 0
+    past it): a survey flown too tight."""
+    import shutil
+
+    import cv2
+    import numpy as np
+
+    from firmware_sim.world import load_world
+    from onboard.aerial import load_map
+
+    world = load_world(world_name)
+    shutil.copytree(src, dst)
+    amap = load_map(dst).in_frame(world.home)
+    m = amap.pixel_to_ned
+    north = m[0, 0] * np.arange(amap.width_px, dtype=np.float32)[None, :] + m[0, 1] * np.arange(amap.height_px, dtype=np.float32)[:, None] + m[0, 2]
+    png = dst / "aerial.png"
+    img = cv2.imread(str(png), cv2.IMREAD_UNCHANGED)
+    if img.shape[2] == 3:
+        img = cv2.cvtColor(img, cv2.COLOR_BGR2BGRA)
+    img[north < world.north_min_m - beyond_m, 3] = 0
+    assert cv2.imwrite(str(png), img)
+    return dst

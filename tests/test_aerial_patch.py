@@ -82,6 +82,28 @@ def test_every_named_patch_is_whole_anywhere_in_the_world_and_registered(aligned
         assert max(shifts) <= 1.0, (name, max(shifts))
 
 
+def test_a_map_given_by_hand_must_reach_the_patch_beyond_the_fence(aligned, tmp_path, capsys):
+    from onboard_fixtures import short_map
+
+    from trainer import collect as collect_mod
+    from trainer.collect import check_map_reach
+
+    world, mdir = aligned
+    for spec in PATCHES.values():
+        check_map_reach(mdir, "train", spec)  # the survey reaches past the widest patch's corners
+    short = short_map(mdir, tmp_path / "short", "train", beyond_m=5.0)
+    # The premise: at the fence, heading out, the field patch runs off this map (the vehicle brakes).
+    assert not PatchCutter(load_map(short), PATCHES["field"]).cut(world.north_min_m + 0.5, 0.0, math.pi).complete
+    check_map_reach(short, "train", PatchSpec(width_m=4.0, length_m=4.0, ahead_m=0.0))  # reaches 2.8 m: enough
+    with pytest.raises(AerialMapError, match=r"does not reach 8\.5 m beyond world train's fence") as e:
+        check_map_reach(short, "train", PATCHES["field"])
+    north = float(str(e.value).split("north ")[1].split(" m")[0])
+    assert world.north_min_m - 8.5 <= north < world.north_min_m - 5.0  # the point it names is past the mosaic's edge
+    code = collect_mod.main(["--world", "train", "--samples", "30", "--out", str(tmp_path / "data"), "--map", str(short)])
+    assert code == 2 and "does not reach 8.5 m" in capsys.readouterr().err
+    assert not (tmp_path / "data").exists()  # refused before anything was written
+
+
 def test_patch_geometry_round_trips_and_checks(aligned):
     sim = PATCHES["sim"]
     assert PatchSpec.from_meta(sim.to_meta()) == sim

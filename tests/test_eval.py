@@ -57,11 +57,11 @@ def test_random_and_model_episodes_and_their_returns_from_the_logs(tmp_path, mod
     assert (tmp_path / "plots" / "shares-fusion-test.png").exists()
 
 
-@pytest.mark.parametrize("case", ["classes", "horizon", "world", "unwritable", "costs"])
+@pytest.mark.parametrize("case", ["classes", "horizon", "world", "unwritable", "costs", "short_map"])
 def test_refused_before_any_work(tmp_path, model_and_map, case, capsys):
-    from onboard_fixtures import export_random_model
+    from onboard_fixtures import export_random_model, short_map
 
-    model, _ = model_and_map
+    model, train_map = model_and_map
     args = ["--model", str(model), "--world", "test", "--json", str(tmp_path / "out" / "r.json")]
     if case == "classes":
         args[1] = str(export_random_model(tmp_path / "three.onnx", classes=("smooth", "rough", "obstacle")))
@@ -71,6 +71,9 @@ def test_refused_before_any_work(tmp_path, model_and_map, case, capsys):
         args[3] = "mars"
     elif case == "costs":
         args += ["--class-costs", "0,1,9"]
+    elif case == "short_map":  # a map by hand that stops 5 m past the fence: the patch reaches 8.5 m
+        args[3] = "train"
+        args += ["--map", str(short_map(train_map, tmp_path / "short", "train", beyond_m=5.0))]
     else:
         blocker = tmp_path / "a-file"  # a folder that cannot be made, even by root
         blocker.write_text("")
@@ -80,7 +83,7 @@ def test_refused_before_any_work(tmp_path, model_and_map, case, capsys):
     assert code == 2, stdout + stderr
     assert time.monotonic() - t0 < 60  # said before the episodes
     expected = {"classes": "class", "horizon": "horizon", "world": "unknown world 'mars'", "unwritable": "cannot write",
-                "costs": "--class-costs needs 4 costs"}[case]
+                "costs": "--class-costs needs 4 costs", "short_map": "does not reach 8.5 m beyond world train's fence"}[case]
     assert expected in stderr, stderr
     assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())  # nothing written
 

@@ -26,11 +26,14 @@ import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
+import numpy as np
+
 from firmware_sim.board.params import BoardParams
 from firmware_sim.explore import ExploreParams
 from firmware_sim.simulation import SimConfig
 from firmware_sim.vehicle import VehicleParams
 from firmware_sim.world import WorldError, load_world
+from onboard.aerial import AerialMapError, load_map
 from onboard.aerial.patch import PATCHES, patch_spec
 from onboard.estimator.estimator import Estimator
 from onboard.pilot import Pilot, PilotConfig
@@ -95,10 +98,35 @@ def ensure_map(world_name: str, folder: Path) -> Path:
     return folder
 
 
+def check_map_reach(map_dir: str | Path, world_name: str, patch) -> None:
+    """A map given by hand must hold data up to `patch.reach_m` beyond the world's fence, all round:
+    the vehicle brakes (aerial_off_map) wherever its patch runs off the map, so a short map would
+    bias an evaluation and cost collection its windows near the fence. Raises AerialMapError
+    naming a point it lacks."""
+    world = load_world(world_name)
+    amap = load_map(map_dir).in_frame(world.home)
+    r = patch.reach_m
+    n, e = np.meshgrid(np.arange(world.north_min_m - r, world.north_max_m + r + 1e-9, 1.0),
+                       np.arange(world.east_min_m - r, world.east_max_m + r + 1e-9, 1.0), indexing="ij")
+    dn = np.maximum.reduce([world.north_min_m - n, np.zeros_like(n), n - world.north_max_m])
+    de = np.maximum.reduce([world.east_min_m - e, np.zeros_like(e), e - world.east_max_m])
+    near = np.hypot(dn, de) <= r  # within the patch's reach of a pose inside the fence
+    ne1 = np.stack([n[near], e[near], np.ones(int(near.sum()))])
+    x, y = np.rint(amap.ned_to_pixel @ ne1).astype(np.int64)
+    inside = (x >= 0) & (x < amap.width_px) & (y >= 0) & (y < amap.height_px)
+    covered = inside.copy()
+    covered[inside] = amap.image[y[inside], x[inside], 3] > 127  # as the patch cutter counts a pixel on the map
+    if not covered.all():
+        i = int(np.flatnonzero(~covered)[0])
+        raise AerialMapError(
+            f"aerial map {map_dir} does not reach {r:.1f} m beyond world {world_name}'s fence, where the "
+            f"{patch.width_m:g} m x {patch.length_m:g} m aerial patch's corner can be (no data at north {ne1[0, i]:.0f} m, "
+            f"east {ne1[1, i]:.0f} m, {100 * (~covered).mean():.0f}% of that area): the vehicle would brake there; "
+            f"leave out --map to make the world's survey")
+
+
 def _worker(cfg: CollectConfig, worker: int, quota: int, map_dir: str, progress) -> dict:
     import cv2
-
-    from onboard.aerial import load_map
 
     if cfg.workers > 1:
         cv2.setNumThreads(1)  # one core per worker: OpenCV's own threads would fight the other workers
@@ -162,7 +190,9 @@ def collect(cfg: CollectConfig, progress_bar: bool = True) -> dict:
     from tqdm import tqdm
 
     load_world(cfg.world)  # a bad world name fails here, before any work
-    patch_spec(cfg.aerial_patch)  # and so does an unknown aerial patch
+    patch = patch_spec(cfg.aerial_patch)  # and so does an unknown aerial patch
+    if cfg.map_dir:
+        check_map_reach(cfg.map_dir, cfg.world, patch)  # and a map given by hand that falls short of the fence
     out = Path(cfg.out)
     out.mkdir(parents=True, exist_ok=True)
     if (out / "drives").exists() and any((out / "drives").iterdir()):
@@ -242,7 +272,7 @@ def main(argv: list[str] | None = None) -> int:
                         proximity_stop=args.proximity_stop == "on", aerial_patch=args.aerial_patch)
     try:
         summary = collect(cfg)
-    except (WorldError, FileExistsError, OSError, RuntimeError) as e:
+    except (WorldError, AerialMapError, FileExistsError, OSError, RuntimeError) as e:
         print(f"offroad collect: {e}", file=sys.stderr)
         return 2
     print(json.dumps({k: summary[k] for k in ("samples", "episodes", "wall_s", "map")}))

@@ -112,6 +112,14 @@ def check(cfg: EvalConfig) -> dict:
         except ModelError as e:
             raise EvalError(f"{e} (the emulator's classes are {', '.join(CLASS_NAMES)}; the evaluation's horizon is {cfg.horizon})") from e
         info = {"variant": s.info.variant, "class_names": list(s.info.class_names), "horizon": s.info.horizon, "path": cfg.model}
+        if cfg.map_dir and s.info.variant in ("fusion", "air"):
+            from onboard.aerial import AerialMapError
+            from trainer.collect import check_map_reach
+
+            try:
+                check_map_reach(cfg.map_dir, cfg.world, s.info.aerial_patch or PatchSpec())
+            except AerialMapError as e:
+                raise EvalError(str(e)) from e
         if cfg.class_costs is not None:
             from onboard.plan import PlannerConfig
 
