@@ -9,13 +9,14 @@
 5. a short report (report.md, summary.json) with plots: the trajectories over the aerial map,
    the terrain shares, the per-horizon accuracy, and the planner's predicted paths.
 
-    offroad demo [--out runs/demo] [--model MODEL.onnx] [--samples 2400] [--train-steps 800]
+    offroad demo [--out runs/demo] [--model MODEL.onnx] [--samples 6000] [--train-steps 2000]
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import shutil
 import sys
 import time
@@ -26,9 +27,9 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="offroad demo", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", default="runs/demo", help="the demo's folder [runs/demo]")
     ap.add_argument("--model", help="drive this model instead of training one")
-    ap.add_argument("--samples", type=int, default=2400, help="exploration steps to record [2400: 400 s of driving]")
-    ap.add_argument("--train-steps", type=int, default=800)
-    ap.add_argument("--episodes", type=int, default=3)
+    ap.add_argument("--samples", type=int, default=6000, help="exploration steps to record [6000: 1000 s of driving]")
+    ap.add_argument("--train-steps", type=int, default=2000)
+    ap.add_argument("--episodes", type=int, default=4)
     ap.add_argument("--episode-s", type=float, default=60.0)
     ap.add_argument("--k", type=int, default=256, help="sequences per planning step [256]")
     ap.add_argument("--seed", type=int, default=1)
@@ -45,6 +46,14 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     t0 = time.monotonic()
     timings: dict[str, float] = {}
+    cores = len(os.sched_getaffinity(0))  # collection and evaluation run one worker per core
+    # The sizes and the small profile's training recipe (view dropout, half the samples mirrored):
+    # at 2,400 samples and 800 steps without the recipe the fusion model drove 42% of its steps
+    # on rough ground against the random policy's 20%; at 6,000 and 2,000 with it 8% against 21%
+    # (4 episodes, return 760 against 452).
+    from trainer.reproduce import PROFILES
+
+    recipe = PROFILES["small"]
 
     def say(text: str) -> None:
         print(f"[demo {time.monotonic() - t0:6.1f} s] {text}", flush=True)
@@ -67,7 +76,7 @@ def main(argv: list[str] | None = None) -> int:
             shutil.rmtree(data)
         say(f"1/5 exploring the train world: {args.samples} control steps")
         t = time.monotonic()
-        col = collect(CollectConfig(world="train", seed=args.seed, samples=args.samples, out=str(data), workers=1, map_dir=str(maps["train"])))
+        col = collect(CollectConfig(world="train", seed=args.seed, samples=args.samples, out=str(data), workers=cores, map_dir=str(maps["train"])))
         timings["collect_s"] = round(time.monotonic() - t, 1)
         say(f"   {col['samples']} samples in {col['episodes']} episodes")
         say("2/5 labelling from the IMU and Lidar")
@@ -83,7 +92,7 @@ def main(argv: list[str] | None = None) -> int:
             shutil.rmtree(run)
         code = tr_mod.main(["--data", str(data), "--run-dir", str(run), "--variant", "fusion", "--max-steps", str(args.train_steps),
                             "--eval-every", str(max(100, args.train_steps // 4)), "--checkpoint-every", str(max(100, args.train_steps // 4)),
-                            "--seed", str(args.seed)])
+                            "--seed", str(args.seed), "--view-dropout", str(recipe.view_dropout), "--mirror", str(recipe.mirror)])
         if code != 0:
             print("offroad demo: training failed", file=sys.stderr)
             return 1
@@ -106,7 +115,7 @@ def main(argv: list[str] | None = None) -> int:
         if logs.exists():
             shutil.rmtree(logs)
         results[name] = evaluate(EvalConfig(model=path, policy=policy, world="test", episodes=args.episodes, episode_s=args.episode_s,
-                                            seed=args.seed, k=args.k, map_dir=str(maps["test"]), logs_dir=str(logs)))
+                                            seed=args.seed, k=args.k, map_dir=str(maps["test"]), logs_dir=str(logs), workers=cores))
         timings[f"eval_{name}_s"] = round(time.monotonic() - t, 1)
         (out / "eval" / f"{name}.json").write_text(json.dumps(results[name], indent=1) + "\n")
     say("5/5 writing the report")
