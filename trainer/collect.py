@@ -34,7 +34,7 @@ from firmware_sim.simulation import SimConfig
 from firmware_sim.vehicle import VehicleParams
 from firmware_sim.world import WorldError, load_world
 from onboard.aerial import AerialMapError, load_map
-from onboard.aerial.patch import PATCHES, patch_spec
+from onboard.aerial.patch import PATCHES, PatchSpec, patch_spec
 from onboard.estimator.estimator import Estimator
 from onboard.pilot import Pilot, PilotConfig
 from onboard.recorder.drivelog import DriveLogWriter
@@ -98,7 +98,7 @@ def ensure_map(world_name: str, folder: Path) -> Path:
     return folder
 
 
-def check_map_reach(map_dir: str | Path, world_name: str, patch) -> None:
+def check_map_reach(map_dir: str | Path, world_name: str, patch: PatchSpec) -> None:
     """A map given by hand must hold data up to `patch.reach_m` beyond the world's fence, all round:
     the vehicle brakes (aerial_off_map) wherever its patch runs off the map, so a short map would
     bias an evaluation and cost collection its windows near the fence. Raises AerialMapError
