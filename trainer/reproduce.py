@@ -75,7 +75,8 @@ PROFILES = {
     # View dropout: fusion 80.7% mean validation accuracy at 75,000 samples, 77.9% without. The
     # mirror: 81.1 / 79.3 / 79.7% for fusion / ground / air, against 80.7 / 78.2 / 78.5% without
     # (docs/results/paper-old-worlds, paper-no-mirror: the worlds before woods and grass sections).
-    # End to end on 2 cores: 2 h 27 min then, about 2 h 42 min on today's worlds (docs/results/paper).
+    # End to end on 2 cores: 2 h 27 min then, about 2 h 42 min on the worlds at smooth_fraction 0.28
+    # (docs/results/paper-smooth028), about 3 h on today's with other work sharing the cores (docs/results/paper).
     "paper": Profile(samples=75_000, train_steps=28_000, eval_every=2_000, episodes=30, episode_s=120.0, k=1024, parity_windows=1000,
                      view_dropout=0.3, mirror=0.5),
     # Everything scaled down to fit 45 minutes on 2 cores: measured 41 minutes on the worlds with
