@@ -32,7 +32,6 @@ def make_map(world: str, folder: Path) -> Path:
     return folder / "map"
 
 
-
 def short_map(src: Path, dst: Path, world_name: str, beyond_m: float) -> Path:
     """A copy of an aligned map whose mosaic stops `beyond_m` south of the world's fence (alpha 0
     past it): a survey flown too tight."""
