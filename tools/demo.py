@@ -16,11 +16,12 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import shutil
 import sys
 import time
 from pathlib import Path
+
+from trainer.cores import usable_cores
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -46,7 +47,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     t0 = time.monotonic()
     timings: dict[str, float] = {}
-    cores = len(os.sched_getaffinity(0))  # collection and evaluation run one worker per core
+    cores = usable_cores()  # collection and evaluation run one worker per core
     # The sizes and the small profile's training recipe (view dropout, half the samples mirrored):
     # at 2,400 samples and 800 steps without the recipe the fusion model drove 42% of its steps
     # on rough ground against the random policy's 20%; at 6,000 and 2,000 with it 8% against 21%

@@ -20,7 +20,6 @@ import argparse
 import json
 import math
 import multiprocessing as mp
-import os
 import sys
 import time
 from collections import Counter
@@ -39,6 +38,7 @@ from onboard.obstacles import StopConfig
 from onboard.pilot import Engage, Pilot, PilotConfig
 from onboard.plan import PlanResult
 from onboard.recorder.drivelog import DriveLogWriter
+from trainer.cores import usable_cores
 from trainer.rollout import Rollout
 
 # The paper's Table I (simulation average on-policy return, +- one standard deviation).
@@ -271,7 +271,7 @@ def evaluate(cfg: EvalConfig, progress: bool = True) -> dict:
 
         cfg = replace(cfg, map_dir=str(ensure_map(cfg.world, default_map_dir(cfg.world, cfg.logs_dir))))
     t0 = time.monotonic()
-    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
+    cores = usable_cores()
     workers = min(cfg.workers, cfg.episodes)
     threads = max(1, cores // workers)
     chunks = [list(range(w, cfg.episodes, workers)) for w in range(workers)]

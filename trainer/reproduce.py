@@ -25,7 +25,6 @@ from __future__ import annotations
 import argparse
 import json
 import multiprocessing
-import os
 import shutil
 import sys
 import time
@@ -38,6 +37,7 @@ import numpy as np
 from firmware_sim.world import CLASS_NAMES
 from onboard.aerial.patch import PATCHES, patch_spec
 from onboard.recorder.drivelog import find_drives, write_json_atomic
+from trainer.cores import usable_cores
 
 VARIANTS = ("fusion", "ground", "air")
 POLICIES = VARIANTS + ("random",)
@@ -205,12 +205,12 @@ def take_data(out: Path, src: Path, entries: dict, st: Stage) -> None:
 def default_train_jobs() -> int:
     """Models trained at once: one per core, up to the three. On 2 cores two trainings of one
     thread each step 1.2x more in all than one of two threads (fusion 5.9 + 5.9 against 10.0 steps/s)."""
-    return max(1, min(len(VARIANTS), len(os.sched_getaffinity(0))))
+    return max(1, min(len(VARIANTS), usable_cores()))
 
 
 def train_threads(jobs: int) -> int:
     """Torch threads per training: the CPUs this process may use, shared out among the trainings at once."""
-    return max(1, len(os.sched_getaffinity(0)) // jobs)
+    return max(1, usable_cores() // jobs)
 
 
 def train_args(out: Path, v: str, prof: Profile, seed: int, device: str = "cpu", threads: int = 1) -> list[str]:
