@@ -38,7 +38,6 @@ import onnx
 import torch
 from onnx import TensorProto, helper, numpy_helper
 
-from onboard.aerial.patch import PatchSpec
 from trainer.model import ModelConfig, TerrainModel, frames_to_input
 
 FORMAT_VERSION = 1
@@ -214,12 +213,7 @@ def metadata(config: ModelConfig, dataset_hash: str, git_rev: str, rollout_chunk
     inputs = (["ground"] if config.uses_ground else []) + (["aerial"] if config.uses_aerial else []) + ["actions"]
     patch = {}
     if config.uses_aerial:  # the geometry the on-board stack must cut (None in the config: the SPEC's)
-        if config.aerial_patch_m is None:
-            spec = PatchSpec()
-        else:
-            w, length, ahead = config.aerial_patch_m
-            spec = PatchSpec(length_m=length, width_m=w, ahead_m=ahead)
-        patch = {"aerial_patch": json.dumps(spec.to_meta())}
+        patch = {"aerial_patch": json.dumps(config.patch_spec.to_meta())}
     return {
         "format_version": str(FORMAT_VERSION),
         "variant": config.variant,

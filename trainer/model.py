@@ -16,6 +16,8 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
+from onboard.aerial.patch import PatchSpec
+
 VARIANTS = ("fusion", "ground", "air")
 
 # The paper's convolutional block: (filters, kernel, stride), 'same' padding.
@@ -118,6 +120,20 @@ class ModelConfig:
     @property
     def uses_aerial(self) -> bool:
         return self.variant in ("fusion", "air")
+
+    @property
+    def patch_spec(self) -> PatchSpec:
+        """The aerial patch geometry of aerial_patch_m: the SPEC's where it records none."""
+        if self.aerial_patch_m is None:
+            return PatchSpec()
+        w, length, ahead = self.aerial_patch_m
+        return PatchSpec(length_m=length, width_m=w, ahead_m=ahead)
+
+    @staticmethod
+    def patch_m(spec: PatchSpec) -> tuple[float, float, float] | None:
+        """aerial_patch_m for a geometry: None for the SPEC's, so configs and checkpoints made
+        before the geometry was recorded stay equal to those made after."""
+        return None if spec == PatchSpec() else (spec.width_m, spec.length_m, spec.ahead_m)
 
     def to_dict(self) -> dict:
         d = asdict(self)

@@ -462,8 +462,7 @@ def _patch_m(patch: dict | None, variant: str) -> tuple[float, float, float] | N
     recorded stay equal)."""
     if patch is None or variant == "ground":
         return None
-    spec = PatchSpec.from_meta(patch)
-    return None if spec == PatchSpec() else (spec.width_m, spec.length_m, spec.ahead_m)
+    return ModelConfig.patch_m(PatchSpec.from_meta(patch))
 
 
 def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
