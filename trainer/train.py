@@ -47,6 +47,7 @@ class TrainConfig:
     data: str | None = None  # dataset path for trainer.dataset.open_dataset, or synthetic[:N]
     variant: str = "fusion"  # fusion | ground | air
     hidden_size: int = DEFAULT_HIDDEN_SIZE
+    state_fc_size: int = 256  # the layer between the image features and the LSTM's initial state
     dropout: float = 0.0
     view_dropout: float = 0.0  # fusion: share of samples with one view's features zeroed
     # share of training samples mirrored left-right (trainer.train.mirror): what the exploration met
@@ -485,8 +486,8 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     horizon = info.horizon or int(np.asarray(first["actions"]).shape[0])
     history = info.history or int(np.asarray(first.get("ground", first.get("aerial"))).shape[0])
     mc = ModelConfig(variant=config.variant, class_names=info.class_names, horizon=horizon, history=history,
-                     image_hw=info.image_hw, hidden_size=config.hidden_size, dropout=config.dropout,
-                     view_dropout=config.view_dropout, aerial_patch_m=_patch_m(info.aerial_patch, config.variant))
+                     image_hw=info.image_hw, hidden_size=config.hidden_size, state_fc_size=config.state_fc_size,
+                     dropout=config.dropout, view_dropout=config.view_dropout, aerial_patch_m=_patch_m(info.aerial_patch, config.variant))
     weights = parse_class_weights(config.class_weights, mc.class_names)
     if weights is not None:
         weights = weights.to(device)
