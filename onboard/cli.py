@@ -54,7 +54,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def load_model(args):
-    """(planner, model inputs, metadata) or raises a ModelError with a clear reason."""
+    """(planner, the model's ModelInfo, its description for the log) or raises a ModelError with a clear reason."""
     from onboard.infer import InferConfig, ModelExpectation, ModelSession, TensorRTOptions
     from onboard.plan import Planner, PlannerConfig
     from onboard.plan.config import parse_class_costs
@@ -68,7 +68,7 @@ def load_model(args):
     session = ModelSession(InferConfig(args.model, expect=expect, providers=providers, intra_op_threads=args.threads,
                                        warmup_k=args.k, tensorrt=trt))
     planner = Planner(session, PlannerConfig(k=args.k, sampler=args.sampler, seed=args.seed, class_costs=parse_class_costs(args.class_costs)))
-    return planner, session.info.image_inputs, session.describe()
+    return planner, session.info, session.describe()
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -80,11 +80,15 @@ def main(argv: list[str] | None = None) -> int:
     from protocol.signing import KeyFileError, SigningConfig, load_key
 
     planner, inputs, model_meta, amap = None, ("ground", "aerial"), None, None
+    # The model's aerial patch, at its image size (record only: the SPEC's, which a dataset of
+    # these drives then has).
+    patch = PatchSpec()
     try:
         if not args.record_only:
             if not args.model:
                 raise ValueError("--model is required (or --record-only)")
-            planner, inputs, model_meta = load_model(args)
+            planner, info, model_meta = load_model(args)
+            inputs, patch = info.image_inputs, info.aerial_patch or patch
             if "aerial" in inputs and not args.map:
                 raise ValueError(f"the {model_meta['variant']} model needs the aerial map: --map MAP_DIR")
         if args.map:
@@ -94,8 +98,6 @@ def main(argv: list[str] | None = None) -> int:
             signing = SigningConfig(load_key(args.signing_key), require=args.require_signing)
         elif args.require_signing:
             raise KeyFileError("--require-signing needs --signing-key")
-        # The model's aerial patch (record only: the SPEC's, which a dataset of these drives then has).
-        patch = PatchSpec.from_meta((model_meta or {}).get("aerial_patch"))
         recorder = None
         if args.log_dir != "none":
             folder = Path(args.log_dir) / time.strftime("%Y%m%d-%H%M%S")
