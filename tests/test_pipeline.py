@@ -55,8 +55,9 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
         assert len(recall) == 4 and (recall[-1] is None or f"| {100 * recall[-1]:.1f}% | {best['step']:,} |" in row), row
         cfg = json.loads((out / "runs" / v / "config.json").read_text())
         assert cfg["model"]["view_dropout"] == (0.3 if v == "fusion" else 0.0)  # the profile's, fusion only
+        assert cfg["model"]["state_fc_size"] == (512 if v == "fusion" else 256)  # likewise
         assert cfg["train"]["class_weights"] == "1,1,1,2" and cfg["train"]["mirror"] == 0.5  # all three
-    assert ("fusion trained with view dropout 0.3; all three trained with a share 0.5 of their samples mirrored left-right; "
+    assert ("fusion trained with view dropout 0.3; fusion's state layer 512 wide (ground's and air's 256); all three trained with a share 0.5 of their samples mirrored left-right; "
             "all three trained with class weights 1,1,1,2") in report
     # The profile's aerial patch (the paper's simulated aerial camera): cut at collection, named
     # by the dataset, carried by the models that see it, and what their evaluations cut.
@@ -146,6 +147,7 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
                             (dict(mirror=0.5), "trained with class weights 1,1,1,2"),
                             (dict(class_weights="1,1,1,2"), "trained with --mirror 0.5: pass it"),
                             (dict(class_weights="1,1,1,2", mirror=0.5, view_dropout=0.0), "trains with --view-dropout 0.3: pass it"),
+                            (dict(class_weights="1,1,1,2", mirror=0.5, fusion_state_fc=256), "has --fusion-state-fc 512: pass it"),
                             (dict(class_weights="1,1,1,2", mirror=0.5, collect_proximity_stop=False),
                              "collected with the proximity stop on: pass --proximity-stop on")):
         with pytest.raises(ValueError, match=message):
@@ -156,6 +158,8 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
         reproduce(tmp_path / "new", "smoke", mirror=2.0)
     with pytest.raises(ValueError, match="from 0 to below 1"):
         reproduce(tmp_path / "new", "smoke", view_dropout=1.0)
+    with pytest.raises(ValueError, match="the width of a layer, at least 1"):
+        reproduce(tmp_path / "new", "smoke", fusion_state_fc=0)
     monkeypatch.setattr(torch.cuda, "is_available", lambda: False)
     with pytest.raises(ValueError, match="this torch has no CUDA"):
         reproduce(tmp_path / "new", "smoke", device="cuda")

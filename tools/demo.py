@@ -93,7 +93,8 @@ def main(argv: list[str] | None = None) -> int:
             shutil.rmtree(run)
         code = tr_mod.main(["--data", str(data), "--run-dir", str(run), "--variant", "fusion", "--max-steps", str(args.train_steps),
                             "--eval-every", str(max(100, args.train_steps // 4)), "--checkpoint-every", str(max(100, args.train_steps // 4)),
-                            "--seed", str(args.seed), "--view-dropout", str(recipe.view_dropout), "--mirror", str(recipe.mirror)])
+                            "--seed", str(args.seed), "--view-dropout", str(recipe.view_dropout), "--mirror", str(recipe.mirror),
+                            "--state-fc-size", str(recipe.fusion_state_fc)])
         if code != 0:
             print("offroad demo: training failed", file=sys.stderr)
             return 1

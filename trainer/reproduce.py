@@ -56,6 +56,10 @@ class Profile:
     collect_workers: int = 2
     eval_workers: int = 2  # one per core: each episode is seeded by its number and runs in lockstep
     view_dropout: float = 0.0  # the fusion model's (trainer.model.ModelConfig.view_dropout)
+    # The fusion model's state layer (trainer.model.ModelConfig.state_fc_size), the one layer
+    # between both views' concatenated features and the LSTM's initial state; the single-view
+    # models keep the default 256, the width a view's features had before both were joined.
+    fusion_state_fc: int = 256
     label_source: str = "imu"  # trainer.label.LabelConfig.source: the IMU's self-supervised labels, or the emulator's truth
     class_weights: str | None = None  # trainer.train.TrainConfig.class_weights, for all three models ("1,1,1,4")
     mirror: float = 0.0  # trainer.train.TrainConfig.mirror, for all three models: a share of samples mirrored left-right
@@ -78,7 +82,7 @@ PROFILES = {
     # End to end on 2 cores: 2 h 27 min then, about 2 h 42 min on the worlds at smooth_fraction 0.28
     # (docs/results/paper-smooth028), about 3 h on today's with other work sharing the cores (docs/results/paper).
     "paper": Profile(samples=75_000, train_steps=28_000, eval_every=2_000, episodes=30, episode_s=120.0, k=1024, parity_windows=1000,
-                     view_dropout=0.3, mirror=0.5),
+                     view_dropout=0.3, mirror=0.5, fusion_state_fc=512),
     # Everything scaled down to fit 45 minutes on 2 cores: measured 41 minutes on the worlds with
     # sections of woods and grass (collection 2.8, training 31.9 two at a time, evaluation 5.7;
     # docs/results/small-smooth028; 38 minutes on the worlds before; 43 minutes at smooth_fraction 0.6, docs/results/small-sim). At 20,000 samples and
@@ -89,12 +93,16 @@ PROFILES = {
     # every model, model collisions 38 -> 24 and 56 -> 46 of 120 episodes (docs/training.md).
     # View dropout, as the paper profile: fusion's `test` return 943 / 682 / 822 at seeds 1 / 2 / 3
     # against 837 / 718 / 582 without (ground 868 / 765 / 736; docs/training.md).
+    # Fusion's state layer 512 wide, 256 per view: on the same 40,000 samples (seed 1) fusion's
+    # validation accuracy 80.5% against 77.3% at 256, on turning windows 81.2% against 76.8%
+    # (ground-only 75.5%); ground-only at 512 did not gain (74.5% against 75.6%; docs/training.md).
+    # The paper profile takes the same width, not yet run with it at 75,000 samples.
     "small": Profile(samples=40_000, train_steps=8_000, eval_every=1_000, episodes=20, episode_s=60.0, k=512, parity_windows=200,
-                     view_dropout=0.3, mirror=0.5),
+                     view_dropout=0.3, mirror=0.5, fusion_state_fc=512),
     # Every stage and the report on minimal sizes, to check the pipeline (the test suite runs it),
     # on the `sim` aerial patch so that its path is checked too.
     "smoke": Profile(samples=900, train_steps=20, eval_every=10, episodes=1, episode_s=6.0, k=32, parity_windows=8, eval_workers=1,
-                     view_dropout=0.3, aerial_patch="sim"),
+                     view_dropout=0.3, fusion_state_fc=512, aerial_patch="sim"),
 }
 
 
@@ -218,6 +226,7 @@ def train_args(out: Path, v: str, prof: Profile, seed: int, device: str = "cpu",
              "--eval-every", str(prof.eval_every), "--checkpoint-every", str(prof.eval_every), "--seed", str(seed), "--device", device,
              "--torch-threads", str(threads)]
             + (["--view-dropout", str(prof.view_dropout)] if v == "fusion" and prof.view_dropout else [])
+            + (["--state-fc-size", str(prof.fusion_state_fc)] if v == "fusion" else [])
             + (["--class-weights", prof.class_weights] if prof.class_weights else [])
             + (["--mirror", str(prof.mirror)] if prof.mirror else []))
 
@@ -232,7 +241,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
               collect_proximity_stop: bool | None = None, mirror: float | None = None, view_dropout: float | None = None,
               data_from: Path | None = None, train_jobs: int | None = None, device: str = "cpu",
               torch_threads: int | None = None, redo_eval: bool = False, sampler: str | None = None,
-              aerial_patch: str | None = None) -> Path:
+              aerial_patch: str | None = None, fusion_state_fc: int | None = None) -> Path:
     from trainer.collect import CollectConfig, collect, ensure_map
     from trainer.dataset import open_dataset
     from trainer.label import LabelConfig, label_drives
@@ -253,6 +262,10 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     if view_dropout is not None:
         check_view_dropout(view_dropout)  # refused here, not after the collection
         prof = replace(prof, view_dropout=view_dropout)
+    if fusion_state_fc is not None:
+        if fusion_state_fc < 1:
+            raise ValueError(f"--fusion-state-fc {fusion_state_fc}: the width of a layer, at least 1")
+        prof = replace(prof, fusion_state_fc=fusion_state_fc)
     if aerial_patch is not None:
         patch_spec(aerial_patch)  # refused here, not after the maps
         prof = replace(prof, aerial_patch=aerial_patch)
@@ -277,7 +290,8 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
         if before["class_weights"] != prof.class_weights:
             raise ValueError(f"{out} holds a run trained with class weights {before['class_weights'] or 'none'}: use another --out "
                              f"for --class-weights {prof.class_weights or 'none'}")
-        for field, what in (("mirror", "a run trained with"), ("view_dropout", "a run whose fusion model trains with")):
+        for field, what in (("mirror", "a run trained with"), ("view_dropout", "a run whose fusion model trains with"),
+                            ("fusion_state_fc", "a run whose fusion model has")):
             was, now = before[field], getattr(prof, field)
             if was != now:
                 flag = "--" + field.replace("_", "-")
@@ -496,6 +510,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
               f"of up to {prof.episode_s:g} s per model and world, K = {prof.k} sequences per planning step"
               + (f" drawn by the '{prof.sampler}' sampler (the paper's: uniform per step)" if prof.sampler != "uniform" else "")
               + (f"; fusion trained with view dropout {prof.view_dropout:g}" if prof.view_dropout else "")
+              + (f"; fusion's state layer {prof.fusion_state_fc} wide (ground's and air's 256)" if prof.fusion_state_fc != 256 else "")
               + (f"; all three trained with a share {prof.mirror:g} of their samples mirrored left-right" if prof.mirror else "")
               + (f"; all three trained with class weights {prof.class_weights} ({', '.join(CLASS_NAMES)})" if prof.class_weights else "")
               + ("; collected without the board's proximity stop (exploration drives end in collisions)"
@@ -614,6 +629,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--view-dropout", type=float, default=None,
                     help="share of the fusion model's training samples with one view's features zeroed (offroad train "
                          "--view-dropout) [the profile's]")
+    ap.add_argument("--fusion-state-fc", type=int, default=None, metavar="N",
+                    help="the width of the fusion model's state layer, between both views' features and the LSTM's initial "
+                         "state (offroad train --state-fc-size) [the profile's]")
     ap.add_argument("--proximity-stop", choices=("on", "off"), default=None,
                     help="the board's obstacle stop while collecting (offroad collect --proximity-stop) [the profile's: on]")
     ap.add_argument("--data-from", default=None, metavar="DIR",
@@ -649,7 +667,7 @@ def main(argv: list[str] | None = None) -> int:
         stop = None if args.proximity_stop is None else args.proximity_stop == "on"
         report = reproduce(out, args.profile, args.seed, args.labels, args.class_weights, stop, args.mirror, args.view_dropout,
                            args.data_from and Path(args.data_from), args.train_jobs, args.device, args.torch_threads,
-                           args.redo_eval, args.sampler, args.aerial_patch)
+                           args.redo_eval, args.sampler, args.aerial_patch, args.fusion_state_fc)
     except (ValueError, RuntimeError, OSError) as e:  # OSError: a full disk, say; rerun to continue once mended
         print(f"offroad reproduce: {e}", file=sys.stderr)
         return 2
