@@ -11,6 +11,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from trainer.cores import usable_cores
+
 
 def machine() -> dict:
     """What the numbers were measured on: CPU, vector ISA, caches, usable cores, software."""
@@ -43,7 +45,7 @@ def machine() -> dict:
     return {
         **info,
         "logical_cpus": os.cpu_count(),
-        "cores_available": len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count(),
+        "cores_available": usable_cores(),
         "process_nice": os.nice(0),
         "python": sys.version.split()[0],
         "platform": platform.platform(),

@@ -14,7 +14,6 @@ are left out (start-up). The profile estimates count steps only, not validations
 from __future__ import annotations
 
 import argparse
-import os
 import subprocess
 import sys
 import tempfile
@@ -25,6 +24,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import machine, step_times, write  # noqa: E402
+
+from trainer.cores import usable_cores  # noqa: E402
 
 VARIANTS = ("fusion", "ground", "air")
 
@@ -83,7 +84,7 @@ def main() -> int:
                     help="steps per model of the profiles to estimate (small, paper)")
     ap.add_argument("--json")
     args = ap.parse_args()
-    cpus = len(os.sched_getaffinity(0))
+    cpus = usable_cores()
     if cpus < 2:
         print("train_jobs: needs 2 or more CPUs (two trainings at once)", file=sys.stderr)
         return 2

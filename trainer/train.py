@@ -461,9 +461,7 @@ def _patch_m(patch: dict | None, variant: str) -> tuple[float, float, float] | N
     """The dataset's aerial patch geometry for the model config: None for a model without the
     aerial view and for the SPEC's geometry (so configs and checkpoints made before it was
     recorded stay equal)."""
-    if patch is None or variant == "ground":
-        return None
-    return ModelConfig.patch_m(PatchSpec.from_meta(patch))
+    return None if variant == "ground" else ModelConfig.patch_m(PatchSpec.from_meta(patch))
 
 
 def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
