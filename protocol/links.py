@@ -73,10 +73,21 @@ MAX_DATAGRAMS_PER_RECV = 256
 _SO_RXQ_OVFL = 40
 
 
-class UdpInLink(Link):
-    """Listens on a port; sends to every peer heard from in the last UDP_PEER_TIMEOUT_S."""
+class _UdpLink(Link):
+    """A UDP socket: one datagram is one whole MAVLink frame."""
 
     datagram = True
+    sock: socket.socket
+
+    def filenos(self) -> list[int]:
+        return [self.sock.fileno()]
+
+    def close(self) -> None:
+        self.sock.close()
+
+
+class UdpInLink(_UdpLink):
+    """Listens on a port; sends to every peer heard from in the last UDP_PEER_TIMEOUT_S."""
 
     def __init__(self, host: str, port: int, url: str = ""):
         super().__init__()
@@ -134,17 +145,9 @@ class UdpInLink(Link):
             out.append((addr, data))
         return out
 
-    def filenos(self) -> list[int]:
-        return [self.sock.fileno()]
 
-    def close(self) -> None:
-        self.sock.close()
-
-
-class UdpOutLink(Link):
+class UdpOutLink(_UdpLink):
     """Sends to a fixed address and hears its replies."""
-
-    datagram = True
 
     def __init__(self, host: str, port: int, url: str = ""):
         super().__init__()
@@ -175,12 +178,6 @@ class UdpOutLink(Link):
             self.counters.rx_bytes += len(data)
             out.append((addr, data))
         return out
-
-    def filenos(self) -> list[int]:
-        return [self.sock.fileno()]
-
-    def close(self) -> None:
-        self.sock.close()
 
 
 class TcpClientLink(Link):
