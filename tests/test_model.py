@@ -185,8 +185,9 @@ def test_initial_state_is_bounded_and_old_configs_keep_theirs():
 def test_the_steering_changes_the_prediction_after_a_short_training():
     """On the synthetic windows (labels depend on the images and the steering), 800 steps at the
     paper's lr 1e-4 must teach the model to use the actions: accuracy with each window's own
-    actions beats accuracy with another window's. Measured (36x64 frames): 59.2% vs 44.6%; with
-    torch's default steering weights and an unbounded initial state, 51.8% vs 51.5%."""
+    actions beats accuracy with another window's. Measured (18x32 frames, seeds 0 / 1 / 2): 56.1% vs
+    44.8%, 60.0% vs 45.0%, 52.1% vs 38.1% (36x64 frames, seed 0: 57.6% vs 42.5%);
+    with torch's default steering weights and an unbounded initial state (36x64), 51.8% vs 51.5%."""
     import numpy as np
     import torch.nn.functional as F
 
@@ -194,8 +195,8 @@ def test_the_steering_changes_the_prediction_after_a_short_training():
     from trainer.synthetic import open_synthetic
 
     torch.manual_seed(0)
-    train, val, _ = open_synthetic(1024, seed=0, image_hw=(36, 64))  # small frames: the LSTM is what is tested
-    m = TerrainModel(ModelConfig(variant="ground", image_hw=(36, 64)))
+    train, val, _ = open_synthetic(1024, seed=0, image_hw=(18, 32))  # small frames: the LSTM is what is tested
+    m = TerrainModel(ModelConfig(variant="ground", image_hw=(18, 32)))
     opt = torch.optim.Adam(m.parameters(), lr=1e-4)
     windows = [train[i] for i in range(len(train))]  # rendered once: drawing them is most of the time
     rng = np.random.default_rng(0)
