@@ -18,11 +18,30 @@ from tools.log.summary import episode_return
 from tools.turn_accuracy import bin_masks, parse_bins
 from tools.turn_accuracy import main as turn_main
 from trainer.dataset import heading_change_deg, open_dataset
-from trainer.reproduce import _training_line, default_train_jobs, reproduce, train_threads
+from trainer.reproduce import _paired_words, _training_line, default_train_jobs, paired_difference, reproduce, train_threads
 
 
 def run(*args, timeout=900):
     return subprocess.run(offroad_cmd(*args), capture_output=True, text=True, timeout=timeout)
+
+
+def test_returns_are_compared_episode_by_episode():
+    def eps(returns, starts=None):
+        return [{"seed": 7 + i, "start": list(st), "return": r} for i, (r, st) in enumerate(zip(returns, starts or [(i, 0.0, 1.0) for i in range(len(returns))]))]
+
+    # A start pose that every policy does well or badly from moves both: the difference is steady.
+    a, b = eps([900, 300, 1000, 200]), eps([850, 240, 960, 150])
+    d = paired_difference(a, b)
+    assert d == {"mean": pytest.approx(50.0), "se": pytest.approx(np.std([50, 60, 40, 50], ddof=1) / 2), "episodes": 4}
+    assert _paired_words(d) == f"+50 ± {d['se']:.0f}"
+    # Paired by seed and start, not by place in the list; episodes without a partner are left out.
+    d = paired_difference(eps([900, 300, 1000]), list(reversed(eps([850, 240, 960, 150]))))
+    assert d["episodes"] == 3 and d["mean"] == pytest.approx(50.0)
+    close = paired_difference(eps([500, 700, 400]), eps([520, 640, 470]))
+    assert close["mean"] == pytest.approx(-10.0) and _paired_words(close).endswith("(within 2 standard errors)")
+    one = paired_difference(eps([500]), eps([400]))
+    assert one == {"mean": 100.0, "se": None, "episodes": 1} and _paired_words(one) == "+100 (one episode: no standard error)"
+    assert _paired_words(paired_difference(eps([500]), eps([400], [(9.0, 9.0, 0.0)]))) == "(no episodes in common)"
 
 
 def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd, monkeypatch):
@@ -44,6 +63,7 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     assert sum(map(int, places.split(" / "))) == int(collisions.split("/")[0]), line
     assert sum(map(int, sides.split(" / "))) == int(collisions.split("/")[0]), line  # ahead / to the side
     assert "Table I" in report and "| test (paper) |" in report and "majority class" in report
+    assert "test fusion − ground " in report and json.loads((out / "report.json").read_text())["paired_return_difference"]["test"]["air-random"]["episodes"] == 1
     for png in ("horizon_accuracy.png", "terrain_shares_test.png", "terrain_shares_train.png", "eval/trajectories-fusion-test.png"):
         assert (out / png).read_bytes()[:4] == b"\x89PNG", png
     for v in ("fusion", "ground", "air"):
@@ -98,25 +118,20 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     for f in (out / "eval").glob("*.json"):
         for ep in json.loads(f.read_text())["episodes"]:
             assert episode_return(ep["log"], 4)["return"] == ep["return"], (f, ep["episode"])
-    # a rerun does only what the state file lacks
+    # a rerun does only what the state file lacks; episodes are seeded and in lockstep, so an
+    # evaluation done again drives the same episodes
+    was = {n: json.loads((out / "eval" / f"{n}.json").read_text())["episodes"] for n in ("ground-test", "random-test")}
     state = json.loads((out / "state.json").read_text())
-    del state["done"]["eval-random-test"], state["done"]["report"]
+    del state["done"]["eval-ground-test"], state["done"]["eval-random-test"], state["done"]["report"]
     (out / "state.json").write_text(json.dumps(state))
     r = run("reproduce", "--out", str(out), "--profile", "smoke", *weighted)
     assert r.returncode == 0, r.stderr[-3000:]
     assert "[reproduce] train-fusion: done already" in r.stdout and "[reproduce] eval-random-test ..." in r.stdout
-    assert "[reproduce] eval-fusion-test: done already" in r.stdout and (out / "report.md").exists()
-    # --redo-eval evaluates every model again, the evaluations before kept beside; episodes are seeded and in lockstep
-    capfd.readouterr()
-    reproduce(out, "smoke", redo_eval=True, class_weights="1,1,1,2", mirror=0.5, torch_threads=threads)
-    said = capfd.readouterr().out
-    assert "[reproduce] train-fusion: done already" in said and all(f"[reproduce] eval-{p}-{w} ..." in said
-                                                                    for p in ("fusion", "random") for w in ("train", "test"))
-    (before,) = out.glob("eval-before-*")
-    assert len(list(before.glob("*.json"))) == 8  # 4 policies x 2 worlds
-    for f in before.glob("*.json"):
-        was, now = (json.loads(g.read_text())["episodes"] for g in (f, out / "eval" / f.name))
-        assert [(e["return"], e["track"]) for e in was] == [(e["return"], e["track"]) for e in now], f.name
+    assert "[reproduce] eval-fusion-test: done already" in r.stdout and "[reproduce] eval-ground-test ..." in r.stdout
+    assert (out / "report.md").exists()
+    for n, episodes in was.items():
+        now = json.loads((out / "eval" / f"{n}.json").read_text())["episodes"]
+        assert [(e["return"], e["track"]) for e in episodes] == [(e["return"], e["track"]) for e in now], n
     # one of two trainings at once fails (its run folder holds another variant's newer checkpoint):
     # the other's mark is kept, the error names the one that failed, and a rerun resumes it from
     # its last checkpoint of its own, on the threads it started on, to the weights it had
@@ -220,10 +235,17 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     with pytest.raises(ValueError, match="planned with --sampler uniform: pass it"):
         reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, sampler="held")
     assert json.loads((out / "profile.json").read_text())["sampler"] == "uniform"
+    # --redo-eval evaluates every model again, the evaluations before kept beside
+    capfd.readouterr()
     reproduce(out, "smoke", redo_eval=True, class_weights="1,1,1,2", mirror=0.5, sampler="held")
+    said = capfd.readouterr().out
+    assert "[reproduce] train-fusion: done already" in said and all(f"[reproduce] eval-{p}-{w} ..." in said
+                                                                    for p in ("fusion", "random") for w in ("train", "test"))
+    (before,) = out.glob("eval-before-*")
+    assert len(list(before.glob("*.json"))) == 8  # 4 policies x 2 worlds
+    assert json.loads((before / "fusion-test.json").read_text())["config"]["sampler"] == "uniform"
     planned = json.loads((out / "eval" / "fusion-test.json").read_text())["config"]["sampler"]
     assert planned == "held" and "drawn by the 'held' sampler" in (out / "report.md").read_text()
-    assert len(list(out.glob("eval-before-*"))) == 2
     marks = json.loads((out / "state.json").read_text())["done"]
     assert marks["eval-ground-train"]["sampler"] == "held" and "sampler" not in marks["eval-random-train"]  # random plans nothing
     reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5)

@@ -96,7 +96,8 @@ PROFILES = {
     # Fusion's state layer 512 wide, 256 per view: on the same 40,000 samples (seed 1) fusion's
     # validation accuracy 80.5% against 77.3% at 256, on turning windows 81.2% against 76.8%
     # (ground-only 75.5%); ground-only at 512 did not gain (74.5% against 75.6%; docs/training.md).
-    # The paper profile takes the same width, not yet run with it at 75,000 samples.
+    # On policy the width moved nothing that 20 episodes tell apart (`test` fusion 854 at 512, 851
+    # at 256; docs/results/small). The paper profile takes the same width, not yet run with it at 75,000 samples.
     "small": Profile(samples=40_000, train_steps=8_000, eval_every=1_000, episodes=20, episode_s=60.0, k=512, parity_windows=200,
                      view_dropout=0.3, mirror=0.5, fusion_state_fc=512),
     # Every stage and the report on minimal sizes, to check the pipeline (the test suite runs it),
@@ -472,6 +473,23 @@ def _training_line(done: dict) -> list[str]:
     return ["Trained: " + "; ".join(f"{v} {s}" for v, s in said.items()) + ".", ""]
 
 
+def paired_difference(a: list[dict], b: list[dict]) -> dict:
+    """Two policies' returns over the same episodes (start pose and seed): the mean of the
+    per-episode differences and its standard error. The episodes are paired, so the start
+    poses' spread, which moves a mean return as much as a change of model does, drops out."""
+    start = {(e["seed"], tuple(e["start"])): e["return"] for e in b}
+    d = np.array([e["return"] - start[(e["seed"], tuple(e["start"]))] for e in a if (e["seed"], tuple(e["start"])) in start], float)
+    if len(d) < 2:  # no spread to tell
+        return {"mean": float(d.mean()) if len(d) else None, "se": None, "episodes": len(d)}
+    return {"mean": float(d.mean()), "se": float(d.std(ddof=1) / np.sqrt(len(d))), "episodes": len(d)}
+
+
+def _paired_words(d: dict) -> str:
+    if d["se"] is None:
+        return f"{d['mean']:+.0f} (one episode: no standard error)" if d["episodes"] else "(no episodes in common)"
+    return f"{d['mean']:+.0f} ± {d['se']:.0f}" + ("" if abs(d["mean"]) >= 2 * d["se"] else " (within 2 standard errors)")
+
+
 def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     import matplotlib
 
@@ -538,6 +556,11 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     order_ok = {w: [results[(p, w)]["totals"]["return_mean"] for p in POLICIES] for w in WORLDS}
     lines += ["", "Order fusion > ground > air > random: " + ", ".join(
         f"{w} {'holds' if all(a > b for a, b in zip(order_ok[w], order_ok[w][1:])) else 'does not hold'}" for w in WORLDS), ""]
+    paired = {w: {f"{a}-{b}": paired_difference(results[(a, w)]["episodes"], results[(b, w)]["episodes"])
+                  for a, b in zip(POLICIES, POLICIES[1:])} for w in WORLDS}
+    lines += ["Each neighbour in that order against the next, over the same start poses: the mean of the episodes' differences in "
+              "return ± its standard error" + "".join(
+                  f"; {w} " + ", ".join(f"{k.replace('-', ' − ')} {_paired_words(d)}" for k, d in paired[w].items()) for w in WORLDS) + ".", ""]
     max_ret = results[("fusion", "test")]["totals"]["max_return_per_episode"]
     lines += [f"(The most an episode can return is {max_ret}: {prof.episode_s:g} s at 6 Hz, 3 per step.)", ""]
     lines += ["## Terrain traversed on policy (% of steps)", "",
@@ -610,7 +633,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
                "blinded_mean_accuracy": {v: {k: float(np.mean(acc[v][k + "_horizon_accuracy"])) for k in BLINDED_SUBSETS
                                              if acc[v].get(k + "_windows")} for v in VARIANTS}, "majority": majority,
                "current_class_held": base["held"], "current_class_held_turn": base["held_turn"],
-               "rough_ratio_ground_over_fusion": ratio}
+               "rough_ratio_ground_over_fusion": ratio, "paired_return_difference": paired}
     (out / "report.json").write_text(json.dumps(summary, indent=2) + "\n")
     return path
 
