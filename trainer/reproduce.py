@@ -478,11 +478,13 @@ def paired_difference(a: list[dict], b: list[dict]) -> dict:
     per-episode differences and its standard error. Paired, what a start pose gives every policy
     alike leaves the comparison (small profile, `test`: the standard error of fusion − ground 77,
     against 96 for the difference of the two means)."""
-    start = {(e["seed"], tuple(e["start"])): e["return"] for e in b}
-    d = np.array([e["return"] - start[(e["seed"], tuple(e["start"]))] for e in a if (e["seed"], tuple(e["start"])) in start], float)
-    if len(d) < 2:  # no spread to tell
-        return {"mean": float(d.mean()) if len(d) else None, "se": None, "episodes": len(d)}
-    return {"mean": float(d.mean()), "se": float(d.std(ddof=1) / np.sqrt(len(d))), "episodes": len(d)}
+    def episode(e: dict) -> tuple:
+        return e["seed"], tuple(e["start"])
+
+    theirs = {episode(e): e["return"] for e in b}
+    d = np.array([e["return"] - theirs[k] for e in a if (k := episode(e)) in theirs], float)
+    se = float(d.std(ddof=1) / np.sqrt(len(d))) if len(d) >= 2 else None  # fewer: no spread to tell
+    return {"mean": float(d.mean()) if len(d) else None, "se": se, "episodes": len(d)}
 
 
 def _paired_words(d: dict) -> str:
