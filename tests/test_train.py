@@ -280,7 +280,7 @@ def _ddp_pair(tmp_path, steps: int, extra=()):
 # element near zero turns a 1e-7 relative difference into a visible one, and the differences
 # compound over steps. Adam moves a weight by at most about lr per step, so lr * steps bounds
 # how far training can move any weight; the tolerance is 2% of that bound. Measured on the
-# 2-core machine: 6.7e-6 after 4 steps (tolerance 8e-5), 1.3e-4 after 30 (tolerance 6e-4).
+# 2-core machine: 6.7e-6 after 4 steps (tolerance 8e-5).
 def ddp_tolerance(steps: int, lr: float = 1e-3) -> float:
     return 0.02 * lr * steps
 
@@ -294,14 +294,31 @@ def test_ddp_two_processes_match_one_at_double_batch(tmp_path):
     assert max_diff(single, init) > 10 * ddp_tolerance(4)  # the weights moved (since step 1): the comparison means something
 
 
+def relative_distance(a: dict, b: dict, since: dict) -> float:
+    """||a - b|| over ||b - since||, all weights as one vector: how far apart two runs end, in
+    units of how far training moved b since the checkpoint `since`."""
+    a, b, since = (torch.cat([d[k].float().flatten() for k in d if d[k].is_floating_point()]) for d in (a, b, since))
+    return ((a - b).norm() / (b - since).norm()).item()
+
+
+# Over 30 steps the element-wise bound above does not hold on every CPU: Adam's amplification
+# compounds at a rate set by the kernels' summation order (on an AMD EPYC max |dw| reaches 0.019,
+# on an Intel Xeon 1.3e-4). What DDP must keep is the trajectory as a whole: the runs' distance
+# in units of how far training moved since step 10 was 0.20 on the EPYC, where a process that
+# does not average with the other rank (one process at batch 4) ends 1.8 away.
 @pytest.mark.slow
-def test_ddp_longer_run_with_evaluation_and_resume(tmp_path):
+def test_ddp_longer_run_with_evaluation(tmp_path):
     steps = 30
-    r0, r1, single, _ = _ddp_pair(tmp_path, steps=steps, extra=["--checkpoint-every", "10", "--eval-every", "10"])
+    r0, r1, single, step10 = _ddp_pair(tmp_path, steps=steps, extra=["--checkpoint-every", "10", "--eval-every", "10"])
     assert same_weights(r0, r1)
-    d = max_diff(r0, single)
-    print(f"DDP vs one process after {steps} steps: max |dw| = {d:.3g} (tolerance {ddp_tolerance(steps):.3g})")
-    assert d <= ddp_tolerance(steps), d
+    unsynced = subprocess.run([sys.executable, str(WORKER), "--run-dir", str(tmp_path / "half"), "--batch-size", "4", "--steps",
+                               str(steps), "--hidden-size", "32", "--lr", "1e-3"], cwd=REPO, capture_output=True, text=True,
+                              timeout=600, env={**os.environ, "OMP_NUM_THREADS": "1"})
+    assert unsynced.returncode == 0, unsynced.stderr[-3000:]
+    d = relative_distance(r0, single, step10)
+    ref = relative_distance(torch.load(tmp_path / "half" / "final_rank0.pt"), single, step10)
+    print(f"after {steps} steps, DDP vs one process at double batch: {d:.3g}; unsynced batch 4 vs the same: {ref:.3g}")
+    assert d <= 0.5 and ref >= 1.0, (d, ref)
     ev = json.loads((tmp_path / "ddp" / "val_accuracy.json").read_text())["evaluations"]
     assert [e["step"] for e in ev] == [10, 20, 30] and ev[-1]["windows"] == 16  # sharded over the ranks, summed
 
