@@ -97,7 +97,8 @@ PROFILES = {
     # validation accuracy 80.5% against 77.3% at 256, on turning windows 81.2% against 76.8%
     # (ground-only 75.5%); ground-only at 512 did not gain (74.5% against 75.6%; docs/training.md).
     # On policy the width moved nothing that 20 episodes tell apart (`test` fusion 854 at 512, 851
-    # at 256; docs/results/small). The paper profile takes the same width, not yet run with it at 75,000 samples.
+    # at 256; docs/results/small). The paper profile takes the same width (docs/results/paper: validation
+    # 82.6% against ground 80.1%, `test` fusion 1605, air 1357, ground 1109).
     "small": Profile(samples=40_000, train_steps=8_000, eval_every=1_000, episodes=20, episode_s=60.0, k=512, parity_windows=200,
                      view_dropout=0.3, mirror=0.5, fusion_state_fc=512),
     # Every stage and the report on minimal sizes, to check the pipeline (the test suite runs it),
