@@ -259,18 +259,24 @@ def test_kill9_then_resume_from_the_last_checkpoint(tmp_path):
     assert same_weights(a, b)
 
 
+def _worker_args(steps: int, extra=()) -> list[str]:
+    return ["--steps", str(steps), "--hidden-size", "32", "--lr", "1e-3", *extra]
+
+
+def _run_worker(launcher: list[str], run_dir, batch_size: int, args: list[str]) -> dict:
+    """tests/train_worker.py under `launcher` (the interpreter, or torchrun); rank 0's final weights."""
+    r = subprocess.run([*launcher, str(WORKER), "--run-dir", str(run_dir), "--batch-size", str(batch_size), *args], cwd=REPO,
+                       capture_output=True, text=True, timeout=600, env={**os.environ, "OMP_NUM_THREADS": "1"})
+    assert r.returncode == 0, r.stderr[-3000:]
+    return torch.load(run_dir / "final_rank0.pt")
+
+
 def _ddp_pair(tmp_path, steps: int, extra=()):
     """2 processes x batch 4 under torchrun vs 1 process x batch 8: the same global batches."""
-    common = ["--steps", str(steps), "--hidden-size", "32", "--lr", "1e-3", *extra]
-    env = {**os.environ, "OMP_NUM_THREADS": "1"}
-    ddp = subprocess.run([str(TORCHRUN), "--standalone", "--nproc_per_node", "2", str(WORKER), "--run-dir", str(tmp_path / "ddp"),
-                          "--batch-size", "4", *common], cwd=REPO, capture_output=True, text=True, timeout=600, env=env)
-    assert ddp.returncode == 0, ddp.stderr[-3000:]
-    one = subprocess.run([sys.executable, str(WORKER), "--run-dir", str(tmp_path / "one"), "--batch-size", "8", *common],
-                         cwd=REPO, capture_output=True, text=True, timeout=600, env=env)
-    assert one.returncode == 0, one.stderr[-3000:]
+    args = _worker_args(steps, extra)
+    _run_worker([str(TORCHRUN), "--standalone", "--nproc_per_node", "2"], tmp_path / "ddp", 4, args)
+    single = _run_worker([sys.executable], tmp_path / "one", 8, args)
     r0, r1 = (torch.load(tmp_path / "ddp" / f"final_rank{r}.pt") for r in (0, 1))
-    single = torch.load(tmp_path / "one" / "final_rank0.pt")
     init = torch.load(next(iter(checkpoint_paths(tmp_path / "one"))), weights_only=False)["model"]
     return r0, r1, single, init
 
@@ -311,12 +317,9 @@ def test_ddp_longer_run_with_evaluation(tmp_path):
     steps = 30
     r0, r1, single, step10 = _ddp_pair(tmp_path, steps=steps, extra=["--checkpoint-every", "10", "--eval-every", "10"])
     assert same_weights(r0, r1)
-    unsynced = subprocess.run([sys.executable, str(WORKER), "--run-dir", str(tmp_path / "half"), "--batch-size", "4", "--steps",
-                               str(steps), "--hidden-size", "32", "--lr", "1e-3"], cwd=REPO, capture_output=True, text=True,
-                              timeout=600, env={**os.environ, "OMP_NUM_THREADS": "1"})
-    assert unsynced.returncode == 0, unsynced.stderr[-3000:]
+    unsynced = _run_worker([sys.executable], tmp_path / "half", 4, _worker_args(steps))
     d = relative_distance(r0, single, step10)
-    ref = relative_distance(torch.load(tmp_path / "half" / "final_rank0.pt"), single, step10)
+    ref = relative_distance(unsynced, single, step10)
     print(f"after {steps} steps, DDP vs one process at double batch: {d:.3g}; unsynced batch 4 vs the same: {ref:.3g}")
     assert d <= 0.5 and ref >= 1.0, (d, ref)
     ev = json.loads((tmp_path / "ddp" / "val_accuracy.json").read_text())["evaluations"]
