@@ -241,6 +241,19 @@ def _load_map(cfg: EvalConfig):
     return load_map(cfg.map_dir)
 
 
+def episode_parts(episodes: int, parts: int) -> list[list[int]]:
+    """The episodes shared out among `parts` processes, every parts-th to each; which process
+    drives an episode changes nothing of it (each is seeded by its number, in lockstep)."""
+    parts = min(parts, episodes)
+    return [list(range(w, episodes, parts)) for w in range(parts)]
+
+
+def run_part(cfg: EvalConfig, episodes: list[int], threads: int, done=lambda n: None) -> list[dict]:
+    """Some of an evaluation's episodes, in this process, on `threads` ONNX Runtime threads;
+    `done` (a queue's put, or a progress bar's update) after each."""
+    return _worker((cfg, episodes, threads, done))
+
+
 def _worker(args) -> list[dict]:
     """The episodes of one process; `done` (a queue's put, or a progress bar's update) after each."""
     cfg, episodes, threads, done = args
@@ -271,10 +284,9 @@ def evaluate(cfg: EvalConfig, progress: bool = True) -> dict:
 
         cfg = replace(cfg, map_dir=str(ensure_map(cfg.world, default_map_dir(cfg.world, cfg.logs_dir))))
     t0 = time.monotonic()
-    cores = usable_cores()
-    workers = min(cfg.workers, cfg.episodes)
-    threads = max(1, cores // workers)
-    chunks = [list(range(w, cfg.episodes, workers)) for w in range(workers)]
+    chunks = episode_parts(cfg.episodes, cfg.workers)
+    workers = len(chunks)
+    threads = max(1, usable_cores() // workers)
     bar = tqdm(total=cfg.episodes, desc=f"eval {info['variant']} in {cfg.world}", unit="episode", disable=not progress)
     if workers == 1:
         episodes = _worker((cfg, chunks[0], threads, bar.update))
@@ -291,9 +303,14 @@ def evaluate(cfg: EvalConfig, progress: bool = True) -> dict:
                         pass
                 episodes = [e for part in pending.get() for e in part]
     bar.close()
-    episodes.sort(key=lambda e: e["episode"])
+    return result_of(cfg, info, episodes, time.monotonic() - t0)
+
+
+def result_of(cfg: EvalConfig, info: dict, episodes: list[dict], wall_s: float) -> dict:
+    """An evaluation's JSON: its configuration, the model's, the totals and every episode in order."""
+    episodes = sorted(episodes, key=lambda e: e["episode"])
     return {"config": asdict(cfg), "model": info, "totals": totals(episodes, int(round(cfg.episode_s * 6))), "episodes": episodes,
-            "wall_s": round(time.monotonic() - t0, 1)}
+            "wall_s": round(wall_s, 1)}
 
 
 def contact_sides(episodes: list[dict]) -> dict[str, int] | None:

@@ -24,11 +24,9 @@ from __future__ import annotations
 
 import argparse
 import json
-import multiprocessing
 import shutil
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import MISSING, asdict, dataclass, fields, replace
 from pathlib import Path
 
@@ -38,6 +36,7 @@ from firmware_sim.world import CLASS_NAMES
 from onboard.aerial.patch import PATCHES, patch_spec
 from onboard.recorder.drivelog import find_drives, write_json_atomic
 from trainer.cores import usable_cores
+from trainer.schedule import Task, run_tasks
 
 VARIANTS = ("fusion", "ground", "air")
 POLICIES = VARIANTS + ("random",)
@@ -233,10 +232,51 @@ def train_args(out: Path, v: str, prof: Profile, seed: int, device: str = "cpu",
             + (["--mirror", str(prof.mirror)] if prof.mirror else []))
 
 
-def _train(argv: list[str]) -> int:
+def _train_task(row: int, argv: list[str]) -> int:
     from trainer import train as tr_mod
 
-    return tr_mod.main(argv)
+    return tr_mod.main(argv + ["--progress-row", str(row)])
+
+
+def _export_task(row: int, run_dir: str, model: str, parity_windows: int) -> int:
+    from trainer import export as ex_mod
+
+    return ex_mod.main([run_dir, "--out", model, "--parity-windows", str(parity_windows)])
+
+
+def _eval_task(row: int, cfg, episodes: list[int], parts: int) -> dict:
+    """Some of an evaluation's episodes, checked first as `offroad eval` checks them."""
+    from tqdm import tqdm
+
+    from trainer.evaluate import check, run_part
+
+    t0 = time.time()
+    info = check(cfg)
+    what = f"eval {info['variant']} in {cfg.world}" + (f" ({episodes[0] + 1}/{parts})" if parts > 1 else "")
+    with tqdm(total=len(episodes), desc=what, unit="episode", position=row) as bar:
+        eps = run_part(cfg, episodes, threads=1, done=bar.update)
+    return {"info": info, "episodes": eps, "started_unix_s": t0, "ended_unix_s": time.time()}
+
+
+def _failure_words(failed: dict[str, str]) -> str:
+    """What failed, in words, and what to do: the tasks that failed of themselves (those that were
+    not started because they needed one are counted after)."""
+    own = {n: why for n, why in failed.items() if not why.startswith("not started: needs")}
+    verbs = {"train": "training", "export": "exporting", "eval": "evaluating"}
+
+    def words(name: str) -> str:
+        stage, _, part = name.partition("#")
+        kind, _, what = stage.partition("-")
+        if kind == "eval":
+            p, w = what.split("-")
+            what = f"{p} in {w}" + (f" (part {int(part) + 1})" if part else "")
+        return f"{verbs[kind]} {what}"
+
+    said = ", ".join(f"{words(n)} ({why})" for n, why in own.items())
+    it = "it" if len(own) == 1 else "them"
+    how = (" from its last checkpoint" if len(own) == 1 else " from their last checkpoints") if all(n.startswith("train-") for n in own) else ""
+    left = len(failed) - len(own)
+    return f"{said} failed; rerun to resume {it}{how}" + (f" ({left} task(s) that needed {it} not started)" if left else "")
 
 
 def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | None = None, class_weights: str | None = None,
@@ -361,46 +401,10 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     threads = torch_threads or train_threads(min(at_once, len(VARIANTS)))
     jobs = min(at_once, len(todo)) if todo else 1
     how = {"device": device, "jobs": jobs, "torch_threads": threads}  # kept with each training's mark
-    if jobs == 1:
-        for v in todo:
-            print(f"[reproduce] train-{v} ... ({threads} torch thread(s))", flush=True)
-            code = _train(train_args(out, v, prof, seed, device, threads))
-            if code != 0:
-                raise RuntimeError(f"training {v} failed (exit {code})")
-            st.mark(f"train-{v}", how)
-    else:
-        print(f"[reproduce] train-{', train-'.join(todo)} ... ({jobs} at a time, {threads} torch thread(s) each)", flush=True)
-        failed = []
-        # spawn, not fork: torch's thread pools do not survive a fork. The costliest model (fusion)
-        # goes first, so the single-view models take turns on the other worker(s) meanwhile.
-        with ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn")) as pool:
-            running = {pool.submit(_train, train_args(out, v, prof, seed, device, threads) + ["--progress-row", str(i)]): v
-                       for i, v in enumerate(todo)}
-            for done in as_completed(running):
-                v = running[done]
-                try:
-                    code = done.result()
-                    why = f"exit {code}"
-                except Exception as e:  # a worker that died: its checkpoints stay, a rerun resumes it
-                    code, why = None, f"{type(e).__name__}: {e}"
-                if code == 0:
-                    st.mark(f"train-{v}", how)
-                    print(f"[reproduce] train-{v}: done", flush=True)
-                else:
-                    failed.append(f"{v} ({why})")  # the others go on
-        if failed:
-            raise RuntimeError(f"training {', '.join(failed)} failed; rerun to resume it from its last checkpoint")
-    from trainer import export as ex_mod
-
-    for v in VARIANTS:
-        name = f"export-{v}"
-        if stage(name):
-            (out / "models").mkdir(exist_ok=True)
-            code = ex_mod.main([str(out / "runs" / v), "--out", str(out / "models" / f"{v}.onnx"), "--parity-windows", str(prof.parity_windows)])
-            if code != 0:
-                raise RuntimeError(f"exporting {v} failed (exit {code})")
-            st.mark(name)
-    from trainer.evaluate import EvalConfig, evaluate, plot_trajectories
+    if todo:
+        print(f"[reproduce] train-{', train-'.join(todo)} ... "
+              + (f"({jobs} at a time, {threads} torch thread(s) each)" if jobs > 1 else f"(one at a time, {threads} torch thread(s))"), flush=True)
+    from trainer.evaluate import EvalConfig, episode_parts, plot_trajectories, result_of
 
     evals = [f"eval-{p}-{w}" for w in WORLDS for p in POLICIES]
     if redo_eval and any(st.done(n) for n in evals):  # after a change to the evaluation: nothing of the old one lost
@@ -411,20 +415,73 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
         print("[reproduce] evaluating again; " + (f"the evaluations before are in {kept}" if kept.exists() else "no evaluations were left"),
               flush=True)
     (out / "eval").mkdir(exist_ok=True)
-    for w in WORLDS:
-        for p in POLICIES:
+    (out / "models").mkdir(exist_ok=True)
+    # Training, export and evaluation as one set of tasks, each started as soon as what it needs
+    # is done and a core is free (trainer/schedule.py): a model is evaluated while the others
+    # still train. Highest priority first: the trainings (the costliest, fusion, first), then the
+    # exports, then the evaluations, each in parts of its episodes on one ONNX Runtime thread
+    # (an episode is seeded by its number and runs in lockstep: the part that drives it changes
+    # nothing of it, so the returns are those of an evaluation run on its own).
+    tasks = [Task(f"train-{v}", _train_task, (train_args(out, v, prof, seed, device, threads),), cores=threads, group="train")
+             for v in todo]
+    for v in VARIANTS:
+        if st.done(f"export-{v}"):
+            print(f"[reproduce] export-{v}: done already")
+        else:
+            tasks.append(Task(f"export-{v}", _export_task, (str(out / "runs" / v), str(out / "models" / f"{v}.onnx"), prof.parity_windows),
+                              needs=(f"train-{v}",)))
+    configs = {}
+    for p in POLICIES:
+        for w in WORLDS:
             name = f"eval-{p}-{w}"
-            if stage(name):
-                logs = out / "eval" / f"{p}-{w}-episodes"
-                if logs.exists():
-                    shutil.rmtree(logs)
-                cfg = EvalConfig(model=None if p == "random" else str(out / "models" / f"{p}.onnx"), policy="random" if p == "random" else "model",
-                                 world=w, episodes=prof.episodes, episode_s=prof.episode_s, seed=seed, workers=prof.eval_workers, k=prof.k,
-                                 sampler=prof.sampler, map_dir=str(maps[w]), logs_dir=str(logs))
-                result = evaluate(cfg)
-                (out / "eval" / f"{p}-{w}.json").write_text(json.dumps(result, indent=1) + "\n")
-                plot_trajectories(result, out / "eval" / f"trajectories-{p}-{w}.png")
-                st.mark(name, {"return_mean": result["totals"]["return_mean"]} | ({} if p == "random" else {"sampler": prof.sampler}))
+            if st.done(name):
+                print(f"[reproduce] {name}: done already")
+                continue
+            logs = out / "eval" / f"{p}-{w}-episodes"
+            if logs.exists():
+                shutil.rmtree(logs)  # an interrupted evaluation starts over
+            cfg = configs[name] = EvalConfig(
+                model=None if p == "random" else str(out / "models" / f"{p}.onnx"), policy="random" if p == "random" else "model",
+                world=w, episodes=prof.episodes, episode_s=prof.episode_s, seed=seed, workers=1, k=prof.k, sampler=prof.sampler,
+                map_dir=str(maps[w]), logs_dir=str(logs))
+            parts = episode_parts(prof.episodes, prof.eval_workers)
+            tasks += [Task(f"{name}#{i}", _eval_task, (cfg, part, len(parts)), needs=() if p == "random" else (f"export-{p}",))
+                      for i, part in enumerate(parts)]
+    parts_done: dict[str, list[dict]] = {}
+    started: dict[str, float] = {}
+
+    def on_start(t: Task) -> None:
+        stage, _, part = t.name.partition("#")
+        if stage not in started:
+            started[stage] = time.time()
+            if not stage.startswith("train-"):
+                print(f"[reproduce] {stage} ...", flush=True)
+
+    def on_done(t: Task, res) -> str | None:
+        stage, _, _ = t.name.partition("#")
+        took = {"started_unix_s": round(started[stage], 1)}
+        if stage.startswith(("train-", "export-")):
+            if res != 0:
+                return f"exit {res}"
+            st.mark(stage, how | took if stage.startswith("train-") else took)
+            print(f"[reproduce] {stage}: done", flush=True)
+            return None
+        parts_done.setdefault(stage, []).append(res)
+        if len(parts_done[stage]) == len(episode_parts(prof.episodes, prof.eval_workers)):
+            got = parts_done.pop(stage)
+            cfg = replace(configs[stage], workers=len(got))
+            result = result_of(cfg, got[0]["info"], [e for g in got for e in g["episodes"]],
+                               max(g["ended_unix_s"] for g in got) - min(g["started_unix_s"] for g in got))
+            p, w = stage.split("-")[1:]
+            (out / "eval" / f"{p}-{w}.json").write_text(json.dumps(result, indent=1) + "\n")
+            plot_trajectories(result, out / "eval" / f"trajectories-{p}-{w}.png")
+            st.mark(stage, {"return_mean": result["totals"]["return_mean"]} | ({} if p == "random" else {"sampler": prof.sampler}) | took)
+            print(f"[reproduce] {stage}: done (return {result['totals']['return_mean']:.0f})", flush=True)
+        return None
+
+    failed = run_tasks(tasks, usable_cores(), {"train": at_once}, on_start, on_done)
+    if failed:
+        raise RuntimeError(_failure_words(failed))
     report = write_report(out, profile_name, prof)
     st.mark("report", {"total_wall_s_this_invocation": round(time.monotonic() - t0, 1)})
     return report
@@ -472,6 +529,22 @@ def _training_line(done: dict) -> list[str]:
     if len(set(said.values())) == 1:
         return [f"Trained {said['fusion']}.", ""]
     return ["Trained: " + "; ".join(f"{v} {s}" for v, s in said.items()) + ".", ""]
+
+
+def _time_line(done: dict) -> list[str]:
+    """How long the trainings and evaluations took, and how much they overlapped, from their
+    stage marks (nothing for a run whose marks are from before they kept their start)."""
+    train = [done.get(f"train-{v}", {}) for v in VARIANTS]
+    evals = [done.get(f"eval-{p}-{w}", {}) for p in POLICIES for w in WORLDS]
+    if not all("started_unix_s" in m for m in train + evals):
+        return []
+    t0, t1 = min(m["started_unix_s"] for m in train), max(m["at_unix_s"] for m in train)
+    e0, e1 = min(m["started_unix_s"] for m in evals), max(m["at_unix_s"] for m in evals)
+    col = done.get("collect", {})
+    first = col["at_unix_s"] - col["wall_s"] if "at_unix_s" in col and "wall_s" in col else None  # not for data taken from a run
+    return ["Run time: the trainings took " + f"{(t1 - t0) / 60:.1f} min from the first start to the last end, the evaluations {(e1 - e0) / 60:.1f}"
+            + (f" ({max(0.0, t1 - e0) / 60:.1f} of it beside a training)" if e0 < t1 else "")
+            + (f"; {(e1 - first) / 60:.1f} min from the collection's start to the last evaluation's end" if first else "") + ".", ""]
 
 
 def paired_difference(a: list[dict], b: list[dict]) -> dict:
@@ -540,6 +613,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
               + _patch_words(prof.aerial_patch)
               + ".", ""]
     lines += _training_line(st)
+    lines += _time_line(st)
     if st.get("collect", {}).get("from"):
         lines += [f"Collection, labels and training windows taken from {st['collect']['from']} (`--data-from`), collected and "
                   "labelled as this profile collects and labels.", ""]
