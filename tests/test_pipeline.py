@@ -18,7 +18,16 @@ from tools.log.summary import episode_return
 from tools.turn_accuracy import bin_masks, parse_bins
 from tools.turn_accuracy import main as turn_main
 from trainer.dataset import heading_change_deg, open_dataset
-from trainer.reproduce import _paired_words, _training_line, default_train_jobs, paired_difference, reproduce, train_threads
+from trainer.reproduce import (
+    _failure_words,
+    _paired_words,
+    _time_line,
+    _training_line,
+    default_train_jobs,
+    paired_difference,
+    reproduce,
+    train_threads,
+)
 
 
 def run(*args, timeout=900):
@@ -42,6 +51,24 @@ def test_returns_are_compared_episode_by_episode():
     one = paired_difference(eps([500]), eps([400]))
     assert one == {"mean": 100.0, "se": None, "episodes": 1} and _paired_words(one) == "+100 (one episode: no standard error)"
     assert _paired_words(paired_difference(eps([500]), eps([400], [(9.0, 9.0, 0.0)]))) == "(no episodes in common)"
+
+
+def test_failures_and_run_time_in_words():
+    # what failed of itself is named; what was not started because it needed it is counted
+    said = _failure_words({"train-ground": "exit 2", "export-ground": "not started: needs train-ground",
+                           "eval-ground-test#0": "not started: needs export-ground"})
+    assert said == "training ground (exit 2) failed; rerun to resume it from its last checkpoint (2 task(s) that needed it not started)"
+    said = _failure_words({"eval-fusion-test#1": "EvalError: no map", "export-air": "exit 1"})
+    assert said == "evaluating fusion in test (part 2) (EvalError: no map), exporting air (exit 1) failed; rerun to resume them"
+    # the trainings' and evaluations' spans from their marks, and how much of the evaluations ran beside a training
+    done = {"collect": {"at_unix_s": 1300.0, "wall_s": 300.0}}
+    done |= {f"train-{v}": {"started_unix_s": 1400.0 + 60 * i, "at_unix_s": 1400.0 + 600 * (i + 1)} for i, v in enumerate(("fusion", "ground", "air"))}
+    done |= {f"eval-{p}-{w}": {"started_unix_s": 2000.0, "at_unix_s": 3400.0 - 100 * i} for i, (p, w) in enumerate(
+        (p, w) for p in ("fusion", "ground", "air", "random") for w in ("train", "test"))}
+    assert _time_line(done) == ["Run time: the trainings took 30.0 min from the first start to the last end, the evaluations 23.3 "
+                                "(20.0 of it beside a training); 40.0 min from the collection's start to the last evaluation's end.", ""]
+    del done["eval-air-test"]["started_unix_s"]  # marked before the marks kept their start: nothing said
+    assert _time_line(done) == []
 
 
 def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd, monkeypatch):

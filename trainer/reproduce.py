@@ -10,7 +10,8 @@ Stages, each skipped when its output is already there (so an interrupted run con
 collect exploration drives in `train` -> self-supervised labels -> training windows -> train
 fusion, ground and air (training resumes from its last checkpoint) -> export each to ONNX with
 a parity check -> evaluate the three models and the random policy on policy in `train` and
-`test` -> the report (report.md and PNG): Table I beside the paper's numbers, terrain shares,
+`test` (a model as soon as it is exported, on a core the trainings left, while the others still
+train) -> the report (report.md and PNG): Table I beside the paper's numbers, terrain shares,
 per-horizon accuracy, smooth and rough rates.
 
 `--data-from DIR` takes the maps, drives, labels and windows of an earlier run instead of
@@ -53,7 +54,7 @@ class Profile:
     k: int
     parity_windows: int
     collect_workers: int = 2
-    eval_workers: int = 2  # one per core: each episode is seeded by its number and runs in lockstep
+    eval_workers: int = 2  # an evaluation in this many parts of its episodes, each a process of one ONNX Runtime thread
     view_dropout: float = 0.0  # the fusion model's (trainer.model.ModelConfig.view_dropout)
     # The fusion model's state layer (trainer.model.ModelConfig.state_fc_size), the one layer
     # between both views' concatenated features and the LSTM's initial state; the single-view
@@ -82,7 +83,8 @@ PROFILES = {
     # (docs/results/paper-smooth028), about 3 h on today's with other work sharing the cores (docs/results/paper).
     "paper": Profile(samples=75_000, train_steps=28_000, eval_every=2_000, episodes=30, episode_s=120.0, k=1024, parity_windows=1000,
                      view_dropout=0.3, mirror=0.5, fusion_state_fc=512),
-    # Everything scaled down to fit 45 minutes on 2 cores: measured 41 minutes on the worlds with
+    # Everything scaled down to fit 45 minutes on 2 cores: 53.8 minutes on today's worlds on an AMD EPYC
+    # machine rendering at 0.47x the Xeon's speed (docs/results/small); measured 41 minutes on the worlds with
     # sections of woods and grass (collection 2.8, training 31.9 two at a time, evaluation 5.7;
     # docs/results/small-smooth028; 38 minutes on the worlds before; 43 minutes at smooth_fraction 0.6, docs/results/small-sim). At 20,000 samples and
     # 4,000 steps the models were still learning (fusion 66% accuracy) and fusion drove worse than ground in `test`; 40,000 samples
@@ -244,7 +246,7 @@ def _export_task(row: int, run_dir: str, model: str, parity_windows: int) -> int
     return ex_mod.main([run_dir, "--out", model, "--parity-windows", str(parity_windows)])
 
 
-def _eval_task(row: int, cfg, episodes: list[int], parts: int) -> dict:
+def _eval_task(row: int, cfg, episodes: list[int], what: str) -> dict:
     """Some of an evaluation's episodes, checked first as `offroad eval` checks them."""
     from tqdm import tqdm
 
@@ -252,7 +254,6 @@ def _eval_task(row: int, cfg, episodes: list[int], parts: int) -> dict:
 
     t0 = time.time()
     info = check(cfg)
-    what = f"eval {info['variant']} in {cfg.world}" + (f" ({episodes[0] + 1}/{parts})" if parts > 1 else "")
     with tqdm(total=len(episodes), desc=what, unit="episode", position=row) as bar:
         eps = run_part(cfg, episodes, threads=1, done=bar.update)
     return {"info": info, "episodes": eps, "started_unix_s": t0, "ended_unix_s": time.time()}
@@ -445,20 +446,20 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
                 world=w, episodes=prof.episodes, episode_s=prof.episode_s, seed=seed, workers=1, k=prof.k, sampler=prof.sampler,
                 map_dir=str(maps[w]), logs_dir=str(logs))
             parts = episode_parts(prof.episodes, prof.eval_workers)
-            tasks += [Task(f"{name}#{i}", _eval_task, (cfg, part, len(parts)), needs=() if p == "random" else (f"export-{p}",))
-                      for i, part in enumerate(parts)]
+            tasks += [Task(f"{name}#{i}", _eval_task, (cfg, part, f"eval {p} in {w}" + (f" ({i + 1}/{len(parts)})" if len(parts) > 1 else "")),
+                           needs=() if p == "random" else (f"export-{p}",)) for i, part in enumerate(parts)]
     parts_done: dict[str, list[dict]] = {}
     started: dict[str, float] = {}
 
     def on_start(t: Task) -> None:
-        stage, _, part = t.name.partition("#")
+        stage = t.name.partition("#")[0]
         if stage not in started:
             started[stage] = time.time()
             if not stage.startswith("train-"):
                 print(f"[reproduce] {stage} ...", flush=True)
 
     def on_done(t: Task, res) -> str | None:
-        stage, _, _ = t.name.partition("#")
+        stage = t.name.partition("#")[0]
         took = {"started_unix_s": round(started[stage], 1)}
         if stage.startswith(("train-", "export-")):
             if res != 0:
