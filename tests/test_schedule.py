@@ -82,3 +82,72 @@ def test_a_worker_killed_fails_its_task_and_the_run_ends():
     failed, r = run([Task("killed", die), Task("waiting", nap, (0.1,), needs=("killed",)), Task("beside", nap, (2.0,))], cores=2)
     assert "killed" in failed and failed["waiting"].startswith("not started")
     assert time.monotonic() - t0 < 60  # no hang on a broken pool
+
+
+RUNNER = """
+import multiprocessing as mp
+import os
+import sys
+import time
+from pathlib import Path
+
+from trainer import children
+from trainer.schedule import Task, run_tasks
+
+
+def long_task(row, pid_file):
+    Path(pid_file).write_text(str(os.getpid()))
+    time.sleep(120)
+    return 0
+
+
+if __name__ == "__main__":
+    kind, pid_file = sys.argv[1:]
+    if kind == "task":  # offroad reproduce's trainings, exports and evaluations
+        run_tasks([Task("long", long_task, (pid_file,))], 1)
+    else:  # offroad collect's and offroad eval's workers, and the manager of their progress queue
+        ctx = mp.get_context("spawn")
+        with children.manager(ctx) as m, ctx.Pool(1, initializer=children.stop_with_parent) as pool:
+            m.Queue()
+            pool.apply_async(long_task, (0, pid_file + ".worker"))
+            while not Path(pid_file + ".worker").exists():
+                time.sleep(0.05)
+            Path(pid_file).write_text(f"{Path(pid_file + '.worker').read_text()} {m._process.pid}")
+            time.sleep(120)
+"""
+
+
+def alive(pid: int) -> bool:
+    try:
+        state = next(ln for ln in open(f"/proc/{pid}/status") if ln.startswith("State:"))
+    except (FileNotFoundError, ProcessLookupError):
+        return False
+    return "Z" not in state.split()[1]  # a zombie has ended; only its parent's wait is left
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc"), reason="reads /proc")
+@pytest.mark.parametrize("kind", ["task", "pool"])
+def test_workers_end_when_the_process_that_started_them_is_killed(tmp_path, kind):
+    import subprocess
+
+    script, pid_file = tmp_path / "runner.py", tmp_path / "worker.pid"
+    script.write_text(RUNNER)
+    run = subprocess.Popen([sys.executable, str(script), kind, str(pid_file)], cwd=os.path.dirname(os.path.dirname(__file__)))
+    pids: list[int] = []
+    try:
+        deadline = time.monotonic() + 60
+        while not pid_file.exists() or not pid_file.read_text():
+            assert time.monotonic() < deadline and run.poll() is None, "the workers never started"
+            time.sleep(0.1)
+        pids = [int(p) for p in pid_file.read_text().split()]
+        assert len(pids) == (1 if kind == "task" else 2) and all(map(alive, pids))
+        run.kill()  # SIGKILL: the run cleans up nothing of its own
+        run.wait()
+        deadline = time.monotonic() + 10
+        while any(map(alive, pids)) and time.monotonic() < deadline:
+            time.sleep(0.1)
+        assert not any(map(alive, pids)), "a worker outlived the process that started it"
+    finally:
+        run.kill()
+        for pid in filter(alive, pids):
+            os.kill(pid, signal.SIGKILL)

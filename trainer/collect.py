@@ -38,6 +38,7 @@ from onboard.aerial.patch import PATCHES, PatchSpec, patch_spec
 from onboard.estimator.estimator import Estimator
 from onboard.pilot import Pilot, PilotConfig
 from onboard.recorder.drivelog import DriveLogWriter
+from trainer import children
 from trainer.rollout import Rollout
 
 
@@ -204,7 +205,7 @@ def collect(cfg: CollectConfig, progress_bar: bool = True) -> dict:
     if cfg.workers > 1:
         for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
             os.environ.setdefault(var, "1")  # inherited by the spawned workers
-    with ctx.Manager() as manager:
+    with children.manager(ctx) as manager:
         queue = manager.Queue()
         with tqdm(total=cfg.samples, desc=f"collecting {cfg.world}", unit="sample", disable=not progress_bar, mininterval=1.0) as bar:
             if cfg.workers == 1:
@@ -226,7 +227,7 @@ def collect(cfg: CollectConfig, progress_bar: bool = True) -> dict:
                         pass
                 th.join()
             else:
-                with ctx.Pool(cfg.workers) as pool:
+                with ctx.Pool(cfg.workers, initializer=children.stop_with_parent) as pool:
                     pending = [pool.apply_async(_worker, (cfg, w, q, map_dir, queue)) for w, q in enumerate(quotas)]
                     while not all(p.ready() for p in pending) or not queue.empty():
                         try:

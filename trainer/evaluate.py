@@ -38,6 +38,7 @@ from onboard.obstacles import StopConfig
 from onboard.pilot import Engage, Pilot, PilotConfig
 from onboard.plan import PlanResult
 from onboard.recorder.drivelog import DriveLogWriter
+from trainer import children
 from trainer.cores import usable_cores
 from trainer.rollout import Rollout
 
@@ -292,9 +293,9 @@ def evaluate(cfg: EvalConfig, progress: bool = True) -> dict:
         episodes = _worker((cfg, chunks[0], threads, bar.update))
     else:
         ctx = mp.get_context("spawn")
-        with ctx.Manager() as manager:
+        with children.manager(ctx) as manager:
             q = manager.Queue()
-            with ctx.Pool(workers) as pool:
+            with ctx.Pool(workers, initializer=children.stop_with_parent) as pool:
                 pending = pool.map_async(_worker, [(cfg, ch, threads, q.put) for ch in chunks])
                 while not pending.ready() or not q.empty():
                     try:

@@ -18,6 +18,8 @@ from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from typing import Any
 
+from trainer.children import stop_with_parent
+
 
 @dataclass(frozen=True)
 class Task:
@@ -27,6 +29,11 @@ class Task:
     cores: int = 1  # of the share it takes while it runs (a task wider than the share takes all of it)
     needs: tuple[str, ...] = ()  # tasks that must have succeeded first (names not in the run: done before)
     group: str | None = None  # at most limits[group] of a group run at once
+
+
+def _run(fn: Callable[..., Any], row: int, *args: Any) -> Any:
+    stop_with_parent()  # a run killed outright leaves no task of it running
+    return fn(row, *args)
 
 
 def run_tasks(tasks: list[Task], cores: int, limits: dict[str, int] | None = None,
@@ -64,7 +71,7 @@ def run_tasks(tasks: list[Task], cores: int, limits: dict[str, int] | None = Non
                     break  # strict priority: nothing after it starts first
                 row = min(set(range(len(running) + 1)) - {r for _, r in running.values()})
                 try:
-                    fut = pool.submit(t.fn, row, *t.args)
+                    fut = pool.submit(_run, t.fn, row, *t.args)
                 except BrokenProcessPool:
                     broken = True  # a worker died: what runs fails below, the rest is not started
                     break
