@@ -67,6 +67,8 @@ def test_failures_and_run_time_in_words():
         (p, w) for p in ("fusion", "ground", "air", "random") for w in ("train", "test"))}
     assert _time_line(done) == ["Run time: the trainings took 30.0 min from the first start to the last end, the evaluations 23.3 "
                                 "(20.0 of it beside a training); 40.0 min from the collection's start to the last evaluation's end.", ""]
+    taken = done | {"collect": {"at_unix_s": 1900.0, "wall_s": 300.0, "from": "runs/small"}}  # --data-from: not this run's collection
+    assert _time_line(taken)[0].endswith("(20.0 of it beside a training).")
     del done["eval-air-test"]["started_unix_s"]  # marked before the marks kept their start: nothing said
     assert _time_line(done) == []
 

@@ -19,8 +19,27 @@ def nap(row: int, seconds: float) -> dict:
     return {"row": row, "start": t0, "end": time.time(), "pid": os.getpid()}
 
 
+def wait_for(row: int, path: str, timeout_s: float) -> dict:
+    """Runs until `path` appears (another task makes it) or the timeout: whether they overlapped."""
+    t0 = time.monotonic()
+    while not os.path.exists(path):
+        if time.monotonic() - t0 > timeout_s:
+            return {"row": row, "saw_it": False, "pid": os.getpid()}
+        time.sleep(0.05)
+    return {"row": row, "saw_it": True, "pid": os.getpid()}
+
+
+def touch(row: int, path: str) -> dict:
+    open(path, "w").close()
+    return {"row": row, "pid": os.getpid()}
+
+
 def fail(row: int) -> dict:
     raise ValueError("no such model")
+
+
+def leave(row: int) -> dict:
+    raise SystemExit(2)  # argparse's way out
 
 
 def die(row: int) -> dict:
@@ -42,13 +61,14 @@ def overlap(a: dict, b: dict) -> bool:
     return a["start"] < b["end"] and b["start"] < a["end"]
 
 
-def test_a_task_starts_when_what_it_needs_is_done_on_the_core_left_free():
-    # "evaluate" needs "short" only: it runs beside "long" rather than after it
-    failed, r = run([Task("long", nap, (3.0,)), Task("short", nap, (0.2,)), Task("evaluate", nap, (0.2,), needs=("short",))], cores=2)
-    assert failed == {}
-    assert r["evaluate"]["start"] >= r["short"]["end"] and r["evaluate"]["end"] < r["long"]["end"]
-    assert overlap(r["long"], r["evaluate"]) and r["evaluate"]["row"] != r["long"]["row"]
-    assert len({x["pid"] for x in r.values()}) == 3 or sys.version_info < (3, 11)  # a fresh process per task
+def test_a_task_starts_when_what_it_needs_is_done_on_the_core_left_free(tmp_path):
+    # "evaluate" needs "short" only: it runs beside "long", which waits for what it makes
+    flag = str(tmp_path / "evaluated")
+    failed, r = run([Task("long", wait_for, (flag, 120.0)), Task("short", nap, (0.1,)), Task("evaluate", touch, (flag,), needs=("short",))],
+                    cores=2)
+    assert failed == {} and r["long"]["saw_it"], r
+    assert r["evaluate"]["row"] != r["long"]["row"]
+    assert len({x["pid"] for x in r.values()}) == 3  # a process of its own per task
 
 
 def test_group_limit_and_strict_priority():
@@ -63,25 +83,36 @@ def test_group_limit_and_strict_priority():
     # a task wider than the whole share takes all of it and still runs
     failed, r = run([Task("huge", nap, (0.1,), cores=8)], cores=2)
     assert failed == {} and "huge" in r
+    with pytest.raises(ValueError, match="cores must be at least 1"):
+        Task("none", nap, (0.0,), cores=0)
 
 
 def test_a_failure_stops_what_needs_it_and_nothing_else():
-    failed, r = run([Task("bad", fail), Task("after-bad", nap, (0.1,), needs=("bad",)), Task("other", nap, (0.1,))], cores=2)
-    assert failed == {"bad": "ValueError: no such model", "after-bad": "not started: needs bad"}
+    failed, r = run([Task("bad", fail), Task("export", nap, (0.1,), needs=("bad",)), Task("evaluate", nap, (0.1,), needs=("export",)),
+                     Task("other", nap, (0.1,))], cores=2)
+    assert failed == {"bad": "ValueError: no such model", "export": "not started: needs bad", "evaluate": "not started: needs export"}
     assert set(r) == {"other"}
-    # on_done's verdict is the task's: an exit code that says it failed
-    failed = run_tasks([Task("exit", nap, (0.0,)), Task("then", nap, (0.0,), needs=("exit",))], 1,
-                       on_done=lambda t, res: "exit 2" if t.name == "exit" else None)
-    assert failed == {"exit": "exit 2", "then": "not started: needs exit"}
+    # without on_done too, and a task that exits (SystemExit) is a failure, not the run's end
+    failed = run_tasks([Task("bad", fail), Task("after", nap, (0.0,), needs=("bad",)), Task("exits", leave)], 2)
+    assert failed == {"bad": "ValueError: no such model", "after": "not started: needs bad", "exits": "SystemExit: 2"}
+    # on_done's verdict is the task's: an exit code that says it failed, or its result not kept
+    def verdict(t, res):
+        if t.name == "full":
+            raise OSError(28, "No space left on device")
+        return "exit 2" if t.name == "exit" else None
+
+    failed = run_tasks([Task("exit", nap, (0.0,)), Task("then", nap, (0.0,), needs=("exit",)), Task("full", nap, (0.0,))], 1,
+                       on_done=verdict)
+    assert failed == {"exit": "exit 2", "then": "not started: needs exit",
+                      "full": "its result not kept (OSError: [Errno 28] No space left on device)"}
     with pytest.raises(ValueError, match="unique"):
         run_tasks([Task("a", nap, (0.0,)), Task("a", nap, (0.0,))], 1)
 
 
-def test_a_worker_killed_fails_its_task_and_the_run_ends():
-    t0 = time.monotonic()
+def test_a_worker_killed_fails_its_own_task_only():
     failed, r = run([Task("killed", die), Task("waiting", nap, (0.1,), needs=("killed",)), Task("beside", nap, (2.0,))], cores=2)
-    assert "killed" in failed and failed["waiting"].startswith("not started")
-    assert time.monotonic() - t0 < 60  # no hang on a broken pool
+    assert failed == {"killed": "its process died (killed, or out of memory)", "waiting": "not started: needs killed"}
+    assert "beside" in r  # the task running beside it went on to its end
 
 
 RUNNER = """
@@ -95,6 +126,10 @@ from trainer import children
 from trainer.schedule import Task, run_tasks
 
 
+def quick_task(row):
+    return 0
+
+
 def long_task(row, pid_file):
     Path(pid_file).write_text(str(os.getpid()))
     time.sleep(120)
@@ -103,8 +138,8 @@ def long_task(row, pid_file):
 
 if __name__ == "__main__":
     kind, pid_file = sys.argv[1:]
-    if kind == "task":  # offroad reproduce's trainings, exports and evaluations
-        run_tasks([Task("long", long_task, (pid_file,))], 1)
+    if kind == "task":  # offroad reproduce's trainings, exports and evaluations (one done before the kill)
+        run_tasks([Task("quick", quick_task), Task("long", long_task, (pid_file,), needs=("quick",))], 2)
     else:  # offroad collect's and offroad eval's workers, and the manager of their progress queue
         ctx = mp.get_context("spawn")
         with children.manager(ctx) as m, ctx.Pool(1, initializer=children.stop_with_parent) as pool:
@@ -125,6 +160,20 @@ def alive(pid: int) -> bool:
     return "Z" not in state.split()[1]  # a zombie has ended; only its parent's wait is left
 
 
+def children_of(pid: int) -> list[int]:
+    """Every live process whose parent is `pid` (from /proc)."""
+    kids = []
+    for d in os.listdir("/proc"):
+        if d.isdigit():
+            try:
+                stat = open(f"/proc/{d}/stat").read()
+            except OSError:
+                continue
+            if int(stat.rsplit(")", 1)[1].split()[1]) == pid and alive(int(d)):
+                kids.append(int(d))
+    return kids
+
+
 @pytest.mark.skipif(not os.path.isdir("/proc"), reason="reads /proc")
 @pytest.mark.parametrize("kind", ["task", "pool"])
 def test_workers_end_when_the_process_that_started_them_is_killed(tmp_path, kind):
@@ -139,14 +188,15 @@ def test_workers_end_when_the_process_that_started_them_is_killed(tmp_path, kind
         while not pid_file.exists() or not pid_file.read_text():
             assert time.monotonic() < deadline and run.poll() is None, "the workers never started"
             time.sleep(0.1)
-        pids = [int(p) for p in pid_file.read_text().split()]
-        assert len(pids) == (1 if kind == "task" else 2) and all(map(alive, pids))
+        named = [int(p) for p in pid_file.read_text().split()]
+        pids = children_of(run.pid)  # the workers, the manager, the resource tracker: all of them
+        assert len(named) == (1 if kind == "task" else 2) and set(named) <= set(pids) and all(map(alive, pids))
         run.kill()  # SIGKILL: the run cleans up nothing of its own
         run.wait()
         deadline = time.monotonic() + 10
         while any(map(alive, pids)) and time.monotonic() < deadline:
             time.sleep(0.1)
-        assert not any(map(alive, pids)), "a worker outlived the process that started it"
+        assert not any(map(alive, pids)), "a process outlived the one that started it"
     finally:
         run.kill()
         for pid in filter(alive, pids):

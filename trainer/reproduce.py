@@ -241,7 +241,11 @@ def _train_task(row: int, argv: list[str]) -> int:
 
 
 def _export_task(row: int, run_dir: str, model: str, parity_windows: int) -> int:
+    import torch
+
     from trainer import export as ex_mod
+
+    torch.set_num_threads(1)  # the one core the task takes, beside the trainings still going
 
     return ex_mod.main([run_dir, "--out", model, "--parity-windows", str(parity_windows)])
 
@@ -400,7 +404,11 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     # left, so a rerun that finishes an interrupted training keeps the thread count it started on.
     at_once = train_jobs or default_train_jobs()
     threads = torch_threads or train_threads(min(at_once, len(VARIANTS)))
-    jobs = min(at_once, len(todo)) if todo else 1
+    # A training takes its share of the cores (its threads, or less where --torch-threads asks
+    # for more than the share), so --train-jobs N trains N at once where there are N cores.
+    cores = usable_cores()
+    train_cores = max(1, min(threads, cores // at_once))
+    jobs = min(at_once, len(todo), max(1, cores // train_cores)) if todo else 1
     how = {"device": device, "jobs": jobs, "torch_threads": threads}  # kept with each training's mark
     if todo:
         print(f"[reproduce] train-{', train-'.join(todo)} ... "
@@ -423,7 +431,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     # exports, then the evaluations, each in parts of its episodes on one ONNX Runtime thread
     # (an episode is seeded by its number and runs in lockstep: the part that drives it changes
     # nothing of it, so the returns are those of an evaluation run on its own).
-    tasks = [Task(f"train-{v}", _train_task, (train_args(out, v, prof, seed, device, threads),), cores=threads, group="train")
+    tasks = [Task(f"train-{v}", _train_task, (train_args(out, v, prof, seed, device, threads),), cores=train_cores, group="train")
              for v in todo]
     for v in VARIANTS:
         if st.done(f"export-{v}"):
@@ -480,7 +488,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
             print(f"[reproduce] {stage}: done (return {result['totals']['return_mean']:.0f})", flush=True)
         return None
 
-    failed = run_tasks(tasks, usable_cores(), {"train": at_once}, on_start, on_done)
+    failed = run_tasks(tasks, cores, {"train": jobs}, on_start, on_done)
     if failed:
         raise RuntimeError(_failure_words(failed))
     report = write_report(out, profile_name, prof)
@@ -534,7 +542,8 @@ def _training_line(done: dict) -> list[str]:
 
 def _time_line(done: dict) -> list[str]:
     """How long the trainings and evaluations took, and how much they overlapped, from their
-    stage marks (nothing for a run whose marks are from before they kept their start)."""
+    stage marks (nothing for a run whose marks are from before they kept their start). A stage
+    resumed by a rerun counts from the rerun's start."""
     train = [done.get(f"train-{v}", {}) for v in VARIANTS]
     evals = [done.get(f"eval-{p}-{w}", {}) for p in POLICIES for w in WORLDS]
     if not all("started_unix_s" in m for m in train + evals):
@@ -542,7 +551,7 @@ def _time_line(done: dict) -> list[str]:
     t0, t1 = min(m["started_unix_s"] for m in train), max(m["at_unix_s"] for m in train)
     e0, e1 = min(m["started_unix_s"] for m in evals), max(m["at_unix_s"] for m in evals)
     col = done.get("collect", {})
-    first = col["at_unix_s"] - col["wall_s"] if "at_unix_s" in col and "wall_s" in col else None  # not for data taken from a run
+    first = col["at_unix_s"] - col["wall_s"] if "wall_s" in col and not col.get("from") else None  # not for data taken from a run
     return ["Run time: the trainings took " + f"{(t1 - t0) / 60:.1f} min from the first start to the last end, the evaluations {(e1 - e0) / 60:.1f}"
             + (f" ({max(0.0, t1 - e0) / 60:.1f} of it beside a training)" if e0 < t1 else "")
             + (f"; {(e1 - first) / 60:.1f} min from the collection's start to the last evaluation's end" if first else "") + ".", ""]

@@ -2,16 +2,16 @@
 the process's share and starts once the tasks it needs are done, so an evaluation runs beside
 the training still going instead of after it, and no core idles while there is work ready.
 
-Tasks run in spawned processes (torch's thread pools do not survive a fork), highest priority
-first (the order given); a task that does not fit the free cores holds back those after it, so
-a training is not kept waiting behind a queue of short tasks. The main process keeps the books:
-`on_start` and `on_done` run there, in the order things happen.
+Each task runs in a spawned process of its own (torch's thread pools do not survive a fork; a
+training's memory goes with its process), highest priority first (the order given); a task that
+does not fit the free cores holds back those after it, so a training is not kept waiting behind
+a queue of short tasks. A process that dies (the OOM killer) fails its own task only. The main
+process keeps the books: `on_start` and `on_done` run there, in the order things happen.
 """
 
 from __future__ import annotations
 
 import multiprocessing
-import sys
 from collections.abc import Callable
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
@@ -27,13 +27,12 @@ class Task:
     fn: Callable[..., Any]  # module-level (it is pickled to a spawned process), called fn(row, *args)
     args: tuple = ()
     cores: int = 1  # of the share it takes while it runs (a task wider than the share takes all of it)
-    needs: tuple[str, ...] = ()  # tasks that must have succeeded first (names not in the run: done before)
+    needs: tuple[str, ...] = ()  # tasks that must have succeeded first; a name not in the run was done before it
     group: str | None = None  # at most limits[group] of a group run at once
 
-
-def _run(fn: Callable[..., Any], row: int, *args: Any) -> Any:
-    stop_with_parent()  # a run killed outright leaves no task of it running
-    return fn(row, *args)
+    def __post_init__(self) -> None:
+        if self.cores < 1:
+            raise ValueError(f"task {self.name}: cores must be at least 1, not {self.cores}")
 
 
 def run_tasks(tasks: list[Task], cores: int, limits: dict[str, int] | None = None,
@@ -42,8 +41,8 @@ def run_tasks(tasks: list[Task], cores: int, limits: dict[str, int] | None = Non
     """Run every task, each as soon as what it needs is done and its cores are free; returns the
     tasks that failed, each with why. `row` (the first argument each task gets) is a terminal
     line no other running task has, for its progress bar. `on_done(task, result)` returns None
-    for success or why the result is a failure; a task that raised failed with its exception,
-    and a task that needs a failed one is not started. The others go on either way."""
+    for success or why the result is a failure; a task that raised (or whose process died)
+    failed, and a task that needs a failed one is not started. The others go on either way."""
     limits = limits or {}
     names = {t.name for t in tasks}
     if len(names) != len(tasks):
@@ -51,50 +50,58 @@ def run_tasks(tasks: list[Task], cores: int, limits: dict[str, int] | None = Non
     pending = list(tasks)
     ok: set[str] = set()
     failed: dict[str, str] = {}
-    running: dict[Future, tuple[Task, int]] = {}
-    broken = False
-    # A fresh process per task (where Python has it: 3.11): a training's memory and thread pools
-    # go with it, and an evaluation does not start on what a training left.
-    fresh = {"max_tasks_per_child": 1} if sys.version_info >= (3, 11) else {}
-    with ProcessPoolExecutor(max_workers=max(1, min(cores, len(tasks))), mp_context=multiprocessing.get_context("spawn"), **fresh) as pool:
+    running: dict[Future, tuple[Task, int, ProcessPoolExecutor]] = {}
+    spawn = multiprocessing.get_context("spawn")
+    try:
         while pending or running:
-            for t in [t for t in pending if any(n in failed for n in t.needs)]:
-                pending.remove(t)
-                failed[t.name] = "not started: needs " + ", ".join(n for n in t.needs if n in failed)
-            free = cores - sum(min(t.cores, cores) for t, _ in running.values())
+            dropped = True
+            while dropped:  # down the whole chain of what needs a failed task
+                drop = [t for t in pending if any(n in failed for n in t.needs)]
+                for t in drop:
+                    pending.remove(t)
+                    failed[t.name] = "not started: needs " + ", ".join(n for n in t.needs if n in failed)
+                dropped = bool(drop)
+            free = cores - sum(min(t.cores, cores) for t, _, _ in running.values())
             for t in list(pending):
                 if any(n in names and n not in ok for n in t.needs):
                     continue
-                if t.group in limits and sum(rt.group == t.group for rt, _ in running.values()) >= limits[t.group]:
+                if t.group in limits and sum(rt.group == t.group for rt, _, _ in running.values()) >= limits[t.group]:
                     continue
                 if min(t.cores, cores) > free:
                     break  # strict priority: nothing after it starts first
-                row = min(set(range(len(running) + 1)) - {r for _, r in running.values()})
-                try:
-                    fut = pool.submit(_run, t.fn, row, *t.args)
-                except BrokenProcessPool:
-                    broken = True  # a worker died: what runs fails below, the rest is not started
-                    break
+                row = min(set(range(len(running) + 1)) - {r for _, r, _ in running.values()})
+                # one executor per task: a worker that dies breaks its own pool only; the
+                # initializer ends the worker with this process (kill -9 of the run)
+                ex = ProcessPoolExecutor(max_workers=1, mp_context=spawn, initializer=stop_with_parent)
+                running[ex.submit(t.fn, row, *t.args)] = (t, row, ex)
                 pending.remove(t)
-                running[fut] = (t, row)
                 free -= min(t.cores, cores)
                 if on_start:
                     on_start(t)
-            if not running:  # what is left cannot start: the pool broke, or the tasks need each other
-                why = "a worker process died" if broken else "needs a task that needs it"
-                failed.update({t.name: f"not started: {why}" for t in pending})
+            if not running:  # what is left can never start: the tasks need each other
+                failed.update({t.name: "not started: needs a task that needs it" for t in pending})
                 break
             finished, _ = wait(running, return_when=FIRST_COMPLETED)
             for fut in finished:
-                t, _ = running.pop(fut)
+                t, _, ex = running.pop(fut)
+                ex.shutdown(wait=True)  # its worker is idle or gone: reaped now
                 try:
-                    why = on_done(t, fut.result()) if on_done else None
-                except BrokenProcessPool as e:
-                    why = f"its process died ({e})"
-                except Exception as e:  # the task's own error, as it raised it
-                    why = f"{type(e).__name__}: {e}"
+                    res = fut.result()
+                except BrokenProcessPool:
+                    failed[t.name] = "its process died (killed, or out of memory)"
+                    continue
+                except BaseException as e:  # the task's own error as it raised it, SystemExit included
+                    failed[t.name] = f"{type(e).__name__}: {e}"
+                    continue
+                try:
+                    why = on_done(t, res) if on_done else None
+                except Exception as e:  # keeping its result failed (a full disk): the task is not done
+                    why = f"its result not kept ({type(e).__name__}: {e})"
                 if why is None:
                     ok.add(t.name)
                 else:
                     failed[t.name] = why
+    finally:
+        for _, _, ex in running.values():  # interrupted (Ctrl-C): the workers got the signal too
+            ex.shutdown(wait=False, cancel_futures=True)
     return failed
