@@ -274,9 +274,9 @@ def _run_worker(launcher: list[str], run_dir, batch_size: int, args: list[str]) 
 def _ddp_pair(tmp_path, steps: int, extra=()):
     """2 processes x batch 4 under torchrun vs 1 process x batch 8: the same global batches."""
     args = _worker_args(steps, extra)
-    _run_worker([str(TORCHRUN), "--standalone", "--nproc_per_node", "2"], tmp_path / "ddp", 4, args)
+    r0 = _run_worker([str(TORCHRUN), "--standalone", "--nproc_per_node", "2"], tmp_path / "ddp", 4, args)
+    r1 = torch.load(tmp_path / "ddp" / "final_rank1.pt")
     single = _run_worker([sys.executable], tmp_path / "one", 8, args)
-    r0, r1 = (torch.load(tmp_path / "ddp" / f"final_rank{r}.pt") for r in (0, 1))
     init = torch.load(next(iter(checkpoint_paths(tmp_path / "one"))), weights_only=False)["model"]
     return r0, r1, single, init
 

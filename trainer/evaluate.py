@@ -252,12 +252,6 @@ def episode_parts(episodes: int, parts: int) -> list[list[int]]:
 def run_part(cfg: EvalConfig, episodes: list[int], threads: int, done=lambda n: None) -> list[dict]:
     """Some of an evaluation's episodes, in this process, on `threads` ONNX Runtime threads;
     `done` (a queue's put, or a progress bar's update) after each."""
-    return _worker((cfg, episodes, threads, done))
-
-
-def _worker(args) -> list[dict]:
-    """The episodes of one process; `done` (a queue's put, or a progress bar's update) after each."""
-    cfg, episodes, threads, done = args
     world = load_world(cfg.world)
     planner, inputs, patch = _planner(cfg, threads, cfg.seed)
     amap = _load_map(cfg)
@@ -266,6 +260,11 @@ def _worker(args) -> list[dict]:
         out.append(run_episode(cfg, ep, planner, inputs, amap, world, patch))
         done(1)
     return out
+
+
+def _worker(args) -> list[dict]:
+    """run_part in a pool process (Pool.map passes one argument)."""
+    return run_part(*args)
 
 
 def default_map_dir(world: str, logs_dir: str | None) -> Path:
@@ -290,7 +289,7 @@ def evaluate(cfg: EvalConfig, progress: bool = True) -> dict:
     threads = max(1, usable_cores() // workers)
     bar = tqdm(total=cfg.episodes, desc=f"eval {info['variant']} in {cfg.world}", unit="episode", disable=not progress)
     if workers == 1:
-        episodes = _worker((cfg, chunks[0], threads, bar.update))
+        episodes = run_part(cfg, chunks[0], threads, bar.update)
     else:
         ctx = mp.get_context("spawn")
         with children.manager(ctx) as manager:

@@ -439,7 +439,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
         else:
             tasks.append(Task(f"export-{v}", _export_task, (str(out / "runs" / v), str(out / "models" / f"{v}.onnx"), prof.parity_windows),
                               needs=(f"train-{v}",)))
-    configs = {}
+    evals_left: dict[str, tuple] = {}  # name: (its configuration, policy, world, parts)
     for p in POLICIES:
         for w in WORLDS:
             name = f"eval-{p}-{w}"
@@ -449,11 +449,12 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
             logs = out / "eval" / f"{p}-{w}-episodes"
             if logs.exists():
                 shutil.rmtree(logs)  # an interrupted evaluation starts over
-            cfg = configs[name] = EvalConfig(
+            cfg = EvalConfig(
                 model=None if p == "random" else str(out / "models" / f"{p}.onnx"), policy="random" if p == "random" else "model",
                 world=w, episodes=prof.episodes, episode_s=prof.episode_s, seed=seed, workers=1, k=prof.k, sampler=prof.sampler,
                 map_dir=str(maps[w]), logs_dir=str(logs))
             parts = episode_parts(prof.episodes, prof.eval_workers)
+            evals_left[name] = (cfg, p, w, len(parts))
             tasks += [Task(f"{name}#{i}", _eval_task, (cfg, part, f"eval {p} in {w}" + (f" ({i + 1}/{len(parts)})" if len(parts) > 1 else "")),
                            needs=() if p == "random" else (f"export-{p}",)) for i, part in enumerate(parts)]
     parts_done: dict[str, list[dict]] = {}
@@ -476,12 +477,12 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
             print(f"[reproduce] {stage}: done", flush=True)
             return None
         parts_done.setdefault(stage, []).append(res)
-        if len(parts_done[stage]) == len(episode_parts(prof.episodes, prof.eval_workers)):
+        cfg, p, w, parts = evals_left[stage]
+        if len(parts_done[stage]) == parts:
             got = parts_done.pop(stage)
-            cfg = replace(configs[stage], workers=len(got))
+            cfg = replace(cfg, workers=parts)
             result = result_of(cfg, got[0]["info"], [e for g in got for e in g["episodes"]],
                                max(g["ended_unix_s"] for g in got) - min(g["started_unix_s"] for g in got))
-            p, w = stage.split("-")[1:]
             (out / "eval" / f"{p}-{w}.json").write_text(json.dumps(result, indent=1) + "\n")
             plot_trajectories(result, out / "eval" / f"trajectories-{p}-{w}.png")
             st.mark(stage, {"return_mean": result["totals"]["return_mean"]} | ({} if p == "random" else {"sampler": prof.sampler}) | took)
