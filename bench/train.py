@@ -4,9 +4,13 @@ spent waiting for its batch (target: <= 10%), from trainer/train.py's own per-st
 
 Measured on a labelled collection (--data; one is made with offroad collect + label when not
 given): the fusion model at batch 32 with the data loader in the training process
-(num_workers 0) and, in the same run as the comparison, with one loader worker process.
+(num_workers 0) and, in the same run as the comparisons, with one loader worker process, and
+with the convolutions' activations in the layout before (channels first, every layer padded by a
+copy: trainer.model.ConvBranch). --threads: torch's threads (the profiles of `offroad reproduce`
+train two models at a time on one thread each).
 
     python bench/train.py --json bench/results/train.json
+    python bench/train.py --threads 1 --json bench/results/train_1thread.json
 """
 
 from __future__ import annotations
@@ -22,17 +26,24 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import machine, step_times, write  # noqa: E402
 
 
-def measure(data: str, run_dir: Path, steps: int, workers: int, variant: str) -> dict:
-    from trainer import train
+def measure(data: str, run_dir: Path, steps: int, workers: int, variant: str, threads: int, layout: str = "channels_last") -> dict:
+    import torch
 
-    code = train.main(["--data", data, "--run-dir", str(run_dir), "--variant", variant, "--max-steps", str(steps),
-                       "--eval-every", str(10 * steps), "--checkpoint-every", str(10 * steps), "--num-workers", str(workers),
-                       "--no-progress", "--no-tensorboard", "--no-auto-resume"])
+    from trainer import train
+    from trainer.model import ConvBranch
+
+    ConvBranch.memory_format = torch.channels_last if layout == "channels_last" else torch.contiguous_format
+    try:
+        code = train.main(["--data", data, "--run-dir", str(run_dir), "--variant", variant, "--max-steps", str(steps),
+                           "--eval-every", str(10 * steps), "--checkpoint-every", str(10 * steps), "--num-workers", str(workers),
+                           "--torch-threads", str(threads), "--no-progress", "--no-tensorboard", "--no-auto-resume"])
+    finally:
+        ConvBranch.memory_format = torch.channels_last
     if code != 0:
         raise RuntimeError("training failed")
     wait, comp = map(np.array, step_times(run_dir, 10))  # past the first steps' warm-up
     step = wait + comp
-    return {"num_workers": workers, "steps_timed": len(step), "median_step_s": round(float(np.median(step)), 4),
+    return {"num_workers": workers, "layout": layout, "torch_threads": threads, "steps_timed": len(step), "median_step_s": round(float(np.median(step)), 4),
             "samples_per_s": round(32 / float(np.median(step)), 1), "data_wait_share": round(float(wait.sum() / step.sum()), 4),
             "median_data_wait_s": round(float(np.median(wait)), 5)}
 
@@ -42,6 +53,7 @@ def main() -> int:
     ap.add_argument("--data", help="a labelled collection (offroad collect + offroad label)")
     ap.add_argument("--steps", type=int, default=150)
     ap.add_argument("--variant", default="fusion")
+    ap.add_argument("--threads", type=int, default=2, help="torch threads")
     ap.add_argument("--json")
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as d:
@@ -54,13 +66,16 @@ def main() -> int:
             data = f"{d}/data"
             collect(CollectConfig(samples=3000, out=data), progress_bar=False)
             label_drives(find_drives(data), LabelConfig(), progress=False)
-        in_process = measure(data, Path(d) / "run0", args.steps, 0, args.variant)
-        one_worker = measure(data, Path(d) / "run1", args.steps, 1, args.variant)
+        in_process = measure(data, Path(d) / "run0", args.steps, 0, args.variant, args.threads)
+        one_worker = measure(data, Path(d) / "run1", args.steps, 1, args.variant, args.threads)
+        before = measure(data, Path(d) / "run2", args.steps, 0, args.variant, args.threads, layout="channels_first")
     result = {
         "benchmark": f"training the {args.variant} model on real windows, batch 32 (trainer/train.py's own step timing)",
         "machine": machine(),
         "measured": in_process,
         "comparison_one_loader_worker": one_worker,
+        "baseline_channels_first": before,
+        "speedup_over_channels_first": round(before["median_step_s"] / in_process["median_step_s"], 3),
         "target": {"data_wait_share_max": 0.10},
     }
     write(result, args.json)

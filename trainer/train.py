@@ -36,7 +36,7 @@ from torch.utils.data import DataLoader, DistributedSampler
 
 from onboard.aerial.patch import PatchSpec
 from trainer.batch import HIDDEN_CANOPY, HIDDEN_GRASS, DatasetInfo, check_item, collate
-from trainer.model import DEFAULT_HIDDEN_SIZE, ModelConfig, TerrainModel, frames_to_input, l2_penalty
+from trainer.model import DEFAULT_HIDDEN_SIZE, ConvBranch, ModelConfig, TerrainModel, frames_to_input, l2_penalty
 
 CHECKPOINT_FORMAT = 1
 
@@ -315,10 +315,12 @@ def _png(fig) -> bytes:
 # ---------------------------------------------------------------- evaluation
 
 def _images(batch: dict, mc: ModelConfig, device: torch.device = torch.device("cpu")) -> tuple[torch.Tensor | None, torch.Tensor | None]:
-    # uint8 goes to the device (a quarter of the bytes), the conversion to float happens there
-    g = frames_to_input(batch["ground"].to(device, non_blocking=True)) if mc.uses_ground else None
-    a = frames_to_input(batch["aerial"].to(device, non_blocking=True)) if mc.uses_aerial else None
-    return g, a
+    # uint8 goes to the device (a quarter of the bytes), the conversion to float happens there,
+    # after the uint8 is put in the convolutions' memory order (a quarter of the bytes again)
+    def one(frames: torch.Tensor) -> torch.Tensor:
+        return frames_to_input(frames.to(device, non_blocking=True), ConvBranch.memory_format)
+
+    return (one(batch["ground"]) if mc.uses_ground else None), (one(batch["aerial"]) if mc.uses_aerial else None)
 
 
 def check_mirror(share: float) -> None:
