@@ -83,8 +83,9 @@ PROFILES = {
     # (docs/results/paper-smooth028), about 3 h on today's with other work sharing the cores (docs/results/paper).
     "paper": Profile(samples=75_000, train_steps=28_000, eval_every=2_000, episodes=30, episode_s=120.0, k=1024, parity_windows=1000,
                      view_dropout=0.3, mirror=0.5, fusion_state_fc=512),
-    # Everything scaled down to fit 45 minutes on 2 cores: 53.8 minutes on today's worlds on an AMD EPYC
-    # machine rendering at 0.47x the Xeon's speed (docs/results/small); measured 41 minutes on the worlds with
+    # Everything scaled down to fit 45 minutes on 2 cores: 41.5 minutes on today's worlds on an AMD EPYC
+    # machine rendering at 0.53x the Xeon's speed (docs/results/small; 53.8 before the convolutions ran
+    # channels-last, docs/results/small-channels-first); measured 41 minutes on the worlds with
     # sections of woods and grass (collection 2.8, training 31.9 two at a time, evaluation 5.7;
     # docs/results/small-smooth028; 38 minutes on the worlds before; 43 minutes at smooth_fraction 0.6, docs/results/small-sim). At 20,000 samples and
     # 4,000 steps the models were still learning (fusion 66% accuracy) and fusion drove worse than ground in `test`; 40,000 samples
@@ -98,7 +99,7 @@ PROFILES = {
     # validation accuracy 80.5% against 77.3% at 256, on turning windows 81.2% against 76.8%
     # (ground-only 75.5%); ground-only at 512 did not gain (74.5% against 75.6%; docs/training.md).
     # On policy the width moved nothing that 20 episodes tell apart (`test` fusion 854 at 512, 851
-    # at 256; docs/results/small). The paper profile takes the same width (docs/results/paper: validation
+    # at 256; docs/results/small-channels-first). The paper profile takes the same width (docs/results/paper: validation
     # 82.6% against ground 80.1%, `test` fusion 1605, air 1357, ground 1109).
     "small": Profile(samples=40_000, train_steps=8_000, eval_every=1_000, episodes=20, episode_s=60.0, k=512, parity_windows=200,
                      view_dropout=0.3, mirror=0.5, fusion_state_fc=512),
