@@ -32,13 +32,14 @@ def measure(data: str, run_dir: Path, steps: int, workers: int, variant: str, th
     from trainer import train
     from trainer.model import ConvBranch
 
+    was = ConvBranch.memory_format
     ConvBranch.memory_format = torch.channels_last if layout == "channels_last" else torch.contiguous_format
     try:
         code = train.main(["--data", data, "--run-dir", str(run_dir), "--variant", variant, "--max-steps", str(steps),
                            "--eval-every", str(10 * steps), "--checkpoint-every", str(10 * steps), "--num-workers", str(workers),
                            "--torch-threads", str(threads), "--no-progress", "--no-tensorboard", "--no-auto-resume"])
     finally:
-        ConvBranch.memory_format = torch.channels_last
+        ConvBranch.memory_format = was
     if code != 0:
         raise RuntimeError("training failed")
     wait, comp = map(np.array, step_times(run_dir, 10))  # past the first steps' warm-up

@@ -174,8 +174,9 @@ class ConvBranch(nn.Module):
     The activations run channels-last and a layer whose padding is the same on both sides pads
     inside its convolution (only the third layer's is uneven): the fusion model's training step
     at batch 32 takes 0.151 s instead of 0.178 on one thread of an AVX2 machine, the same
-    arithmetic in another order (bench/train.py measures both layouts; bench/results/train_1thread.json). The layout is the tensors' memory
-    order only: shapes, weights, checkpoints and the export are what they were."""
+    arithmetic in another order (bench/train.py measures both layouts;
+    bench/results/train_1thread.json). The layout is the tensors' memory order only: shapes,
+    weights, checkpoints and the export are what they were."""
 
     memory_format = torch.channels_last  # torch.contiguous_format: the layout before (bench/train.py's baseline)
 
