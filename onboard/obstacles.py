@@ -49,9 +49,10 @@ def obstacle_distance(scan: LidarScan, time_usec: int) -> object:
     np.minimum.at(nearest, idx[finite], r[finite])
     max_cm = int(scan.range_max_m * 100)
     cm = np.where(np.isfinite(nearest), np.clip(nearest * 100, 0, max_cm), max_cm + 1).astype(int)
+    # MAVLink reads element k as pointing at angle_offset + k * increment: the sector's centre.
     return mavlink.MAVLink_obstacle_distance_message(
         time_usec, mavlink.MAV_DISTANCE_SENSOR_LASER, [int(v) for v in cm], 0, int(scan.range_min_m * 100), max_cm,
-        inc_deg, math.degrees(scan.angle_min_rad), mavlink.MAV_FRAME_BODY_FRD,
+        inc_deg, math.degrees(scan.angle_min_rad) + inc_deg / 2, mavlink.MAV_FRAME_BODY_FRD,
     )
 
 

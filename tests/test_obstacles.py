@@ -39,10 +39,20 @@ def test_obstacle_distance_message():
     buf = m.pack(mavlink.MAVLink(None, 1, 191))
     out = mavlink.MAVLink(None, 0, 0).decode(bytearray(buf))
     d = list(out.distances)
-    assert len(d) == 72 and out.frame == mavlink.MAV_FRAME_BODY_FRD and abs(out.angle_offset + 135) < 1e-3
+    assert len(d) == 72 and out.frame == mavlink.MAV_FRAME_BODY_FRD
+    assert abs(out.angle_offset - (-135 + out.increment_f / 2)) < 1e-3  # element 0's direction: its sector's centre
     k = int(np.argmin(d))
     assert 35 <= k <= 36 and abs(d[k] - (3.0 - G.lidar_forward_m) * 100) < 2
     assert sorted(set(d))[-1] == out.max_distance + 1  # empty sectors say "no obstacle"
+    # A return's bearing read back as a receiver reads it (angle_offset + k * increment) is within
+    # half a sector of the return's own, on either side and straight ahead.
+    for bearing_deg in (-100.0, -20.0, 0.0, 33.0, 120.0):
+        r = 2.0
+        lx, ly = r * math.cos(math.radians(bearing_deg)), r * math.sin(math.radians(bearing_deg))
+        out = mavlink.MAVLink(None, 0, 0).decode(bytearray(obstacle_distance(scan_with([(lx + G.lidar_forward_m, ly)]), 0)
+                                                           .pack(mavlink.MAVLink(None, 1, 191))))
+        k = int(np.argmin(list(out.distances)))
+        assert abs(out.angle_offset + k * out.increment_f - bearing_deg) <= out.increment_f / 2 + 0.13, bearing_deg
 
 
 def board_brakes_for(points_body, stop_m: float) -> bool:
