@@ -11,13 +11,14 @@ Lidar scans go to the board as OBSTACLE_DISTANCE and stop the vehicle for an obs
 from __future__ import annotations
 
 import math
+from collections import deque
 from dataclasses import dataclass, field
 from enum import Enum
 
 import numpy as np
 
 from onboard import events as ev
-from onboard.aerial.patch import PatchCutter, PatchSpec
+from onboard.aerial.patch import Patch, PatchCutter, PatchSpec
 from onboard.camera.source import Frame
 from onboard.camera.stack import FrameStacker
 from onboard.estimator.estimator import Estimator
@@ -77,7 +78,9 @@ class Pilot:
         self.needs_aerial = planner is not None and "aerial" in model_inputs
         self.needs_ground = planner is not None and "ground" in model_inputs
         self.stacker = FrameStacker(config.history, config.image_hw)
-        self.aerial_stack: list[np.ndarray] = []
+        # The patch cut at each frame the stacker holds, None where the frame had no pose: the
+        # same frames, in the same order, as the ground stack (both views describe one instant).
+        self.aerial_history: deque[Patch | None] = deque(maxlen=config.history)
         self.outbox: list = []  # MAVLink messages for the board
         self.events: list[ev.StatusEvent] = []
         self.state = Engage.RECORD_ONLY if planner is None or not config.engage else Engage.WAITING
@@ -91,7 +94,6 @@ class Pilot:
         self._events_logged = 0
         self.steps = 0
         self.brakes = 0
-        self.counts: dict[str, int] = {}
 
     # --- events --------------------------------------------------------------------------
     def _event(self, kind: ev.Kind, severity: int, text: str, once: bool = False, **data) -> None:
@@ -112,7 +114,7 @@ class Pilot:
     # --- inputs --------------------------------------------------------------------------
     def on_message(self, msg) -> None:
         """A MAVLink message from the board."""
-        if msg.get_srcComponent() != ids.BOARD_COMPONENT_ID:
+        if not ids.from_board(msg):
             return
         self.est.handle(msg)
         t = msg.get_type()
@@ -150,7 +152,8 @@ class Pilot:
         self.steps += 1
         if self.recorder is not None:
             self.recorder.camera(_as_camera_frame(frame))
-        self.stacker.push(frame)
+        if self.stacker.push(frame):  # the camera restarted: so does the patches' history
+            self.aerial_history.clear()
         t = frame.time_usec
         pose = self.est.pose_at(t)
         status = self.est.status()
@@ -161,7 +164,7 @@ class Pilot:
             patch = self.cutter.cut(pose.north_m, pose.east_m, pose.yaw_rad, t, pose.pos_sigma_m)
             if self.recorder is not None and self.cfg.record_patches:
                 self.recorder.aerial(frame.seq, t, patch.image, flags=0 if patch.complete else 1)
-            self.aerial_stack = (self.aerial_stack + [patch.image])[-self.cfg.history:]
+        self.aerial_history.append(patch)
         result = self._decide(frame, pose, status, patch)
         self._command(result)
         if self.recorder is not None:
@@ -205,9 +208,12 @@ class Pilot:
                 return brake("no_aerial_map", ev.Kind.AERIAL_OFF_MAP, "braking: no aerial map for the model")
             if not patch.complete:
                 return brake("aerial_off_map", ev.Kind.AERIAL_OFF_MAP, f"braking: aerial map covers {patch.coverage:.0%} of the patch")
-            if len(self.aerial_stack) < self.cfg.history:
-                return brake("warming_up")
-            aerial = _stack_images(self.aerial_stack)
+            history = list(self.aerial_history)
+            if len(history) < self.cfg.history or any(p is None for p in history):
+                return brake("warming_up")  # a frame of the stack had no pose: wait until it leaves
+            if not all(p.complete for p in history):
+                return brake("aerial_off_map", ev.Kind.AERIAL_OFF_MAP, "braking: an earlier patch of the stack ran off the aerial map")
+            aerial = _stack_images([p.image for p in history])
             self._clear(ev.Kind.AERIAL_OFF_MAP, "aerial map covers the vehicle again")
         if self.state != Engage.ENGAGED:
             self._engage(t)

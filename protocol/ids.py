@@ -20,17 +20,23 @@ BASE_STATION_SYSTEM_ID = 2
 BASE_STATION_COMPONENT_ID = mavlink.MAV_COMP_ID_GPS  # 220
 
 
+def from_board(msg) -> bool:
+    """Whether a decoded message comes from this vehicle's board (not a ground station, a base
+    station or another vehicle's autopilot on the same link)."""
+    return msg.get_srcSystem() == VEHICLE_SYSTEM_ID and msg.get_srcComponent() == BOARD_COMPONENT_ID
+
+
 class CustomMode(IntEnum):
     """Board modes, carried in HEARTBEAT.custom_mode (numbers follow ArduPilot Rover's)."""
 
     MANUAL = 0  # the hand-held remote drives
-    HOLD = 4  # braked; entered by failsafe, proximity stop latch, or command
+    HOLD = 4  # braked; entered by failsafe or command
     COMPANION = 15  # the on-board computer drives with MANUAL_CONTROL (Rover's GUIDED slot)
 
 
 # RC channels (1-based, microseconds) of the hand-held remote, as in RC_CHANNELS.
 RC_STEERING = 1  # 1000 full left, 1500 centre, 2000 full right
-RC_THROTTLE = 3  # 1500 neutral, 2000 full cruise speed, below 1500 brake
+RC_THROTTLE = 3  # 1500 neutral, 2000 full cruise speed, below 1450 brake
 RC_MODE = 5  # mode switch, reported only (engaging COMPANION is a MAVLink command)
 RC_ARM = 6  # arm switch: moving it above 1700 arms, below 1300 disarms
 RC_NEUTRAL_US = 1500

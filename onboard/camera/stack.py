@@ -36,12 +36,15 @@ class FrameStacker:
     def clear(self) -> None:
         self._frames.clear()
 
-    def push(self, frame: Frame) -> None:
+    def push(self, frame: Frame) -> bool:
+        """Add the newest frame; True when it starts a new history (the source restarted)."""
         if frame.image.shape != (self.size[0], self.size[1], 3) or frame.image.dtype != np.uint8:
             raise ValueError(f"frame {frame.seq} is {frame.image.shape} {frame.image.dtype}; the stack takes {self.size[0]}x{self.size[1]}x3 uint8")
-        if self._frames and frame.seq <= self._frames[-1].seq:
+        restarted = bool(self._frames) and frame.seq <= self._frames[-1].seq
+        if restarted:
             self._frames.clear()  # the source restarted: older frames are another sequence
         self._frames.append(frame)
+        return restarted
 
     @property
     def ready(self) -> bool:

@@ -1,0 +1,87 @@
+"""The Pilot's pairing of the two views: the aerial patches it plans on are those of the frames
+in the ground stack, one for one, even after a frame without a pose."""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def test_the_aerial_stack_is_cut_at_the_ground_stacks_frames(model_and_map):
+    from firmware_sim.simulation import SimConfig
+    from onboard.aerial import load_map
+    from onboard.estimator.estimator import Estimator
+    from onboard.infer import InferConfig, ModelSession
+    from onboard.pilot import Pilot, PilotConfig, _stack_images
+    from onboard.plan import Planner, PlannerConfig
+    from trainer.rollout import Rollout
+
+    model, map_dir = model_and_map
+    sess = ModelSession(InferConfig(str(model), warmup_k=16))
+    est = Estimator()
+    seen = []  # per planning call: the ground stack's frame times, the aerial tensor given, the one expected
+    pose_at = est.pose_at
+
+    class Checked:
+        """The real planner, and a check of what the Pilot gives it."""
+
+        def __init__(self, planner):
+            self.planner = planner
+
+        def plan(self, ground, aerial):
+            times = pilot.stacker.stack().times_usec
+            remember(times[-1])  # the frame being planned on: its patch is cut now
+            assert all(t in cut for t in times), "planned on a stack holding a frame without a pose"
+            seen.append((times, aerial, _stack_images([cut[t] for t in times])))
+            return self.planner.plan(ground, aerial)
+
+    pilot = Pilot(PilotConfig(), est, Checked(Planner(sess, PlannerConfig(k=16))), load_map(map_dir), None, sess.info.image_inputs)
+    reasons = []  # every step's
+    cut = {}  # frame time -> the patch at the pose the estimator gave for it when the frame came
+    on_frame = pilot.on_frame
+
+    def remember(t):
+        pose = est.pose_at(t)
+        if pose is not None and pilot.cutter is not None and t not in cut:
+            cut[t] = pilot.cutter.cut(pose.north_m, pose.east_m, pose.yaw_rad).image
+
+    def checked_on_frame(frame):
+        reasons.append(on_frame(frame).reason)
+        remember(frame.time_usec)
+
+    pilot.on_frame = checked_on_frame
+    ro = Rollout(SimConfig(world="train", seed=3, lidar=False), pilot)
+    for _ in range(400):
+        ro.step()
+        if pilot.state.value == "engaged" and len(seen) >= 3:
+            break
+    assert len(seen) >= 3, reasons[-5:]
+    # One frame for which the pose history has no pose (a gap in telemetry): that step brakes,
+    # and so do the next three, until the frame has left the stack.
+    missing = {}
+    est.pose_at = lambda t: None if missing.setdefault("t", t) == t else pose_at(t)
+    before = len(seen)
+    for _ in range(6):
+        ro.step()
+    assert reasons[-6:] == ["stale_pose"] + ["warming_up"] * 3 + ["plan"] * 2, reasons[-6:]
+    assert len(seen) == before + 2 and missing["t"] not in cut
+    for times, aerial, want in seen:
+        assert np.array_equal(aerial, want), times
+
+
+def test_only_this_vehicles_board_is_heard():
+    from onboard.estimator.estimator import Estimator
+    from onboard.pilot import Pilot, PilotConfig
+    from protocol import ids
+    from protocol.dialect import mavlink
+
+    def heartbeat_from(system: int, component: int):
+        hb = mavlink.MAVLink_heartbeat_message(mavlink.MAV_TYPE_GROUND_ROVER, mavlink.MAV_AUTOPILOT_GENERIC,
+                                               mavlink.MAV_MODE_FLAG_SAFETY_ARMED, int(ids.CustomMode.COMPANION), 0, 3)
+        return mavlink.MAVLink(None).decode(bytearray(hb.pack(mavlink.MAVLink(None, system, component))))
+
+    pilot = Pilot(PilotConfig(), Estimator())
+    for system, component in ((2, ids.BOARD_COMPONENT_ID), (ids.GCS_SYSTEM_ID, ids.GCS_COMPONENT_ID), (ids.VEHICLE_SYSTEM_ID, 42)):
+        pilot.on_message(heartbeat_from(system, component))
+        assert not pilot.board_seen and pilot.board_mode is None and not pilot.outbox, (system, component)
+    pilot.on_message(heartbeat_from(ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID))
+    assert pilot.board_seen and pilot.board_armed and pilot.board_mode == int(ids.CustomMode.COMPANION)
