@@ -103,14 +103,16 @@ class Daemon:
 
     def _read_board(self) -> None:
         for r in self.ep.receive():
+            if self.recorder is not None:
+                self.recorder.telemetry(self.unix_us(), r.frame)  # everything on the link is logged
+            if not ids.from_board(r.msg):
+                continue  # a ground station's or another vehicle's: neither telemetry nor a cue
             self._last_board_host = time.monotonic()
             if self._board_lost:
                 self._board_lost = False
                 self.pilot._event(ev.Kind.RECOVERED, ev.INFO, "board telemetry back")
-            if self.recorder is not None:
-                self.recorder.telemetry(self.unix_us(), r.frame)
             t = r.msg.get_type()
-            if t == "SYSTEM_TIME" and r.msg.get_srcComponent() == ids.BOARD_COMPONENT_ID:
+            if t == "SYSTEM_TIME":
                 self._cue_ms = max(self._cue_ms, int(r.msg.time_boot_ms))
             elif t == "HIGHRES_IMU":
                 self.clock.observe(time.monotonic(), int(r.msg.time_usec))
@@ -177,6 +179,8 @@ class Daemon:
             elif not cfg.lockstep:
                 self._watchdog(now, period)
             self._flush()
+            if self.recorder is not None:
+                self.recorder.flush_if_due()
             if cfg.status_period_s and now - self._last_status_host >= cfg.status_period_s:
                 self._last_status_host = now
                 self._status_line()

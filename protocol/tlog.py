@@ -32,13 +32,15 @@ class TlogWriter:
     def write(self, unix_us: int, frame: bytes) -> None:
         self._f.write(_TS.pack(unix_us) + frame)
         self.records += 1
-        now = time.monotonic()
-        if now - self._last_flush >= self.flush_period_s:
-            self._f.flush()
-            self._last_flush = now
+        self.flush_if_due()
+
+    def flush_if_due(self) -> None:
+        if time.monotonic() - self._last_flush >= self.flush_period_s:
+            self.flush()
 
     def flush(self) -> None:
         self._f.flush()
+        self._last_flush = time.monotonic()
 
     def close(self) -> None:
         if not self._f.closed:

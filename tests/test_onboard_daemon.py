@@ -295,6 +295,11 @@ def test_a_camera_that_stops_brakes_without_a_failsafe(tmp_path, model_and_map):
                 pass
         proxy.cut.set()
         time.sleep(4.0)
+        # Nothing has been written to the store since the frames stopped; what was is on disk
+        # already (a kill -9 now would keep it), not waiting in a buffer for a next record.
+        live = DriveLog(drives[0])
+        steps_live, stored_live = len(live.steps()), (drives[0] / "records.bin").stat().st_size
+        live.close()
     finally:
         onb.send_signal(signal.SIGINT)
         onb.wait(30)
@@ -316,3 +321,4 @@ def test_a_camera_that_stops_brakes_without_a_failsafe(tmp_path, model_and_map):
     assert any("camera stopped" in t for t in texts), texts[-10:]
     log = the_drive(tmp_path)
     assert log.scan().closed_cleanly
+    assert (len(log.steps()), (log.folder / "records.bin").stat().st_size) == (steps_live, stored_live)

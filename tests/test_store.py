@@ -37,6 +37,20 @@ def test_missing_index_is_rebuilt_and_torn_tail_ignored(tmp_path):
     assert r.scan.rebuilt_index and len(r.entries) == 49 and r.scan.torn_tail_bytes > 0
 
 
+def test_an_idle_writer_still_reaches_the_disk_within_its_flush_period(tmp_path):
+    # The last records before a quiet spell (a camera that stopped) must not wait in the buffer
+    # for a next write: the owner's idle calls of flush_if_due put them on disk.
+    w = DriveLogWriter(tmp_path / "drive", {"source": "test"})
+    w.step(1, 1000, {"reason": "plan"})
+    w.telemetry(1, b"\xfd" * 20)
+    time.sleep(w.store.flush_period_s + 0.05)
+    w.flush_if_due()
+    r = DriveLog(tmp_path / "drive")
+    assert [s["reason"] for s in r.steps()] == ["plan"] and (tmp_path / "drive" / "telemetry.tlog").stat().st_size == 28
+    r.close()
+    w.close()
+
+
 def test_corrupt_record_is_skipped(tmp_path):
     fill(tmp_path, 10)
     (tmp_path / INDEX).unlink()

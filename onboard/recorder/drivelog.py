@@ -105,6 +105,12 @@ class DriveLogWriter:
         self.tlog.flush()
         self.store.flush()
 
+    def flush_if_due(self) -> None:
+        """What a long-running writer calls while idle: what was written reaches the OS within
+        the flush period even when nothing more comes (a camera that stopped, a quiet link)."""
+        self.tlog.flush_if_due()
+        self.store.flush_if_due()
+
     def close(self, summary: dict | None = None) -> None:
         self.tlog.close()
         self.store.close()

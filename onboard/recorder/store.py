@@ -68,10 +68,7 @@ class StoreWriter:
         self._index.write(_ENTRY.pack(self._offset, time_usec, len(payload), kind, stream, flags, seq & 0xFFFFFFFF))
         self._offset += len(rec)
         self.records += 1
-        now = time.monotonic()
-        if now - self._last_flush >= self.flush_period_s:
-            self.flush()
-            self._last_flush = now
+        self.flush_if_due()
 
     def append_raw(self, record: bytes) -> None:
         """Append a record already in peripheral framing (as it came off the stream)."""
@@ -82,10 +79,18 @@ class StoreWriter:
         self._index.write(_ENTRY.pack(self._offset, t_us, plen, kind, stream, flags, seq))
         self._offset += len(record)
         self.records += 1
+        self.flush_if_due()
+
+    def flush_if_due(self) -> None:
+        """Flush when the last flush is `flush_period_s` old; the owner also calls it while
+        nothing is written, so the last records never wait in the buffer for a next one."""
+        if time.monotonic() - self._last_flush >= self.flush_period_s:
+            self.flush()
 
     def flush(self, fsync: bool = False) -> None:
         self._data.flush()
         self._index.flush()
+        self._last_flush = time.monotonic()
         if fsync:
             os.fsync(self._data.fileno())
             os.fsync(self._index.fileno())
