@@ -55,6 +55,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def load_model(args):
     """(planner, the model's ModelInfo, its description for the log) or raises a ModelError with a clear reason."""
+    from onboard.daemon import DaemonConfig
     from onboard.infer import InferConfig, ModelExpectation, ModelSession, TensorRTOptions
     from onboard.plan import Planner, PlannerConfig
     from onboard.plan.config import parse_class_costs
@@ -62,6 +63,7 @@ def load_model(args):
     expect = ModelExpectation(
         class_names=tuple(args.classes.split(",")) if args.classes else None,
         horizon=args.horizon,
+        control_period_s=DaemonConfig.control_period_s,
     )
     providers = tuple(p.strip() for p in args.providers.split(",") if p.strip())
     trt = TensorRTOptions(fp16=not args.trt_fp32, engine_cache_dir=args.trt_cache, k_opt=args.k, k_max=max(args.k, 4096))

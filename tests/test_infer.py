@@ -69,6 +69,7 @@ def test_loads_runs_and_times(model_file):
     (ModelExpectation(variants=("ground",)), "variant"),
     (ModelExpectation(image_hw=(96, 128)), "image size"),
     (ModelExpectation(history=3), "history"),
+    (ModelExpectation(control_period_s=0.25), "control period"),
 ])
 def test_mismatched_model_is_refused(model_file, expect, match):
     _, _, path = model_file

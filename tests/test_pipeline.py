@@ -53,6 +53,17 @@ def test_returns_are_compared_episode_by_episode():
     assert _paired_words(paired_difference(eps([500]), eps([400], [(9.0, 9.0, 0.0)]))) == "(no episodes in common)"
 
 
+def test_episodes_that_never_engaged_are_said_beside_table_i():
+    from trainer.reproduce import POLICIES, WORLDS, _not_engaged_line
+
+    results = {(p, w): {"totals": {"not_engaged": 0}} for p in POLICIES for w in WORLDS}
+    assert _not_engaged_line(results) == []
+    results[("ground", "test")]["totals"]["not_engaged"] = 2
+    del results[("air", "train")]["totals"]["not_engaged"]  # an evaluation from before it was counted
+    assert _not_engaged_line(results) == ["**Episodes that never engaged** (the board never took COMPANION mode; each counted as return 0): "
+                                          "ground in test 2.", ""]
+
+
 def test_failures_and_run_time_in_words():
     # what failed of itself is named; what was not started because it needed it is counted
     said = _failure_words({"train-ground": "exit 2", "export-ground": "not started: needs train-ground",

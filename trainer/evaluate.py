@@ -107,11 +107,12 @@ def check(cfg: EvalConfig) -> dict:
             raise EvalError("--model MODEL.onnx is needed (or --policy random)")
         from onboard.infer import InferConfig, ModelError, ModelExpectation, ModelSession
 
+        expect = ModelExpectation(class_names=tuple(CLASS_NAMES), horizon=cfg.horizon, control_period_s=1.0 / SimConfig.control_rate_hz)
         try:
-            s = ModelSession(InferConfig(cfg.model, expect=ModelExpectation(class_names=tuple(CLASS_NAMES), horizon=cfg.horizon),
-                                         warmup_runs=0))
+            s = ModelSession(InferConfig(cfg.model, expect=expect, warmup_runs=0))
         except ModelError as e:
-            raise EvalError(f"{e} (the emulator's classes are {', '.join(CLASS_NAMES)}; the evaluation's horizon is {cfg.horizon})") from e
+            raise EvalError(f"{e} (the emulator's classes are {', '.join(CLASS_NAMES)}, its control rate {SimConfig.control_rate_hz:g} Hz; "
+                            f"the evaluation's horizon is {cfg.horizon})") from e
         info = {"variant": s.info.variant, "class_names": list(s.info.class_names), "horizon": s.info.horizon, "path": cfg.model}
         if cfg.map_dir and s.info.variant in ("fusion", "air"):
             from onboard.aerial import AerialMapError
@@ -309,7 +310,7 @@ def evaluate(cfg: EvalConfig, progress: bool = True) -> dict:
 def result_of(cfg: EvalConfig, info: dict, episodes: list[dict], wall_s: float) -> dict:
     """An evaluation's JSON: its configuration, the model's, the totals and every episode in order."""
     episodes = sorted(episodes, key=lambda e: e["episode"])
-    return {"config": asdict(cfg), "model": info, "totals": totals(episodes, int(round(cfg.episode_s * 6))), "episodes": episodes,
+    return {"config": asdict(cfg), "model": info, "totals": totals(episodes, int(round(cfg.episode_s * SimConfig.control_rate_hz))), "episodes": episodes,
             "wall_s": round(wall_s, 1)}
 
 
@@ -473,7 +474,11 @@ def main(argv: list[str] | None = None) -> int:
         plot_shares({result["model"]["variant"]: result}, p / f"shares-{result['model']['variant']}-{cfg.world}.png")
     t = result["totals"]
     print(json.dumps({"variant": result["model"]["variant"], "world": cfg.world, **{k: t[k] for k in
-                      ("episodes", "return_mean", "return_std", "class_shares", "place_shares", "collisions", "collisions_ahead_side", "distance_m_mean")}}))
+                      ("episodes", "return_mean", "return_std", "class_shares", "place_shares", "collisions", "collisions_ahead_side", "distance_m_mean",
+                       "not_engaged")}}))
+    if t["not_engaged"]:
+        print(f"offroad eval: {t['not_engaged']} of {t['episodes']} episodes never engaged (the board never took COMPANION mode); "
+              f"each counts as return 0 in return_mean: see their drive logs", file=sys.stderr)
     return 0 if math.isfinite(t["return_mean"]) else 1
 
 

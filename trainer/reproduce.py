@@ -559,6 +559,16 @@ def _time_line(done: dict) -> list[str]:
             + (f"; {(e1 - first) / 60:.1f} min from the collection's start to the last evaluation's end" if first else "") + ".", ""]
 
 
+def _not_engaged_line(results: dict) -> list[str]:
+    """Episodes in which the board never took COMPANION mode: a fault of the stack, not of the
+    policy, said beside the table whose means they lower (each counts as return 0)."""
+    never = [f"{p} in {w} {results[(p, w)]['totals']['not_engaged']}" for w in WORLDS for p in POLICIES
+             if results[(p, w)]["totals"].get("not_engaged")]
+    if not never:
+        return []
+    return ["**Episodes that never engaged** (the board never took COMPANION mode; each counted as return 0): " + ", ".join(never) + ".", ""]
+
+
 def paired_difference(a: list[dict], b: list[dict]) -> dict:
     """Two policies' returns over the same episodes (start pose and seed): the mean of the
     per-episode differences and its standard error. Paired, what a start pose gives every policy
@@ -646,6 +656,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     order_ok = {w: [results[(p, w)]["totals"]["return_mean"] for p in POLICIES] for w in WORLDS}
     lines += ["", "Order fusion > ground > air > random: " + ", ".join(
         f"{w} {'holds' if all(a > b for a, b in zip(order_ok[w], order_ok[w][1:])) else 'does not hold'}" for w in WORLDS), ""]
+    lines += _not_engaged_line(results)
     paired = {w: {f"{a}-{b}": paired_difference(results[(a, w)]["episodes"], results[(b, w)]["episodes"])
                   for a, b in zip(POLICIES, POLICIES[1:])} for w in WORLDS}
     lines += ["Each neighbour in that order against the next, over the same start poses: the mean of the episodes' differences in "

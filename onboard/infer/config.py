@@ -19,6 +19,9 @@ class ModelExpectation:
     history: int = 4
     image_hw: tuple[int, int] = (72, 128)
     format_versions: tuple[int, ...] = (1,)
+    # The period of the control loop that will run the model (one LSTM step per control step):
+    # a model that learnt another step predicts another stretch of ground per step. None: any.
+    control_period_s: float | None = None
 
     def __post_init__(self) -> None:
         bad = set(self.variants) - set(VARIANTS)

@@ -216,6 +216,10 @@ class ModelSession:
             raise ModelMismatchError(path, f"history {info.history} frames, expected {exp.history}")
         if info.image_hw != exp.image_hw:
             raise ModelMismatchError(path, f"image size {list(info.image_hw)}, expected {list(exp.image_hw)}")
+        if exp.control_period_s is not None and abs(info.control_period_s - exp.control_period_s) > 1e-3 * exp.control_period_s:
+            raise ModelMismatchError(path, f"control period {info.control_period_s:.4g} s ({1 / info.control_period_s:.3g} Hz), "
+                                           f"expected {exp.control_period_s:.4g} s ({1 / exp.control_period_s:.3g} Hz): "
+                                           f"each of its steps predicts one control step")
 
     def _warm_up(self) -> None:
         if self.config.warmup_runs == 0:
