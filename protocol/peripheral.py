@@ -30,8 +30,7 @@ KIND_LIDAR = 2
 
 # Camera payload: height u16, width u16, channels u8, encoding u8, then the pixels.
 CAMERA_META = struct.Struct("<HHBB")
-ENCODING_RGB8 = 0
-ENCODING_JPEG = 1
+ENCODING_RGB8 = 0  # the only one: a reader refuses others
 # Lidar payload: angle_min, angle_increment, range_min, range_max (f32, rad and m), count u32,
 # then count f32 ranges; +inf means no return within range_max. Angles are measured from the
 # vehicle's forward axis, positive to the right (clockwise seen from above, like yaw).

@@ -38,7 +38,7 @@
       <field type="float" name="yaw" units="rad">True heading, from north, clockwise positive, in [-pi, pi].</field>
       <field type="float" name="speed" units="m/s">True forward speed.</field>
       <field type="float" name="steer" units="rad">True front wheel angle, positive right.</field>
-      <field type="float" name="roughness">Local road roughness coefficient driving the suspension (1e-6 m^3).</field>
+      <field type="float" name="roughness">Local road roughness coefficient driving the suspension (4e-6 m^3).</field>
       <field type="float" name="obstacle_m" units="m">True distance the vehicle can drive along the arc its commanded steering describes before its footprint (0.1 m wider all round but the back) touches an obstacle or the fence; 99 when the first 3 m are clear. Updated at every control step boundary.</field>
       <field type="uint16_t" name="reset_count">Number of pose resets so far; a change marks a discontinuity.</field>
       <field type="uint8_t" name="terrain_class" enum="OFFROAD_TERRAIN_CLASS">True terrain class under the vehicle centre.</field>

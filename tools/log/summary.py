@@ -216,7 +216,7 @@ def episode_return(log, num_classes: int) -> dict:
     Steps: one per control step, i.e. per step record in the log's order (a log without step
     records: per camera frame of stream 0), each at its frame's board time `t`.
     Truth at a step, from the OFFROAD_TRUTH samples (the emulator sends one every 1/30 s, one
-    tick (1/240 s) after each control-step boundary, and one at the instant of every collision,
+    at each control-step boundary (the instant its frame is taken), and one at the instant of every collision,
     reset and brake change):
       - collided: the newest sample at or before `t` has the COLLIDED flag (exact, because a
         collision always sends a sample at its instant);
