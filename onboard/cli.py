@@ -64,6 +64,7 @@ def load_model(args):
         class_names=tuple(args.classes.split(",")) if args.classes else None,
         horizon=args.horizon,
         control_period_s=DaemonConfig.control_period_s,
+        steer_max_rad=PilotConfig().geometry.max_steer_rad,
     )
     providers = tuple(p.strip() for p in args.providers.split(",") if p.strip())
     trt = TensorRTOptions(fp16=not args.trt_fp32, engine_cache_dir=args.trt_cache, k_opt=args.k, k_max=max(args.k, 4096))
@@ -81,7 +82,7 @@ def main(argv: list[str] | None = None) -> int:
     from protocol.links import LinkError
     from protocol.signing import KeyFileError, SigningConfig, load_key
 
-    planner, inputs, model_meta, amap = None, ("ground", "aerial"), None, None
+    planner, inputs, model_meta, amap, speed = None, ("ground", "aerial"), None, None, None
     # The model's aerial patch, at its image size (record only: the SPEC's, which a dataset of
     # these drives then has).
     patch = PatchSpec()
@@ -91,6 +92,9 @@ def main(argv: list[str] | None = None) -> int:
                 raise ValueError("--model is required (or --record-only)")
             planner, info, model_meta = load_model(args)
             inputs, patch = info.image_inputs, info.aerial_patch or patch
+            # the speed at which a control step is as long as the model's steps (the pilot
+            # brakes while the board's CRUISE_SPEED x --throttle is another)
+            speed = info.step_m / DaemonConfig.control_period_s if info.step_m is not None else None
             if "aerial" in inputs and not args.map:
                 raise ValueError(f"the {model_meta['variant']} model needs the aerial map: --map MAP_DIR")
         if args.map:
@@ -111,7 +115,7 @@ def main(argv: list[str] | None = None) -> int:
                            duration_s=args.duration, signing=signing, status_period_s=args.status_period,
                            pilot=PilotConfig(throttle=args.throttle, engage=not args.no_engage,
                                              reengage_after_failsafe=args.reengage_after_failsafe,
-                                             patch=patch))
+                                             patch=patch, model_speed_mps=speed))
         daemon = Daemon(cfg, planner, amap, recorder, inputs)
     except (ModelError, AerialMapError, DriveLogError, LinkError, KeyFileError, ValueError, OSError) as e:
         print(f"offroad onboard: {e}", file=sys.stderr)

@@ -22,6 +22,7 @@ class Kind(str, Enum):
     MODEL_FAILURE = "model_failure"
     PLAN_LATE = "plan_late"  # the step missed its deadline
     OBSTACLE_STOP = "obstacle_stop"  # the Lidar sees an obstacle ahead
+    SPEED_MISMATCH = "speed_mismatch"  # the board's cruise speed drives steps of another length than the model's
     ESTIMATOR_DISAGREES = "estimator_disagrees"
     ESTIMATOR = "estimator"  # the filter's own notices (rejections, resets)
     GPS_LOST = "gps_lost"

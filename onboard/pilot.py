@@ -52,6 +52,11 @@ class PilotConfig:
     record_patches: bool = True
     # The aerial patch's geometry: the model's (its metadata), or the SPEC's for collection.
     patch: PatchSpec = field(default_factory=PatchSpec)
+    # The speed at which the control steps are as long as the model's (its step_m over the
+    # control period); the pilot brakes while the board's CRUISE_SPEED x throttle differs by
+    # more than speed_tolerance of it. None: not checked (a model that does not say).
+    model_speed_mps: float | None = None
+    speed_tolerance: float = 0.15
 
 
 @dataclass
@@ -94,6 +99,8 @@ class Pilot:
         self._events_logged = 0
         self.steps = 0
         self.brakes = 0
+        self.board_cruise_mps: float | None = None  # the board's CRUISE_SPEED, once it answers
+        self._cruise_asked_us = -(1 << 62)
 
     # --- events --------------------------------------------------------------------------
     def _event(self, kind: ev.Kind, severity: int, text: str, once: bool = False, **data) -> None:
@@ -129,6 +136,8 @@ class Pilot:
                     ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, mavlink.MAV_CMD_REQUEST_MESSAGE, 0,
                     mavlink.MAVLINK_MSG_ID_HOME_POSITION, 0, 0, 0, 0, 0, 0))
                 self.outbox.append(mavlink.MAVLink_param_request_read_message(ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, b"MAG_DEC", -1))
+                if self.cfg.model_speed_mps is not None:
+                    self.outbox.append(_cruise_speed_request())
             if self.state == Engage.ENGAGED and self.board_mode != COMPANION:
                 why = "failsafe" if self.board_mode == int(ids.CustomMode.HOLD) else "the remote took over"
                 self.state = Engage.WAITING if self.cfg.reengage_after_failsafe and self.board_mode == int(ids.CustomMode.HOLD) else Engage.HELD
@@ -137,6 +146,10 @@ class Pilot:
             elif self.state == Engage.ENGAGING and self.board_mode == COMPANION and prev != COMPANION:
                 self.state = Engage.ENGAGED
                 self._event(ev.Kind.ENGAGED, ev.INFO, "engaged: driving")
+        elif t == "PARAM_VALUE" and _param_name(msg) == CRUISE_SPEED_PARAM and math.isfinite(msg.param_value):
+            if self.board_cruise_mps is None:
+                self._active_events.discard(ev.Kind.SPEED_MISMATCH)  # "waiting for it" is over: a mismatch says so anew
+            self.board_cruise_mps = float(msg.param_value)  # also when a person sets it: the check follows
         for note in self.est.pop_notices():
             self._event(ev.Kind.ESTIMATOR_DISAGREES if "disagrees" in note else ev.Kind.ESTIMATOR, ev.NOTICE, note)
 
@@ -215,6 +228,9 @@ class Pilot:
                 return brake("aerial_off_map", ev.Kind.AERIAL_OFF_MAP, "braking: an earlier patch of the stack ran off the aerial map")
             aerial = _stack_images([p.image for p in history])
             self._clear(ev.Kind.AERIAL_OFF_MAP, "aerial map covers the vehicle again")
+        mismatch = self._speed_mismatch(t)
+        if mismatch is not None:
+            return brake(*mismatch)
         if self.state != Engage.ENGAGED:
             self._engage(t)
             return StepResult(t, seq, 0.0, 0.0, True, f"not_engaged:{self.state.value}")
@@ -247,6 +263,25 @@ class Pilot:
             else:
                 self._clear(ev.Kind.OBSTACLE_STOP, "path clear")
         return StepResult(t, seq, steer, throttle, throttle <= 0.0, reason, plan.to_log(), plan.timings_ms)
+
+    def _speed_mismatch(self, t: int) -> tuple | None:
+        """(reason, event kind, text) while the board's speed makes control steps of another
+        length than the model's; None when they agree or the model does not say."""
+        want = self.cfg.model_speed_mps
+        if want is None:
+            return None
+        if self.board_cruise_mps is None:
+            if t - self._cruise_asked_us >= self.cfg.retry_period_s * 1e6:
+                self._cruise_asked_us = t
+                self.outbox.append(_cruise_speed_request())
+            return "speed_unknown", ev.Kind.SPEED_MISMATCH, f"braking: waiting for the board's {CRUISE_SPEED_PARAM}"
+        speed = self.board_cruise_mps * self.cfg.throttle
+        if abs(speed - want) > self.cfg.speed_tolerance * want:
+            return ("speed_mismatch", ev.Kind.SPEED_MISMATCH,
+                    f"braking: the model's steps are driven at {want:.2f} m/s; the board's {CRUISE_SPEED_PARAM} "
+                    f"{self.board_cruise_mps:.2f} m/s x throttle {self.cfg.throttle:.2f} drives {speed:.2f}")
+        self._clear(ev.Kind.SPEED_MISMATCH, f"speed {speed:.2f} m/s fits the model's steps")
+        return None
 
     # --- engaging ------------------------------------------------------------------------
     def _engage(self, now_us: int) -> None:
@@ -310,6 +345,18 @@ class Pilot:
     def take_outbox(self) -> list:
         out, self.outbox = self.outbox, []
         return out
+
+
+CRUISE_SPEED_PARAM = "CRUISE_SPEED"  # the board's speed at full throttle, m/s (as ArduPilot Rover's)
+
+
+def _cruise_speed_request():
+    return mavlink.MAVLink_param_request_read_message(ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, CRUISE_SPEED_PARAM.encode(), -1)
+
+
+def _param_name(msg) -> str:
+    name = msg.param_id
+    return (name.decode(errors="replace") if isinstance(name, bytes) else str(name)).rstrip("\x00")
 
 
 def manual_control(steer: float, throttle: float):

@@ -10,14 +10,14 @@ from conftest import offroad_cmd
 
 
 def export_random_model(path: Path, variant: str = "fusion", classes=("smooth", "medium", "rough", "obstacle"), horizon: int = 12,
-                        seed: int = 0) -> Path:
+                        seed: int = 0, **config) -> Path:
     import torch
 
     from trainer.export import export_onnx
     from trainer.model import ModelConfig, TerrainModel
 
     torch.manual_seed(seed)
-    cfg = ModelConfig(variant=variant, class_names=tuple(classes), horizon=horizon)
+    cfg = ModelConfig(variant=variant, class_names=tuple(classes), horizon=horizon, **config)
     export_onnx(TerrainModel(cfg).eval(), cfg, path, parity_ks=(1, 16))
     return path
 

@@ -57,7 +57,7 @@ def test_random_and_model_episodes_and_their_returns_from_the_logs(tmp_path, mod
     assert (tmp_path / "plots" / "shares-fusion-test.png").exists()
 
 
-@pytest.mark.parametrize("case", ["classes", "horizon", "world", "unwritable", "costs", "short_map"])
+@pytest.mark.parametrize("case", ["classes", "horizon", "world", "unwritable", "costs", "short_map", "speed"])
 def test_refused_before_any_work(tmp_path, model_and_map, case, capsys):
     from onboard_fixtures import export_random_model, short_map
 
@@ -69,6 +69,9 @@ def test_refused_before_any_work(tmp_path, model_and_map, case, capsys):
         args[1] = str(export_random_model(tmp_path / "h16.onnx", horizon=16))
     elif case == "world":
         args[3] = "mars"
+    elif case == "speed":  # its steps are a sixth of 2 m/s long: at 3 m/s every step would brake
+        args[1] = str(export_random_model(tmp_path / "steps.onnx", step_m=2.0 / 6))
+        args += ["--cruise-speed", "3"]
     elif case == "costs":
         args += ["--class-costs", "0,1,9"]
     elif case == "short_map":  # a map by hand that stops 5 m past the fence: the patch reaches 8.5 m
@@ -83,7 +86,8 @@ def test_refused_before_any_work(tmp_path, model_and_map, case, capsys):
     assert code == 2, stdout + stderr
     assert time.monotonic() - t0 < 60  # said before the episodes
     expected = {"classes": "class", "horizon": "horizon", "world": "unknown world 'mars'", "unwritable": "cannot write",
-                "costs": "--class-costs needs 4 costs", "short_map": "does not reach 8.5 m beyond world train's fence"}[case]
+                "costs": "--class-costs needs 4 costs", "short_map": "does not reach 8.5 m beyond world train's fence",
+                "speed": "the model learnt steps of 0.333 m, 2.00 m/s at 6 Hz"}[case]
     assert expected in stderr, stderr
     assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())  # nothing written
 

@@ -70,6 +70,7 @@ def test_loads_runs_and_times(model_file):
     (ModelExpectation(image_hw=(96, 128)), "image size"),
     (ModelExpectation(history=3), "history"),
     (ModelExpectation(control_period_s=0.25), "control period"),
+    (ModelExpectation(steer_max_rad=0.4), "full steering"),
 ])
 def test_mismatched_model_is_refused(model_file, expect, match):
     _, _, path = model_file
@@ -114,6 +115,15 @@ def _set_meta(m, key, value):
     for p in m.metadata_props:
         if p.key == "offroad." + key:
             p.value = value
+            return
+    m.metadata_props.add(key="offroad." + key, value=value)
+
+
+def _del_meta(m, *keys):
+    keep = [(p.key, p.value) for p in m.metadata_props if p.key.removeprefix("offroad.") not in keys]
+    del m.metadata_props[:]
+    for k, v in keep:
+        m.metadata_props.add(key=k, value=v)
 
 
 def test_contract_violations(model_file, tmp_path):
@@ -135,6 +145,11 @@ def test_contract_violations(model_file, tmp_path):
     # horizon in the metadata disagrees with the graph
     with pytest.raises(ModelContractError, match="actions"):
         session(_edit(path, tmp_path / "h.onnx", lambda m: _set_meta(m, "horizon", "16")), expect=ModelExpectation())
+    # a sampling the contract does not know, a step of no length
+    with pytest.raises(ModelContractError, match="sampling 'time'"):
+        session(_edit(path, tmp_path / "s.onnx", lambda m: _set_meta(m, "sampling", "time")))
+    with pytest.raises(ModelContractError, match="step -0.3 m"):
+        session(_edit(path, tmp_path / "m.onnx", lambda m: _set_meta(m, "step_m", "-0.3")))
     # an ONNX model that is not an offroad model at all
     g = helper.make_graph([helper.make_node("Identity", ["x"], ["y"])], "g",
                           [helper.make_tensor_value_info("x", TensorProto.FLOAT, [1])],
@@ -143,6 +158,20 @@ def test_contract_violations(model_file, tmp_path):
     onnx.save(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)]), str(other))
     with pytest.raises(ModelContractError, match="not an offroad model"):
         session(other)
+
+
+def test_what_a_step_is_travels_in_the_metadata(tmp_path):
+    # A model learnt from samples every 0.35 m (the paper's field data): each step took 0.175 s
+    # at the speed driven; the control period is not compared (the pilot checks the length).
+    cfg = ModelConfig(variant="ground", sampling="distance", step_m=0.35, control_period_s=0.175)
+    _, path, _ = export(tmp_path, cfg, name="field.onnx")
+    info = session(path, expect=ModelExpectation(control_period_s=1 / 6)).info
+    assert (info.sampling, info.step_m, info.control_period_s) == ("distance", 0.35, 0.175)
+    # sampled per step: the period is the model's own; a model that does not say has no length
+    info = session(_edit(path, tmp_path / "old.onnx", lambda m: _del_meta(m, "sampling", "step_m"))).info
+    assert (info.sampling, info.step_m) == ("step", None)
+    with pytest.raises(ModelMismatchError, match="control period 0.175 s"):
+        session(tmp_path / "old.onnx", expect=ModelExpectation(control_period_s=1 / 6))
 
 
 def test_providers_fall_back_in_order(model_file):

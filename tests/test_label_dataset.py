@@ -217,3 +217,29 @@ def test_a_dataset_holds_one_aerial_patch_geometry(data, tmp_path):
     built = json.loads((work / "dataset.json").read_text())
     assert len(train.drives) + len(val.drives) == len(copies) - 1 and info.aerial_patch == PATCHES["sim"].to_meta()
     assert any(s["drive"].endswith(copies[0].name) and "aerial patch geometry" in s["reason"] for s in built["skipped"])
+
+
+def test_a_dataset_says_how_long_its_steps_are(data, tmp_path):
+    """What one model step is travels from the labels to the model: per control step (1/6 s,
+    a sixth of the cruise speed in metres) or by distance (the spacing); one way per dataset."""
+    from trainer.train import _steps
+
+    work = tmp_path / "col"
+    for d in find_drives(data):
+        shutil.copytree(d, work / "drives" / d.name)
+    assert label(work / "drives").returncode == 0
+    info = open_dataset(work, progress=False)[2]
+    s = info.sampling
+    assert s["by"] == "step" and abs(s["step_s"] - 1 / 6) < 1e-3 and 0.28 < s["step_m"] < 0.35, s
+    assert _steps(s) == {"control_period_s": 1 / 6, "sampling": "step", "step_m": round(s["step_m"], 4)}
+    # one drive labelled every 0.35 m travelled: another way of sampling, skipped with the reason
+    copies = find_drives(work)
+    assert label(copies[-1], "--sample", "distance").returncode == 0
+    train, val, info = open_dataset(work, progress=False)
+    built = json.loads((work / "dataset.json").read_text())
+    assert copies[-1].name not in {d.name for d in train.drives + val.drives}
+    assert any(s["drive"].endswith(copies[-1].name) and "sampled by distance" in s["reason"] for s in built["skipped"])
+    # all of them: a step is 0.35 m, and took that over the speed driven
+    assert label(work / "drives", "--sample", "distance").returncode == 0
+    s = open_dataset(work, progress=False)[2].sampling
+    assert s["by"] == "distance" and s["step_m"] == 0.35 and 0.16 < s["step_s"] < 0.2, s

@@ -85,3 +85,44 @@ def test_only_this_vehicles_board_is_heard():
         assert not pilot.board_seen and pilot.board_mode is None and not pilot.outbox, (system, component)
     pilot.on_message(heartbeat_from(ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID))
     assert pilot.board_seen and pilot.board_armed and pilot.board_mode == int(ids.CustomMode.COMPANION)
+
+
+def test_the_pilot_drives_only_at_the_speed_its_models_steps_were_driven(tmp_path):
+    """A model whose steps are 1/3 m long, on a board whose CRUISE_SPEED drives 0.5 m per control
+    step: every step brakes (speed_mismatch), with one event, until a person sets CRUISE_SPEED to
+    2 m/s; then it engages and the vehicle drives at that speed."""
+    from firmware_sim.simulation import SimConfig
+    from firmware_sim.vehicle import VehicleParams
+    from onboard import events as ev
+    from onboard.estimator.estimator import Estimator
+    from onboard.infer import InferConfig, ModelSession
+    from onboard.pilot import Pilot, PilotConfig
+    from onboard.plan import Planner, PlannerConfig
+    from protocol import ids
+    from protocol.dialect import mavlink
+    from trainer.export import export_onnx
+    from trainer.model import ModelConfig, TerrainModel
+    from trainer.rollout import Rollout
+
+    cfg = ModelConfig(variant="ground", step_m=2.0 / 6)
+    export_onnx(TerrainModel(cfg).eval(), cfg, tmp_path / "m.onnx", parity_ks=(1,))
+    sess = ModelSession(InferConfig(str(tmp_path / "m.onnx"), warmup_k=16))
+    assert sess.info.step_m == 2.0 / 6  # repr round-trips
+    pilot = Pilot(PilotConfig(model_speed_mps=sess.info.step_m * 6), Estimator(), Planner(sess, PlannerConfig(k=16)), None, None,
+                  sess.info.image_inputs)
+    ro = Rollout(SimConfig(world="train", seed=3, lidar=False, vehicle=VehicleParams(cruise_speed_mps=3.0)), pilot)
+    reasons = []  # every step's
+    on_frame = pilot.on_frame
+    pilot.on_frame = lambda frame: reasons.append(on_frame(frame).reason)
+    for _ in range(60):
+        ro.step()
+    assert pilot.board_cruise_mps == 3.0 and pilot.state.value == "waiting"
+    assert reasons[-30:] == ["speed_mismatch"] * 30, reasons[-30:]
+    said = [e for e in pilot.events if e.kind == ev.Kind.SPEED_MISMATCH]
+    assert len(said) == 1 and "3.00 m/s" in said[0].text and "2.00 m/s" in said[0].text, said
+    pilot.outbox.append(mavlink.MAVLink_param_set_message(ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, b"CRUISE_SPEED", 2.0,
+                                                          mavlink.MAV_PARAM_TYPE_REAL32))
+    speeds = [ro.step().speed_mps for _ in range(90)]
+    assert pilot.board_cruise_mps == 2.0 and pilot.state.value == "engaged"
+    assert any(e.kind == ev.Kind.RECOVERED and "fits" in e.text for e in pilot.events)
+    assert 1.8 < max(speeds) <= 2.05, max(speeds)  # the board's speed controller, below the vehicle's 3 m/s

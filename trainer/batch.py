@@ -51,6 +51,8 @@ class DatasetInfo:
     views: tuple[str, ...] = IMAGE_KEYS  # which image keys the items carry
     # The aerial patches' geometry (onboard.aerial.PatchSpec.to_meta()); None: the SPEC's.
     aerial_patch: dict | None = None
+    # How the samples were spaced (trainer.dataset.drive_sampling: by, step_s, step_m); None: unknown.
+    sampling: dict | None = None
 
     @classmethod
     def coerce(cls, info: Any) -> DatasetInfo:
@@ -65,12 +67,12 @@ class DatasetInfo:
         hw = get("image_hw") or get("image_size") or (72, 128)
         return cls(dataset_hash=str(h), class_names=tuple(str(n) for n in names), horizon=get("horizon"),
                    history=get("history"), image_hw=tuple(int(v) for v in hw),
-                   views=tuple(get("views") or IMAGE_KEYS), aerial_patch=get("aerial_patch"))
+                   views=tuple(get("views") or IMAGE_KEYS), aerial_patch=get("aerial_patch"), sampling=get("sampling"))
 
     def to_dict(self) -> dict:
         return {"dataset_hash": self.dataset_hash, "class_names": list(self.class_names), "horizon": self.horizon,
                 "history": self.history, "image_hw": list(self.image_hw), "views": list(self.views),
-                "aerial_patch": self.aerial_patch}
+                "aerial_patch": self.aerial_patch, "sampling": self.sampling}
 
 
 def check_item(item: Mapping[str, Any], num_classes: int, horizon: int, history: int, image_hw: Sequence[int],

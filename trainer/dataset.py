@@ -107,7 +107,7 @@ def _scan_drive(folder: Path, cfg: DatasetConfig, classes: tuple[str, ...]) -> D
     s = len(camera)
     starts = []
     need_aerial = "aerial" in cfg.views
-    by_step = sampled_by_step(lab)
+    by_step = sampled_by_step(lab, folder)
     for j in range(m - 1, s - h):
         frames = seqs[j - m + 1 : j + 1]
         if by_step and np.any(np.diff(frames) != 1):  # a frame lost inside the history
@@ -130,10 +130,57 @@ def sample_hidden(truth_flags: np.ndarray) -> np.ndarray:
             | ((f & mav.OFFROAD_TRUTH_UNDER_CANOPY) != 0) * HIDDEN_CANOPY).astype(np.int8)
 
 
-def sampled_by_step(lab) -> bool:
-    """Sampled per control step: consecutive samples are consecutive frames (else by distance)."""
+def label_config(folder: Path) -> dict:
+    """The configuration the drive was labelled with (labels.json; {} for labels from before it)."""
+    try:
+        config = json.loads((folder / "labels.json").read_text()).get("config", {})
+    except (OSError, ValueError, AttributeError):
+        return {}
+    return config if isinstance(config, dict) else {}
+
+
+def sampled_by_step(lab, folder: Path | None = None) -> bool:
+    """Sampled per control step, as labels.json says; for labels without it, when consecutive
+    samples are consecutive frames (else by distance)."""
+    said = label_config(folder).get("sample") if folder is not None else None
+    if said in ("step", "distance"):
+        return said == "step"
     fi = lab["frame_index"]
     return len(fi) < 2 or float(np.median(np.diff(fi))) <= 1.0
+
+
+MOVING_MPS = 0.2  # slower samples (standing, braking to a stop) say nothing of the step's length
+
+
+def drive_sampling(folder: Path) -> dict | None:
+    """How a labelled drive was sampled: {"by": "step" | "distance", "step_s", "step_m"}, the
+    median time and distance between consecutive moving samples (by distance, step_m is the
+    labelling's spacing); None with fewer than two moving samples. Each step of a model is one
+    such step: the on-board stack checks that the vehicle will drive steps of the same length."""
+    lab = np.load(folder / LABELS, allow_pickle=False)
+    by = "step" if sampled_by_step(lab, folder) else "distance"
+    t_s = lab["time_us"].astype(np.int64) * 1e-6
+    speed = lab["speed_mps"].astype(float)
+    dt = np.diff(t_s)
+    moving = (speed[:-1] > MOVING_MPS) & (speed[1:] > MOVING_MPS) & (dt > 0)
+    if by == "step":
+        moving &= np.diff(lab["frame_index"]) == 1  # not across a lost frame
+    if moving.sum() < 2:
+        return None
+    step_m = float(np.median(0.5 * (speed[:-1] + speed[1:])[moving] * dt[moving]))
+    config = label_config(folder)
+    if by == "distance" and config.get("sample") == "distance":
+        step_m = float(config["every_m"])
+    return {"by": by, "step_s": float(np.median(dt[moving])), "step_m": step_m}
+
+
+def dataset_sampling(per_drive: list[dict]) -> dict | None:
+    """The dataset's sampling: the median over its drives (their way of sampling is one, checked
+    by build)."""
+    if not per_drive:
+        return None
+    return {"by": per_drive[0]["by"], "step_s": float(np.median([d["step_s"] for d in per_drive])),
+            "step_m": float(np.median([d["step_m"] for d in per_drive]))}
 
 
 class WindowSet:
@@ -248,8 +295,13 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
     if info_path.exists():
         info = json.loads(info_path.read_text())
         if info.get("dataset_hash") == digest and (root / INDEX).exists():
+            if "sampling" not in info:  # indexed before the sampling was recorded
+                known = [drive_sampling(Path(d["folder"])) for d in info["drives"]]
+                info["sampling"] = dataset_sampling([k for k in known if k is not None])
+                info_path.write_text(json.dumps(info, indent=2) + "\n")
             return info
     drives, skipped = [], [{"drive": d, "reason": "not labelled"} for d in unlabelled]
+    sampling: list[dict] = []  # of the drives kept, where known
     for f in tqdm(folders, desc="indexing drives", unit="drive", disable=not progress):
         own = patches.get(f, patch)
         if own != patch:
@@ -257,7 +309,13 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
             skipped.append({"drive": str(f), "reason": why})
             continue
         try:
+            # One way of sampling per dataset, the first drive's: a model's step is one length.
+            how = drive_sampling(f)
+            if how is not None and sampling and how["by"] != sampling[0]["by"]:
+                raise ValueError(f"{f}: sampled by {how['by']}, the dataset's drives by {sampling[0]['by']}")
             drives.append(_scan_drive(f, cfg, classes))
+            if how is not None:
+                sampling.append(how)
         except (DriveLogError, StoreError, OSError, ValueError, KeyError) as e:
             skipped.append({"drive": str(f), "reason": str(e)})
     # 3:1 by drive: drives in the order of their name's hash go to validation until it holds a
@@ -277,6 +335,7 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
         "image_hw": list(cfg.image_hw),
         "views": list(cfg.views),
         "aerial_patch": patch,
+        "sampling": dataset_sampling(sampling),
         "config": asdict(cfg),
         "drives": [{"name": d.name, "folder": str(d.folder.resolve()), "validation": bool(d.validation), "windows": int(len(d.starts))}
                    for d in drives],
@@ -303,5 +362,5 @@ def open_dataset(path: str | Path, cfg: DatasetConfig | None = None, progress: b
     train = WindowSet([d for d in drives if not d.validation], cfg)
     val = WindowSet([d for d in drives if d.validation], cfg)
     dinfo = DatasetInfo(info["dataset_hash"], tuple(info["class_names"]), cfg.horizon, cfg.history, cfg.image_hw, cfg.views,
-                        info.get("aerial_patch"))
+                        info.get("aerial_patch"), info.get("sampling"))
     return train, val, dinfo

@@ -31,6 +31,7 @@ import numpy as np
 from firmware_sim.board.params import BoardParams
 from firmware_sim.sensors.camera import CameraParams
 from firmware_sim.simulation import SimConfig
+from firmware_sim.vehicle import VehicleParams
 from firmware_sim.world import CLASS_NAMES, WorldError, load_world
 from onboard.aerial.patch import PatchSpec
 from onboard.estimator.estimator import Estimator
@@ -107,13 +108,18 @@ def check(cfg: EvalConfig) -> dict:
             raise EvalError("--model MODEL.onnx is needed (or --policy random)")
         from onboard.infer import InferConfig, ModelError, ModelExpectation, ModelSession
 
-        expect = ModelExpectation(class_names=tuple(CLASS_NAMES), horizon=cfg.horizon, control_period_s=1.0 / SimConfig.control_rate_hz)
+        expect = ModelExpectation(class_names=tuple(CLASS_NAMES), horizon=cfg.horizon, control_period_s=1.0 / SimConfig.control_rate_hz,
+                                  steer_max_rad=VehicleParams().max_steer_rad)
         try:
             s = ModelSession(InferConfig(cfg.model, expect=expect, warmup_runs=0))
         except ModelError as e:
             raise EvalError(f"{e} (the emulator's classes are {', '.join(CLASS_NAMES)}, its control rate {SimConfig.control_rate_hz:g} Hz; "
                             f"the evaluation's horizon is {cfg.horizon})") from e
         info = {"variant": s.info.variant, "class_names": list(s.info.class_names), "horizon": s.info.horizon, "path": cfg.model}
+        speed = model_speed_mps(s.info.step_m)
+        if speed is not None and abs(cfg.cruise_speed_mps - speed) > PilotConfig.speed_tolerance * speed:
+            raise EvalError(f"the model learnt steps of {s.info.step_m:.3g} m, {speed:.2f} m/s at {SimConfig.control_rate_hz:g} Hz; "
+                            f"at a cruise speed of {cfg.cruise_speed_mps:g} m/s the vehicle would brake at every step (--cruise-speed)")
         if cfg.map_dir and s.info.variant in ("fusion", "air"):
             from onboard.aerial import AerialMapError
             from trainer.collect import check_map_reach
@@ -148,15 +154,21 @@ def ensure_writable(folder: Path) -> None:
         raise EvalError(f"cannot write to {folder}: {e.strerror or e}") from e
 
 
+def model_speed_mps(step_m: float | None) -> float | None:
+    """The speed at which the emulator's control steps are as long as a model's (None: it does not say)."""
+    return None if step_m is None else step_m * SimConfig.control_rate_hz
+
+
 def _planner(cfg: EvalConfig, threads: int, seed: int):
     if cfg.policy == "random":
-        return RandomPolicy(cfg.horizon, seed), (), PatchSpec()
+        return RandomPolicy(cfg.horizon, seed), (), PatchSpec(), None
     from onboard.infer import InferConfig, ModelSession
     from onboard.plan import Planner, PlannerConfig
 
     s = ModelSession(InferConfig(cfg.model, intra_op_threads=threads, warmup_k=cfg.k))
     planner = Planner(s, PlannerConfig(k=cfg.k, sampler=cfg.sampler, seed=seed, class_costs=cfg.class_costs))
-    return planner, s.info.image_inputs, s.info.aerial_patch or PatchSpec()  # the patch the model learnt from
+    # the patch the model learnt from, and the speed its steps were driven at
+    return planner, s.info.image_inputs, s.info.aerial_patch or PatchSpec(), model_speed_mps(s.info.step_m)
 
 
 PLACES = ("canopy", "grass", "open")  # World.place: which view is blind where the vehicle stands
@@ -171,13 +183,12 @@ def place_steps(world, track) -> dict[str, int]:
     return {k: int(counts[k]) for k in PLACES}
 
 
-def run_episode(cfg: EvalConfig, episode: int, planner, inputs, amap, world, patch: PatchSpec = PatchSpec()) -> dict:
+def run_episode(cfg: EvalConfig, episode: int, planner, inputs, amap, world, patch: PatchSpec = PatchSpec(),
+                model_speed: float | None = None) -> dict:
     seed = cfg.seed * 100_000 + episode
     board = BoardParams()
     if not cfg.proximity_stop:
         board.proximity_stop_m = 0.0
-    from firmware_sim.vehicle import VehicleParams
-
     sim_cfg = SimConfig(world=cfg.world, seed=seed, drive="none", on_collision="stop", board=board,
                         vehicle=VehicleParams(cruise_speed_mps=cfg.cruise_speed_mps))
     rec = None
@@ -186,7 +197,7 @@ def run_episode(cfg: EvalConfig, episode: int, planner, inputs, amap, world, pat
                                                                          "policy": cfg.policy, "model": cfg.model, "aerial_map": cfg.map_dir,
                                                                          "aerial_patch": patch.to_meta()})
     stop = StopConfig() if cfg.proximity_stop else StopConfig(stop_distance_m=-1.0)
-    pilot = Pilot(PilotConfig(stop=stop, patch=patch), Estimator(), planner, amap, rec, inputs)
+    pilot = Pilot(PilotConfig(stop=stop, patch=patch, model_speed_mps=model_speed), Estimator(), planner, amap, rec, inputs)
     if hasattr(planner, "reset"):
         planner.reset(seed)
     ro = Rollout(sim_cfg, pilot, rec, world=world)
@@ -254,11 +265,11 @@ def run_part(cfg: EvalConfig, episodes: list[int], threads: int, done=lambda n: 
     """Some of an evaluation's episodes, in this process, on `threads` ONNX Runtime threads;
     `done` (a queue's put, or a progress bar's update) after each."""
     world = load_world(cfg.world)
-    planner, inputs, patch = _planner(cfg, threads, cfg.seed)
+    planner, inputs, patch, speed = _planner(cfg, threads, cfg.seed)
     amap = _load_map(cfg)
     out = []
     for ep in episodes:
-        out.append(run_episode(cfg, ep, planner, inputs, amap, world, patch))
+        out.append(run_episode(cfg, ep, planner, inputs, amap, world, patch, speed))
         done(1)
     return out
 
@@ -440,6 +451,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--class-costs", help="the planner's cost per class, e.g. 0,1,2,9 [the SPEC's 0,1,2,3]")
     ap.add_argument("--horizon", type=int, default=12, help="the horizon the model must have [12]")
     ap.add_argument("--map", help="the world's aligned aerial map (made if not given)")
+    ap.add_argument("--cruise-speed", type=float, default=2.0, metavar="MPS",
+                    help="the vehicle's speed at full throttle [2.0]; a model whose steps are another length is refused")
     ap.add_argument("--json", required=True, help="results here (per episode and in total)")
     ap.add_argument("--plots", help="folder for the trajectory and terrain-share plots")
     ap.add_argument("--logs", help="one drive log per episode in this folder [next to --json]")
@@ -456,7 +469,7 @@ def main(argv: list[str] | None = None) -> int:
     logs = None if args.no_logs else (args.logs or str(out.with_suffix("")) + "-episodes")
     cfg = EvalConfig(model=args.model, policy="random" if args.policy else "model", world=args.world, episodes=args.episodes,
                      episode_s=args.episode_s, seed=args.seed, workers=args.workers, k=args.k, sampler=args.sampler,
-                     class_costs=costs, horizon=args.horizon, map_dir=args.map, logs_dir=logs)
+                     class_costs=costs, horizon=args.horizon, map_dir=args.map, logs_dir=logs, cruise_speed_mps=args.cruise_speed)
     try:
         ensure_writable(out.parent)
         if args.plots:

@@ -223,6 +223,8 @@ def metadata(config: ModelConfig, dataset_hash: str, git_rev: str, rollout_chunk
         "image_size": json.dumps(list(config.image_hw)),  # [height, width]
         "steer_max_rad": repr(float(config.steer_max_rad)),
         "control_period_s": repr(float(config.control_period_s)),
+        "sampling": config.sampling,
+        **({"step_m": repr(float(config.step_m))} if config.step_m is not None else {}),
         "dataset_hash": dataset_hash,
         "git_revision": git_rev,
         "input_normalisation": INPUT_NORMALISATION,

@@ -19,6 +19,7 @@ from torch import nn
 from onboard.aerial.patch import PatchSpec
 
 VARIANTS = ("fusion", "ground", "air")
+SAMPLINGS = ("step", "distance")  # how training samples are spaced: per control step, or by distance travelled
 
 # The paper's convolutional block: (filters, kernel, stride), 'same' padding.
 CONV_LAYERS: tuple[tuple[int, int, int], ...] = ((32, 8, 4), (64, 4, 2), (64, 4, 2), (64, 3, 1))
@@ -76,7 +77,12 @@ class ModelConfig:
     # stops depending on the actions, which is all the planner asks of it.
     bounded_state: bool = True
     steer_max_rad: float = math.radians(30.0)  # action +1 = this much right steering
-    control_period_s: float = 1.0 / 6.0  # one LSTM step = one control step
+    # One LSTM step = one step of the training data: a control step ("step"), or `step_m`
+    # travelled ("distance", the paper's field sampling; control_period_s is then the time such
+    # a step took at the speed driven). step_m: metres per step, None where the data did not say.
+    control_period_s: float = 1.0 / 6.0
+    sampling: str = "step"
+    step_m: float | None = None
     # The aerial patches it learnt from: (width_m, length_m, ahead_m) of onboard.aerial.PatchSpec;
     # None: the SPEC's. The on-board stack must cut the same, so it travels in the metadata.
     aerial_patch_m: tuple[float, float, float] | None = None
@@ -95,6 +101,10 @@ class ModelConfig:
         check_view_dropout(self.view_dropout)
         if self.view_dropout > 0.0 and self.variant != "fusion":
             raise ValueError(f"view_dropout needs both views: the {self.variant!r} variant has one")
+        if self.sampling not in SAMPLINGS:
+            raise ValueError(f"sampling must be one of {SAMPLINGS}, not {self.sampling!r}")
+        if not self.control_period_s > 0 or (self.step_m is not None and not self.step_m > 0):
+            raise ValueError(f"control_period_s ({self.control_period_s}) and step_m ({self.step_m}) must be positive")
         if len(self.image_hw) != 2 or min(self.image_hw) < 1:
             raise ValueError(f"image_hw must be (height, width), not {self.image_hw}")
         # tuples survive a JSON round trip as lists; keep the dataclass hashable and comparable

@@ -466,6 +466,16 @@ def _patch_m(patch: dict | None, variant: str) -> tuple[float, float, float] | N
     return None if variant == "ground" else ModelConfig.patch_m(PatchSpec.from_meta(patch))
 
 
+def _steps(sampling: dict | None) -> dict:
+    """The model config's step fields from the dataset's sampling (docs/model.md): the period
+    as a rate to a thousandth of a hertz (the data's median interval, 166,667 us in the
+    emulator, is the 6 Hz it was driven at); none where the dataset did not say."""
+    if not sampling:
+        return {}
+    return {"control_period_s": 1.0 / round(1.0 / float(sampling["step_s"]), 3), "sampling": str(sampling["by"]),
+            "step_m": round(float(sampling["step_m"]), 4)}
+
+
 def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     """Train (or resume) in config.run_dir. Runs under torchrun when WORLD_SIZE > 1. Returns the model."""
     # --- processes: torchrun sets WORLD_SIZE / RANK; gloo runs DDP on CPU
@@ -487,7 +497,8 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     history = info.history or int(np.asarray(first.get("ground", first.get("aerial"))).shape[0])
     mc = ModelConfig(variant=config.variant, class_names=info.class_names, horizon=horizon, history=history,
                      image_hw=info.image_hw, hidden_size=config.hidden_size, state_fc_size=config.state_fc_size,
-                     dropout=config.dropout, view_dropout=config.view_dropout, aerial_patch_m=_patch_m(info.aerial_patch, config.variant))
+                     dropout=config.dropout, view_dropout=config.view_dropout, aerial_patch_m=_patch_m(info.aerial_patch, config.variant),
+                     **_steps(info.sampling))
     weights = parse_class_weights(config.class_weights, mc.class_names)
     if weights is not None:
         weights = weights.to(device)
@@ -521,8 +532,10 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     if found is not None:
         path, ck = found
         # Compared as configs, not dicts: a checkpoint from before a field existed lacks its key,
-        # and from_dict gives it the default it was trained with.
-        if ModelConfig.from_dict(ck["model_config"]) != mc:
+        # and from_dict gives it the default it was trained with; but for the steps' length,
+        # which says what the data was, not how the model is made.
+        steps = {k: getattr(mc, k) for k in ("control_period_s", "sampling", "step_m") if k not in ck["model_config"]}
+        if ModelConfig.from_dict({**ck["model_config"], **steps}) != mc:
             raise ValueError(f"{path}: checkpoint model config {ck['model_config']} differs from this run's {mc.to_dict()}")
         if ck["dataset_hash"] != info.dataset_hash:
             raise ValueError(f"{path}: trained on dataset {ck['dataset_hash']}, this run has {info.dataset_hash}")

@@ -15,7 +15,7 @@ class BoardParams:
     proximity_stop_m: float = 1.0  # brake for an obstacle this close along the path; 0 (or less): no stop
     proximity_margin_m: float = 0.15  # corridor half-width beyond the vehicle's own
     obstacle_timeout_s: float = 0.5  # OBSTACLE_DISTANCE older than this is ignored
-    cruise_speed_mps: float = 2.0  # speed at full throttle
+    cruise_speed_mps: float = 2.0  # speed at full throttle (at most the vehicle's top speed)
     mag_declination_deg: float = 0.0  # local declination, for the compass heading (set from the world)
 
 

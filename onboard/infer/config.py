@@ -19,9 +19,14 @@ class ModelExpectation:
     history: int = 4
     image_hw: tuple[int, int] = (72, 128)
     format_versions: tuple[int, ...] = (1,)
-    # The period of the control loop that will run the model (one LSTM step per control step):
-    # a model that learnt another step predicts another stretch of ground per step. None: any.
+    # The period of the control loop that will run the model, for a model sampled per control
+    # step (one LSTM step per control step): a model that learnt another step predicts another
+    # stretch of ground per step. None: any. (A model sampled by distance: the pilot checks
+    # the length of the steps the vehicle drives, PilotConfig.model_speed_mps.)
     control_period_s: float | None = None
+    # The vehicle's full steering angle (MANUAL_CONTROL y = +-1000): a model's action +-1 must
+    # mean the same wheel angle. None: any.
+    steer_max_rad: float | None = None
 
     def __post_init__(self) -> None:
         bad = set(self.variants) - set(VARIANTS)

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import logging
+import math
 import os
 import time
 from collections import deque
@@ -57,6 +58,10 @@ class ModelInfo:
     # The aerial patch it expects (metadata `aerial_patch`; a model without it learnt from the
     # SPEC's); None for a model without the aerial view.
     aerial_patch: PatchSpec | None = None
+    # What one prediction step is (metadata `sampling`, `step_m`): a control step or a distance
+    # travelled, and its length in metres; a model without them: a control step, length unknown.
+    sampling: str = "step"
+    step_m: float | None = None
 
     @property
     def num_classes(self) -> int:
@@ -87,13 +92,17 @@ def parse_metadata(path: str, props: dict[str, str]) -> ModelInfo:
             raw=meta,
             aerial_patch=PatchSpec.from_meta(json.loads(meta["aerial_patch"]) if "aerial_patch" in meta else None, *image_hw)
             if meta["variant"] in ("fusion", "air") else None,
+            sampling=meta.get("sampling", "step"),
+            step_m=float(meta["step_m"]) if meta.get("step_m") else None,
         )
     except (ValueError, TypeError, json.JSONDecodeError) as e:
         raise ModelContractError(path, f"malformed metadata: {e}") from e
     if (len(info.image_hw) != 2 or len(info.class_names) < 2 or not all(isinstance(c, str) for c in info.class_names)
-            or info.horizon < 1 or info.history < 1):
+            or info.horizon < 1 or info.history < 1 or info.sampling not in ("step", "distance")
+            or not info.control_period_s > 0 or (info.step_m is not None and not info.step_m > 0)):
         raise ModelContractError(path, f"malformed metadata: classes {info.class_names}, horizon {info.horizon}, "
-                                       f"history {info.history}, image size {info.image_hw}")
+                                       f"history {info.history}, image size {info.image_hw}, sampling {info.sampling!r}, "
+                                       f"period {info.control_period_s} s, step {info.step_m} m")
     return info
 
 
@@ -216,7 +225,12 @@ class ModelSession:
             raise ModelMismatchError(path, f"history {info.history} frames, expected {exp.history}")
         if info.image_hw != exp.image_hw:
             raise ModelMismatchError(path, f"image size {list(info.image_hw)}, expected {list(exp.image_hw)}")
-        if exp.control_period_s is not None and abs(info.control_period_s - exp.control_period_s) > 1e-3 * exp.control_period_s:
+        if exp.steer_max_rad is not None and abs(info.steer_max_rad - exp.steer_max_rad) > 1e-3 * exp.steer_max_rad:
+            raise ModelMismatchError(path, f"full steering {math.degrees(info.steer_max_rad):.1f} deg, this vehicle's is "
+                                           f"{math.degrees(exp.steer_max_rad):.1f} deg: its actions would turn the wheels another way")
+        # By distance, a step's time depends on the speed: the pilot checks the length instead.
+        if (exp.control_period_s is not None and info.sampling == "step"
+                and abs(info.control_period_s - exp.control_period_s) > 1e-3 * exp.control_period_s):
             raise ModelMismatchError(path, f"control period {info.control_period_s:.4g} s ({1 / info.control_period_s:.3g} Hz), "
                                            f"expected {exp.control_period_s:.4g} s ({1 / exp.control_period_s:.3g} Hz): "
                                            f"each of its steps predicts one control step")
