@@ -1,4 +1,4 @@
-"""`offroad eval`: on-policy episodes in the paper's units (its Table I and Fig. 6).
+"""`offroad eval`: on-policy episodes in the paper's units (its Table I and terrain percentages).
 
 Each episode starts the emulated vehicle at a random free pose of the world (seeded by the
 episode's number) and runs the real on-board stack against the emulated board in lockstep
@@ -362,7 +362,7 @@ def totals(episodes: list[dict], max_steps: int = 720) -> dict:
 
 
 # ------------------------------------------------------------------------------------------
-# Plots: trajectories over the aerial map coloured by terrain (Fig. 5, 7); terrain shares (Fig. 6)
+# Plots: trajectories over the aerial map coloured by terrain (Fig. 5, 7); terrain shares per model
 # ------------------------------------------------------------------------------------------
 COLOURS = ["#3a9a3a", "#d0a030", "#c03a2a", "#222222"]
 

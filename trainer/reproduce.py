@@ -16,8 +16,8 @@ per-horizon accuracy, smooth and rough rates.
 
 `--data-from DIR` takes the maps, drives, labels and windows of an earlier run instead of
 collecting and labelling again (they are linked, not copied), where DIR's collection and labels
-are what this run's would be: the same samples, seed, collection workers, proximity stop and
-label source. The same code collects the same bytes from the same seed, so only the training
+are what this run's would be: the same samples, seed, collection workers, proximity stop,
+label source and aerial patch. The same code collects the same bytes from the same seed, so only the training
 settings differ between the two runs.
 """
 

@@ -2,7 +2,7 @@
 
     offroad log summary DRIVE [--json FILE] [--classes N]
     offroad log plot DRIVE [--out DIR] [--map MAP_DIR] [--steps N]
-    offroad log dump DRIVE [--types HEARTBEAT,GPS_RAW_INT] [--source board|onboard] [--json]
+    offroad log dump DRIVE [--types HEARTBEAT,GPS_RAW_INT] [--source board|onboard|SYS/COMP] [--json] [--limit N]
     offroad log dump DRIVE --records [--kinds camera,lidar,aerial,step] | --steps
     offroad log estimator RUN.tlog [--window START:END ...] [--json OUT]
 
