@@ -111,6 +111,7 @@ class Daemon:
             if self._board_lost:
                 self._board_lost = False
                 self.pilot._event(ev.Kind.RECOVERED, ev.INFO, "board telemetry back")
+                self.pilot.on_board_back()
             t = r.msg.get_type()
             if t == "SYSTEM_TIME":
                 self._cue_ms = max(self._cue_ms, int(r.msg.time_boot_ms))

@@ -147,11 +147,18 @@ class Pilot:
                 self.state = Engage.ENGAGED
                 self._event(ev.Kind.ENGAGED, ev.INFO, "engaged: driving")
         elif t == "PARAM_VALUE" and _param_name(msg) == CRUISE_SPEED_PARAM and math.isfinite(msg.param_value):
-            if self.board_cruise_mps is None:
-                self._active_events.discard(ev.Kind.SPEED_MISMATCH)  # "waiting for it" is over: a mismatch says so anew
+            if self.board_cruise_mps is None:  # "waiting for it" is over: a mismatch says so anew
+                self._clear(ev.Kind.SPEED_MISMATCH, f"board's {CRUISE_SPEED_PARAM} {msg.param_value:.2f} m/s")
             self.board_cruise_mps = float(msg.param_value)  # also when a person sets it: the check follows
         for note in self.est.pop_notices():
             self._event(ev.Kind.ESTIMATOR_DISAGREES if "disagrees" in note else ev.Kind.ESTIMATOR, ev.NOTICE, note)
+
+    def on_board_back(self) -> None:
+        """The board's telemetry came back after a silence (it may have rebooted): what it said of
+        its parameters is asked again before driving on it."""
+        if self.cfg.model_speed_mps is not None:
+            self.board_cruise_mps = None
+            self._cruise_asked_us = -(1 << 62)
 
     def on_scan(self, scan) -> None:
         self.last_scan = scan

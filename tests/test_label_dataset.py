@@ -232,6 +232,11 @@ def test_a_dataset_says_how_long_its_steps_are(data, tmp_path):
     s = info.sampling
     assert s["by"] == "step" and abs(s["step_s"] - 1 / 6) < 1e-3 and 0.28 < s["step_m"] < 0.35, s
     assert _steps(s) == {"control_period_s": 1 / 6, "sampling": "step", "step_m": round(s["step_m"], 4)}
+    # an index from before the sampling was recorded is built again
+    built = json.loads((work / "dataset.json").read_text())
+    del built["sampling"]
+    (work / "dataset.json").write_text(json.dumps(built))
+    assert open_dataset(work, progress=False)[2].sampling == s
     # one drive labelled every 0.35 m travelled: another way of sampling, skipped with the reason
     copies = find_drives(work)
     assert label(copies[-1], "--sample", "distance").returncode == 0

@@ -126,3 +126,10 @@ def test_the_pilot_drives_only_at_the_speed_its_models_steps_were_driven(tmp_pat
     assert pilot.board_cruise_mps == 2.0 and pilot.state.value == "engaged"
     assert any(e.kind == ev.Kind.RECOVERED and "fits" in e.text for e in pilot.events)
     assert 1.8 < max(speeds) <= 2.05, max(speeds)  # the board's speed controller, below the vehicle's 3 m/s
+    # The board's telemetry came back after a silence: its CRUISE_SPEED is asked again, and
+    # the steps brake until it answers.
+    pilot.on_board_back()
+    for _ in range(3):
+        ro.step()
+    assert reasons[-3:] == ["speed_unknown", "plan", "plan"], reasons[-3:]
+    assert any(e.kind == ev.Kind.RECOVERED and "CRUISE_SPEED 2.00 m/s" in e.text for e in pilot.events)

@@ -169,7 +169,7 @@ def drive_sampling(folder: Path) -> dict | None:
         return None
     step_m = float(np.median(0.5 * (speed[:-1] + speed[1:])[moving] * dt[moving]))
     config = label_config(folder)
-    if by == "distance" and config.get("sample") == "distance":
+    if by == "distance" and config.get("sample") == "distance" and config.get("every_m"):
         step_m = float(config["every_m"])
     return {"by": by, "step_s": float(np.median(dt[moving])), "step_m": step_m}
 
@@ -294,11 +294,8 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
     info_path = root / INFO
     if info_path.exists():
         info = json.loads(info_path.read_text())
-        if info.get("dataset_hash") == digest and (root / INDEX).exists():
-            if "sampling" not in info:  # indexed before the sampling was recorded
-                known = [drive_sampling(Path(d["folder"])) for d in info["drives"]]
-                info["sampling"] = dataset_sampling([k for k in known if k is not None])
-                info_path.write_text(json.dumps(info, indent=2) + "\n")
+        # (an index from before the sampling was recorded is built again, checked as any)
+        if info.get("dataset_hash") == digest and (root / INDEX).exists() and "sampling" in info:
             return info
     drives, skipped = [], [{"drive": d, "reason": "not labelled"} for d in unlabelled]
     sampling: list[dict] = []  # of the drives kept, where known
@@ -313,6 +310,8 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
             how = drive_sampling(f)
             if how is not None and sampling and how["by"] != sampling[0]["by"]:
                 raise ValueError(f"{f}: sampled by {how['by']}, the dataset's drives by {sampling[0]['by']}")
+            if how is not None and sampling and how["by"] == "distance" and abs(how["step_m"] - sampling[0]["step_m"]) > 1e-6:
+                raise ValueError(f"{f}: sampled every {how['step_m']:g} m, the dataset's drives every {sampling[0]['step_m']:g} m")
             drives.append(_scan_drive(f, cfg, classes))
             if how is not None:
                 sampling.append(how)

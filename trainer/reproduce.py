@@ -519,7 +519,8 @@ def _label_baselines(out: Path) -> dict:
             "held": held.mean(0).tolist() if known.any() else None,
             "held_turn": held[turn[known]].mean(0).tolist() if turn[known].any() else None,
             "held_windows": int(known.sum()), "turn_windows": int(turn.sum()), "windows": len(labels),
-            "turn_deg": float(val.cfg.turn_deg), "horizon_s": h * ModelConfig.control_period_s}
+            "turn_deg": float(val.cfg.turn_deg),
+            "horizon_s": h * (info.sampling["step_s"] if info.sampling else ModelConfig.control_period_s)}
 
 
 def _training_line(done: dict) -> list[str]:

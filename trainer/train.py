@@ -534,7 +534,8 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
         # Compared as configs, not dicts: a checkpoint from before a field existed lacks its key,
         # and from_dict gives it the default it was trained with; but for the steps' length,
         # which says what the data was, not how the model is made.
-        steps = {k: getattr(mc, k) for k in ("control_period_s", "sampling", "step_m") if k not in ck["model_config"]}
+        # (A checkpoint without `sampling` had the default period, whatever its data's was.)
+        steps = {} if "sampling" in ck["model_config"] else {k: getattr(mc, k) for k in ("control_period_s", "sampling", "step_m")}
         if ModelConfig.from_dict({**ck["model_config"], **steps}) != mc:
             raise ValueError(f"{path}: checkpoint model config {ck['model_config']} differs from this run's {mc.to_dict()}")
         if ck["dataset_hash"] != info.dataset_hash:

@@ -458,7 +458,8 @@ class Board:
             throttle, brake = 0.0, True
         # The speed controller: a throttle command is a fraction of CRUISE_SPEED; the motor's
         # output a fraction of the vehicle's top speed (the two are equal unless CRUISE_SPEED is set).
-        throttle = min(1.0, throttle * max(0.0, p.cruise_speed_mps) / self.vehicle.cruise_speed_mps)
+        top_mps = self.vehicle.cruise_speed_mps
+        throttle = min(1.0, throttle * max(0.0, p.cruise_speed_mps) / top_mps) if top_mps > 0 else 0.0
         self.actuation = Actuation(steer=steer, throttle=throttle, brake=brake)
 
     def _proximity_blocked(self, steer: float) -> bool:

@@ -99,10 +99,11 @@ def parse_metadata(path: str, props: dict[str, str]) -> ModelInfo:
         raise ModelContractError(path, f"malformed metadata: {e}") from e
     if (len(info.image_hw) != 2 or len(info.class_names) < 2 or not all(isinstance(c, str) for c in info.class_names)
             or info.horizon < 1 or info.history < 1 or info.sampling not in ("step", "distance")
-            or not info.control_period_s > 0 or (info.step_m is not None and not info.step_m > 0)):
+            or not 0 < info.control_period_s < math.inf or not 0 < info.steer_max_rad < math.inf
+            or (info.step_m is not None and not 0 < info.step_m < math.inf)):
         raise ModelContractError(path, f"malformed metadata: classes {info.class_names}, horizon {info.horizon}, "
                                        f"history {info.history}, image size {info.image_hw}, sampling {info.sampling!r}, "
-                                       f"period {info.control_period_s} s, step {info.step_m} m")
+                                       f"period {info.control_period_s} s, step {info.step_m} m, full steering {info.steer_max_rad} rad")
     return info
 
 
