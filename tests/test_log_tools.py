@@ -18,7 +18,7 @@ import pytest
 from onboard.recorder.drivelog import DriveLog
 from protocol.tlog import read_tlog
 from tools.log import cli
-from tools.log.plots import CameraGeometry, PathModel, integrate_path, plot_all, project_ground
+from tools.log.plots import CameraGeometry, PathModel, integrate_path, path_model, plot_all, project_ground
 from tools.log.summary import episode_return, read_drive, summarise
 
 PLANNED_STEPS = 150
@@ -338,6 +338,11 @@ def test_integrated_paths_follow_the_bicycle_model():
     assert np.hypot(right[:, 0], right[:, 1] - r) == pytest.approx(np.full(len(right), r), abs=1e-4)
     assert right[3, 1] > 0  # +1 steers right
     assert integrate_path([-1.0] * 3, m)[-1, 1] == pytest.approx(-right[3 * m.substeps, 1])
+    # A drive of the daemon records its model's steps: 0.35 m each (the paper's field spacing)
+    # and its steering scale; an evaluation's drive (the model's path only) has the buggy's.
+    field = path_model({"model": {"step_m": 0.35, "steer_max_rad": 0.4, "variant": "fusion"}})
+    assert integrate_path([0.0] * 16, field)[-1] == pytest.approx([16 * 0.35, 0.0]) and field.steer_max_rad == 0.4
+    assert path_model({"model": "fusion.onnx"}) == path_model({"model": {"step_m": None}}) == PathModel()
 
 
 # --- dump -----------------------------------------------------------------------------------

@@ -302,6 +302,8 @@ class ModelSession:
                 "classes": list(self.info.class_names), "horizon": self.info.horizon,
                 "dataset_hash": self.info.dataset_hash, "git_revision": self.info.git_revision,
                 "aerial_patch": self.info.aerial_patch.to_meta() if self.info.aerial_patch else None,
+                "steer_max_rad": self.info.steer_max_rad, "control_period_s": self.info.control_period_s,
+                "sampling": self.info.sampling, "step_m": self.info.step_m,
                 "providers": list(self.active_providers), "unavailable_providers": list(self.unavailable_providers),
                 "intra_op_threads": self.config.intra_op_threads, "allow_spinning": self.config.allow_spinning,
                 "stop_spinning_between_calls": self.config.stop_spinning_between_calls,

@@ -400,6 +400,21 @@ def plot_plans(data: DriveData, path: Path, steps: int = 4, model: PathModel = P
     return {"file": str(path), "steps": drawn}
 
 
+def path_model(meta: dict) -> PathModel:
+    """The path model for the drive's model: its steering scale and the length of its steps
+    where the daemon recorded them (meta.json's `model`), else the emulated buggy's."""
+    model = meta.get("model") if isinstance(meta.get("model"), dict) else {}
+    try:
+        step_m = float(model["step_m"])
+        steer = float(model.get("steer_max_rad", PathModel.steer_max_rad))
+    except (KeyError, TypeError, ValueError):
+        return PathModel()
+    if not (0 < step_m < math.inf and 0 < steer < math.inf):
+        return PathModel()
+    # each control step drives one model step (the pilot brakes while the speed says otherwise)
+    return PathModel(steer_max_rad=steer, speed_mps=step_m / PathModel.control_period_s)
+
+
 def plot_all(data: DriveData, out: Path, map_dir: str | None = None, steps: int = 4) -> dict:
     """Every figure the drive allows; a figure it does not allow is skipped with the reason."""
     out.mkdir(parents=True, exist_ok=True)
@@ -407,7 +422,7 @@ def plot_all(data: DriveData, out: Path, map_dir: str | None = None, steps: int 
     jobs = {
         "trajectory": lambda: plot_trajectory(data, out / "trajectory.png", map_dir),
         "rms_vs_speed": lambda: plot_rms_speed(data, out / "rms_vs_speed.png"),
-        "plan_paths": lambda: plot_plans(data, out / "plan_paths.png", steps),
+        "plan_paths": lambda: plot_plans(data, out / "plan_paths.png", steps, path_model(data.meta)),
     }
     for name, job in jobs.items():
         try:
