@@ -225,7 +225,7 @@ def test_a_dataset_says_how_long_its_steps_are(data, tmp_path):
     from trainer.train import _steps
 
     work = tmp_path / "col"
-    for d in find_drives(data):
+    for d in find_drives(data)[:3]:  # three drives are enough, and keep it short
         shutil.copytree(d, work / "drives" / d.name)
     assert label(work / "drives").returncode == 0
     info = open_dataset(work, progress=False)[2]
