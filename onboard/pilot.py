@@ -25,6 +25,7 @@ from onboard.estimator.estimator import Estimator
 from onboard.obstacles import StopConfig, VehicleGeometry, obstacle_ahead, obstacle_distance, points_in_vehicle_frame
 from protocol import ids
 from protocol.dialect import mavlink
+from protocol.statustext import TextIds, statustext_messages
 
 COMPANION = int(ids.CustomMode.COMPANION)
 
@@ -96,6 +97,7 @@ class Pilot:
         self.last_command: tuple[float, float] | None = None  # steer, throttle
         self._next_try_us = 0
         self._active_events: set[ev.Kind] = set()
+        self._text_ids = TextIds()  # a text longer than one STATUSTEXT goes in chunks
         self._events_logged = 0
         self.steps = 0
         self.brakes = 0
@@ -111,7 +113,7 @@ class Pilot:
             self._active_events.add(kind)
         e = ev.StatusEvent(self.est.now_us, kind, severity, text, data)
         self.events.append(e)
-        self.outbox.append(mavlink.MAVLink_statustext_message(severity, ("OBC: " + text)[:50].encode(), 0, 0))
+        self.outbox.extend(statustext_messages(severity, "OBC: " + text, self._text_ids))
 
     def _clear(self, kind: ev.Kind, text: str) -> None:
         if kind in self._active_events:

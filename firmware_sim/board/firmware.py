@@ -24,6 +24,7 @@ from protocol import ids
 from protocol.dialect import mavlink as mav
 from protocol.geo import Home
 from protocol.ids import CustomMode
+from protocol.statustext import TextIds, statustext_messages
 
 TICK_HZ = 240
 PREDICT_EVERY = 8
@@ -108,6 +109,7 @@ class Board:
         self.peers: dict[tuple[int, int], Peer] = {}
         self.link_health = LinkHealth()
         self.events: list[tuple[int, int, str]] = []  # (time_us, severity, text), also sent as STATUSTEXT
+        self._text_ids = TextIds()  # (in chunks where longer than one)
         # Sensor accumulators between HIGHRES_IMU samples.
         self._acc_sum = [0.0] * 6
         self._acc_n = 0
@@ -511,7 +513,7 @@ class Board:
     # --- events -------------------------------------------------------------------------
     def _event(self, severity: int, text: str) -> None:
         self.events.append((self.now_us, severity, text))
-        self.outbox.append(Outgoing(mav.MAVLink_statustext_message(severity, text[:50].encode(), 0, 0)))
+        self.outbox.extend(Outgoing(m) for m in statustext_messages(severity, text, self._text_ids))
 
     # --- telemetry ----------------------------------------------------------------------
     def _heartbeat(self):

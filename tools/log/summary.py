@@ -20,6 +20,7 @@ import numpy as np
 
 from onboard.recorder.drivelog import META, TLOG, DriveLog
 from protocol import ids
+from protocol.statustext import TextJoiner
 from protocol.tlog import TlogScan, read_tlog
 
 SIM_CLASSES = ("smooth", "medium", "rough", "obstacle")  # the emulator's terrain classes (OFFROAD_TRUTH)
@@ -108,6 +109,7 @@ def read_drive(folder: str | Path) -> DriveData:
     wheel_t, wheel_d, loc_t, loc_n, loc_e = [], [], [], [], []
     tr: list[tuple] = []
     texts: list[tuple[int | None, str, int, str]] = []
+    joiner = TextJoiner()
     home = None
     path = log.folder / TLOG
     if path.is_file():
@@ -136,9 +138,9 @@ def read_drive(folder: str | Path) -> DriveData:
                     tr.append((m.time_usec, m.terrain_class, m.flags, m.x, m.y, m.reset_count))
                 elif t == "HOME_POSITION" and home is None:
                     home = (m.latitude * 1e-7, m.longitude * 1e-7)
-            if t == "STATUSTEXT":
-                text = m.text if isinstance(m.text, str) else bytes(m.text).decode("utf-8", "replace")
-                texts.append((t_hi, who, int(m.severity), text.rstrip("\x00")))
+            if t == "STATUSTEXT":  # whole texts, from their chunks where long
+                texts += [(t_hi, who, sev, text) for sev, text in joiner.feed(who, m)]
+        texts += [(t_hi, who, sev, text) for who, sev, text in joiner.flush()]
     truth = None
     if tr:
         a = sorted(tr, key=lambda r: r[0])  # stable: messages of one instant keep their order
