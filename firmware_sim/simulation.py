@@ -30,6 +30,7 @@ from protocol.dialect import mavlink as mav
 from protocol.endpoint import MavEndpoint
 from protocol.links import MemoryLink
 from protocol.peripheral import FLAG_SYNTHETIC, LidarScan
+from protocol.statustext import statustext_messages
 
 DT_S = 1.0 / TICK_HZ
 
@@ -306,7 +307,7 @@ class Simulation:
 
     def _sim_event(self, text: str) -> None:
         self.sim_events.append((self.time_us, text))
-        self.board.outbox.append(Outgoing(mav.MAVLink_statustext_message(mav.MAV_SEVERITY_NOTICE, text[:50].encode(), 0, 0)))
+        self.board.outbox.extend(Outgoing(m) for m in statustext_messages(mav.MAV_SEVERITY_NOTICE, text, self.board.text_ids))
 
     def take_outbox(self) -> list[Outgoing]:
         out = self.board.outbox

@@ -109,7 +109,7 @@ class Board:
         self.peers: dict[tuple[int, int], Peer] = {}
         self.link_health = LinkHealth()
         self.events: list[tuple[int, int, str]] = []  # (time_us, severity, text), also sent as STATUSTEXT
-        self._text_ids = TextIds()  # (in chunks where longer than one)
+        self.text_ids = TextIds()  # of its chunked texts (the emulator's SIM: ones go out as the board's too)
         # Sensor accumulators between HIGHRES_IMU samples.
         self._acc_sum = [0.0] * 6
         self._acc_n = 0
@@ -513,7 +513,7 @@ class Board:
     # --- events -------------------------------------------------------------------------
     def _event(self, severity: int, text: str) -> None:
         self.events.append((self.now_us, severity, text))
-        self.outbox.extend(Outgoing(m) for m in statustext_messages(severity, text, self._text_ids))
+        self.outbox.extend(Outgoing(m) for m in statustext_messages(severity, text, self.text_ids))
 
     # --- telemetry ----------------------------------------------------------------------
     def _heartbeat(self):
