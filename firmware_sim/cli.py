@@ -18,6 +18,7 @@ from firmware_sim.simulation import SimConfig, Simulation
 from firmware_sim.vehicle import VehicleParams
 from firmware_sim.world import WorldError, load_world
 from protocol import ids
+from protocol.argtypes import check_output_file, non_negative_float, positive_float
 from protocol.endpoint import MavEndpoint
 from protocol.links import LinkError, open_link
 from protocol.signing import KeyFileError, SigningConfig, load_key
@@ -40,10 +41,10 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--no-peripherals", action="store_true", help="do not serve the peripheral stream")
     clock = ap.add_mutually_exclusive_group()
     clock.add_argument("--lockstep", action="store_true", help="simulated time, as fast as the CPU allows; deterministic")
-    clock.add_argument("--speedup", type=float, default=1.0, metavar="N", help="realtime, N times the wall clock [1]")
-    ap.add_argument("--wait-companion", type=float, default=0.0, metavar="S",
+    clock.add_argument("--speedup", type=positive_float, default=1.0, metavar="N", help="realtime, N times the wall clock [1]")
+    ap.add_argument("--wait-companion", type=non_negative_float, default=0.0, metavar="S",
                     help="lockstep: hold simulated time at zero until an on-board computer heartbeats (up to S wall seconds)")
-    ap.add_argument("--duration", type=float, default=None, metavar="S", help="stop after S simulated seconds")
+    ap.add_argument("--duration", type=positive_float, default=None, metavar="S", help="stop after S simulated seconds")
     ap.add_argument("--signing-key", metavar="FILE", help="MAVLink 2 signing key (64 hex digits, 32 bytes, or a passphrase)")
     ap.add_argument("--require-signing", action="store_true", help="drop every unsigned or badly signed message")
     ap.add_argument("--tlog", metavar="FILE", help="write every message sent and received to this tlog")
@@ -51,14 +52,14 @@ def build_parser() -> argparse.ArgumentParser:
                     help="explore: the exploration driver holds the remote; none: the remote lies idle [none]")
     ap.add_argument("--on-collision", choices=("stop", "reset"), default=None,
                     help="after a collision: stay stopped, or move to a new free pose after 1 s [reset with --drive explore, else stop]")
-    ap.add_argument("--cruise-speed", type=float, default=2.0, metavar="MPS", help="speed at full throttle [2.0]")
+    ap.add_argument("--cruise-speed", type=positive_float, default=2.0, metavar="MPS", help="speed at full throttle [2.0]")
     ap.add_argument("--start", metavar="N,E,YAW_DEG", help="start pose (default: a random free pose)")
     ap.add_argument("--fault", action="append", default=[], metavar="SPEC",
                     help="inject a fault, e.g. gps-glitch:at=60,for=3,north=10 (see docs/sim.md; repeatable)")
     ap.add_argument("--no-base-station", action="store_true", help="no RTK corrections (GPS stays at a plain 3D fix)")
     ap.add_argument("--no-truth", action="store_true", help="do not send the emulator's OFFROAD_TRUTH messages")
     ap.add_argument("--report", metavar="FILE", help="write the end-of-run report (JSON) here")
-    ap.add_argument("--status-period", type=float, default=5.0, metavar="S", help="console status line every S simulated seconds (0: off)")
+    ap.add_argument("--status-period", type=non_negative_float, default=5.0, metavar="S", help="console status line every S simulated seconds (0: off)")
     ap.add_argument("--write-survey", metavar="DIR", help="write the aerial survey of --world (SURVEY.png, LANDMARKS.csv) to DIR and exit")
     return ap
 
@@ -94,6 +95,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.write_survey:
         return _write_survey(args)
     endpoints: list[MavEndpoint] = []
+    peripherals = None
     try:
         world = load_world(args.world)
         faults = tuple(parse_fault(f) for f in args.fault)
@@ -108,21 +110,26 @@ def main(argv: list[str] | None = None) -> int:
         urls = list(args.link) + ([] if args.no_gcs else [args.gcs])
         for url in urls:
             endpoints.append(MavEndpoint(open_link(url), ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, signing))
+        for path, flag in ((args.report, "--report"), (args.tlog, "--tlog")):
+            if path:
+                check_output_file(path, flag)
         peripherals = None if args.no_peripherals else open_link(args.peripherals)
-    except (WorldError, FaultSpecError, KeyFileError, LinkError, ValueError) as e:
+        on_collision = args.on_collision or ("reset" if args.drive == "explore" else "stop")
+        config = SimConfig(
+            world=args.world, seed=args.seed, drive=args.drive, on_collision=on_collision,
+            base_station=not args.no_base_station, truth=not args.no_truth, faults=faults, start_pose=start,
+            vehicle=VehicleParams(cruise_speed_mps=args.cruise_speed), lidar=peripherals is not None, camera=peripherals is not None,
+        )
+        sim = Simulation(config, world=world)  # a world without a free pose says so here
+        tlog = TlogWriter(args.tlog) if args.tlog else None
+    except (WorldError, FaultSpecError, KeyFileError, LinkError, ValueError, OSError) as e:
         for ep in endpoints:
             ep.close()
+        if peripherals is not None:
+            peripherals.close()
         print(f"offroad sim: {e}", file=sys.stderr)
         return 2
 
-    on_collision = args.on_collision or ("reset" if args.drive == "explore" else "stop")
-    config = SimConfig(
-        world=args.world, seed=args.seed, drive=args.drive, on_collision=on_collision,
-        base_station=not args.no_base_station, truth=not args.no_truth, faults=faults, start_pose=start,
-        vehicle=VehicleParams(cruise_speed_mps=args.cruise_speed), lidar=peripherals is not None, camera=peripherals is not None,
-    )
-    sim = Simulation(config, world=world)
-    tlog = TlogWriter(args.tlog) if args.tlog else None
     runner = SimRunner(
         sim, endpoints, RunnerConfig(
             lockstep=args.lockstep, speedup=args.speedup, duration_s=args.duration, status_period_s=args.status_period,

@@ -9,6 +9,7 @@ Command-line form (repeatable `--fault`), times in seconds of simulated time:
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 KINDS = ("gps-glitch", "gps-offset", "gps-loss", "rtcm-loss")
@@ -45,6 +46,8 @@ def parse_fault(text: str) -> Fault:
             raise FaultSpecError(f"fault {text!r}: {k} must be a number") from e
     if "at" not in vals:
         raise FaultSpecError(f"fault {text!r}: needs at=SECONDS")
+    if not all(math.isfinite(v) for v in vals.values()) or vals["at"] < 0 or vals.get("for", 1.0) <= 0:
+        raise FaultSpecError(f"fault {text!r}: at= must be 0 or more, for= more than 0, all finite")
     if kind == "gps-glitch" and "for" not in vals:
         raise FaultSpecError(f"fault {text!r}: a glitch needs for=SECONDS (use gps-offset for one that stays)")
     return Fault(kind, vals["at"], vals.get("for", float("inf")), vals.get("north", 0.0), vals.get("east", 0.0))

@@ -215,13 +215,23 @@ def load_world(name_or_path: str) -> World:
             )
     try:
         spec = json.loads(path.read_text())
-    except (OSError, json.JSONDecodeError) as e:
+    except (OSError, ValueError, UnicodeDecodeError) as e:
         raise WorldError(f"cannot read world file {path}: {e}") from e
-    return world_from_spec(spec)
+    try:
+        return world_from_spec(spec)
+    except WorldError as e:
+        raise WorldError(f"world file {path}: {e}") from None
 
 
 def world_from_spec(spec: dict) -> World:
-    return _generate_cached(json.dumps(spec, sort_keys=True))
+    if not isinstance(spec, dict):
+        raise WorldError(f"a world is a JSON object, not a {type(spec).__name__}")
+    try:
+        return _generate_cached(json.dumps(spec, sort_keys=True))
+    except WorldError:
+        raise
+    except (TypeError, ValueError, AttributeError, KeyError) as e:  # a field of the wrong kind somewhere
+        raise WorldError(f"malformed world: {type(e).__name__}: {e}") from e
 
 
 @functools.lru_cache(maxsize=4)

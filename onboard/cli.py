@@ -12,12 +12,14 @@ from __future__ import annotations
 
 import argparse
 import json
+import shutil
 import sys
 import time
 from pathlib import Path
 
 from onboard.daemon import Daemon, DaemonConfig, install_signal_handlers
 from onboard.pilot import PilotConfig
+from protocol.argtypes import check_output_file, fraction, non_negative_float, positive_float, positive_int
 
 DEFAULT_LINK = "udpout:127.0.0.1:14551"
 
@@ -31,9 +33,9 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--map", help="the aligned aerial map folder (offroad align); needed by fusion and air models")
     ap.add_argument("--record-only", action="store_true", help="never drive: record, and forward Lidar to the board")
     ap.add_argument("--lockstep", action="store_true", help="the board is `offroad sim --lockstep`: answer every frame's step")
-    ap.add_argument("--duration", type=float, metavar="S", help="stop after S seconds of board time")
+    ap.add_argument("--duration", type=positive_float, metavar="S", help="stop after S seconds of board time")
     ap.add_argument("--log-dir", default="runs/drives", help="drive logs go in a new folder here [runs/drives]; 'none' records nothing")
-    ap.add_argument("--k", type=int, default=4096, help="sequences scored per step [4096]")
+    ap.add_argument("--k", type=positive_int, default=4096, help="sequences scored per step [4096]")
     ap.add_argument("--sampler", default="uniform", choices=("uniform", "held", "cem", "mppi"))
     ap.add_argument("--seed", type=int, default=0, help="the planner's random stream")
     ap.add_argument("--class-costs", help="the planner's cost per class, e.g. 0,1,2,9 [the SPEC's: the class index]")
@@ -43,13 +45,13 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--trt-fp32", action="store_true", help="TensorRT in fp32 instead of fp16")
     ap.add_argument("--classes", help="refuse a model whose class list differs (comma-separated)")
     ap.add_argument("--horizon", type=int, help="refuse a model with another horizon")
-    ap.add_argument("--throttle", type=float, default=1.0, help="fraction of cruise speed while driving [1.0]")
+    ap.add_argument("--throttle", type=fraction, default=1.0, help="fraction of cruise speed while driving [1.0]")
     ap.add_argument("--no-engage", action="store_true", help="do not arm and engage the board (a person does)")
     ap.add_argument("--reengage-after-failsafe", action="store_true", help="take COMPANION again after a board failsafe")
     ap.add_argument("--signing-key", help="MAVLink 2 signing key file")
     ap.add_argument("--require-signing", action="store_true")
     ap.add_argument("--report", help="write the end-of-run report (JSON) here")
-    ap.add_argument("--status-period", type=float, default=5.0)
+    ap.add_argument("--status-period", type=non_negative_float, default=5.0)
     return ap
 
 
@@ -77,12 +79,13 @@ def load_model(args):
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     from onboard.aerial import AerialMapError, PatchSpec, load_map
+    from onboard.camera.source import CameraError
     from onboard.infer import ModelError
     from onboard.recorder.drivelog import DriveLogError, DriveLogWriter
     from protocol.links import LinkError
     from protocol.signing import KeyFileError, SigningConfig, load_key
 
-    planner, inputs, model_meta, amap, speed = None, ("ground", "aerial"), None, None, None
+    planner, inputs, model_meta, amap, speed, recorder = None, ("ground", "aerial"), None, None, None, None
     # The model's aerial patch, at its image size (record only: the SPEC's, which a dataset of
     # these drives then has).
     patch = PatchSpec()
@@ -104,6 +107,8 @@ def main(argv: list[str] | None = None) -> int:
             signing = SigningConfig(load_key(args.signing_key), require=args.require_signing)
         elif args.require_signing:
             raise KeyFileError("--require-signing needs --signing-key")
+        if args.report:
+            check_output_file(args.report, "--report")
         recorder = None
         if args.log_dir != "none":
             folder = Path(args.log_dir) / time.strftime("%Y%m%d-%H%M%S")
@@ -117,7 +122,10 @@ def main(argv: list[str] | None = None) -> int:
                                              reengage_after_failsafe=args.reengage_after_failsafe,
                                              patch=patch, model_speed_mps=speed))
         daemon = Daemon(cfg, planner, amap, recorder, inputs)
-    except (ModelError, AerialMapError, DriveLogError, LinkError, KeyFileError, ValueError, OSError) as e:
+    except (ModelError, AerialMapError, DriveLogError, LinkError, KeyFileError, CameraError, ValueError, OSError) as e:
+        if recorder is not None:  # nothing was recorded: leave no empty drive behind
+            recorder.close()
+            shutil.rmtree(recorder.folder, ignore_errors=True)
         print(f"offroad onboard: {e}", file=sys.stderr)
         return 2
     install_signal_handlers(daemon)

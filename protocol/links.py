@@ -63,6 +63,8 @@ def _split_host_port(rest: str, url: str) -> tuple[str, int]:
     host, sep, port = rest.rpartition(":")
     if not sep or not port.isdigit():
         raise LinkError(f"{url!r}: expected HOST:PORT")
+    if not 0 < int(port) <= 65535:
+        raise LinkError(f"{url!r}: port {port} is not in 1..65535")
     return host or "0.0.0.0", int(port)
 
 

@@ -24,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
+from protocol.argtypes import non_negative_float, non_negative_int
 from protocol.geo import Home
 
 MAP_IMAGE = "aerial.png"
@@ -296,8 +297,8 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--out", required=True, metavar="MAP_DIR", help="where to write the aerial map")
     ap.add_argument("--home", metavar="LAT,LON", help="origin of the local frame [the first landmark]; use the vehicle's home")
     ap.add_argument("--max-residual", type=float, default=0.1, metavar="M", help="largest landmark residual accepted [0.1 m]")
-    ap.add_argument("--max-reject", type=int, default=1, metavar="N", help="bad landmarks that may be left out (needs 5+) [1]")
-    ap.add_argument("--min-spread", type=float, default=0.1, metavar="R",
+    ap.add_argument("--max-reject", type=non_negative_int, default=1, metavar="N", help="bad landmarks that may be left out (needs 5+) [1]")
+    ap.add_argument("--min-spread", type=non_negative_float, default=0.1, metavar="R",
                     help="least ratio of the landmarks' spread across to along their main line [0.1]")
     return ap
 

@@ -21,6 +21,7 @@ import sys
 import time
 from pathlib import Path
 
+from protocol.argtypes import positive_float, positive_int
 from trainer.cores import usable_cores
 
 
@@ -28,23 +29,33 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="offroad demo", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", default="runs/demo", help="the demo's folder [runs/demo]")
     ap.add_argument("--model", help="drive this model instead of training one")
-    ap.add_argument("--samples", type=int, default=6000, help="exploration steps to record [6000: 1000 s of driving]")
-    ap.add_argument("--train-steps", type=int, default=2000)
-    ap.add_argument("--episodes", type=int, default=4)
-    ap.add_argument("--episode-s", type=float, default=60.0)
-    ap.add_argument("--k", type=int, default=256, help="sequences per planning step [256]")
+    ap.add_argument("--samples", type=positive_int, default=6000, help="exploration steps to record [6000: 1000 s of driving]")
+    ap.add_argument("--train-steps", type=positive_int, default=2000)
+    ap.add_argument("--episodes", type=positive_int, default=4)
+    ap.add_argument("--episode-s", type=positive_float, default=60.0)
+    ap.add_argument("--k", type=positive_int, default=256, help="sequences per planning step [256]")
     ap.add_argument("--seed", type=int, default=1)
     args = ap.parse_args(argv)
     out = Path(args.out)
-    from trainer.evaluate import EvalError, ensure_writable
+    from trainer.evaluate import EvalConfig, EvalError, check, ensure_writable
 
     try:
         ensure_writable(out)
-        if args.model and not Path(args.model).is_file():
-            raise EvalError(f"no model file {args.model}")
+        if args.model:  # a model that cannot drive the emulator is refused before the maps are made
+            check(EvalConfig(model=args.model, world="test", episodes=args.episodes, episode_s=args.episode_s, k=args.k))
     except EvalError as e:
         print(f"offroad demo: {e}", file=sys.stderr)
         return 2
+    from trainer.label import LabelError
+
+    try:
+        return _run(args, out)
+    except (EvalError, LabelError, ValueError, RuntimeError, OSError) as e:  # said, not a traceback; the folder keeps what was done
+        print(f"offroad demo: {e}", file=sys.stderr)
+        return 1
+
+
+def _run(args, out: Path) -> int:
     t0 = time.monotonic()
     timings: dict[str, float] = {}
     cores = usable_cores()  # collection and evaluation run one worker per core

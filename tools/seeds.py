@@ -21,6 +21,8 @@ import math
 import sys
 from pathlib import Path
 
+from protocol.argtypes import check_output_file
+
 POLICIES = ("fusion", "ground", "air", "random")
 PAIRS = tuple(f"{a}-{b}" for a, b in zip(POLICIES, POLICIES[1:]))
 WORLDS = ("test", "train")
@@ -37,9 +39,12 @@ def load_runs(folders: list[Path]) -> list[dict]:
             r = json.loads((Path(f) / "report.json").read_text())
         except (OSError, ValueError) as e:
             raise SeedsError(f"{f}: no readable report.json ({e})") from e
-        if not all(w in r.get("paired_return_difference", {}) and w in r.get("table_i", {}) for w in WORLDS):
+        if not isinstance(r, dict) or not all(w in r.get("paired_return_difference", {}) and w in r.get("table_i", {}) for w in WORLDS):
             raise SeedsError(f"{f}: report.json lacks Table I or the paired differences of both worlds")
         runs.append({"run": str(f), **r})
+    resolved = [Path(f).resolve() for f in folders]
+    if len(set(resolved)) != len(resolved):
+        raise SeedsError("a run is given twice: each run must count once")
     profiles = {r.get("profile") for r in runs}
     if len(profiles) > 1:
         raise SeedsError(f"the runs are of different profiles: {sorted(map(str, profiles))}")
@@ -121,16 +126,18 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--png", type=Path, help="plot the paired differences here")
     args = ap.parse_args(argv)
     try:
+        for path, flag in ((args.json, "--json"), (args.png, "--png")):
+            if path:
+                check_output_file(str(path), flag)
         s = summarize(load_runs(args.runs))
-    except SeedsError as e:
+        print("\n".join(words(s)))
+        if args.json:
+            args.json.write_text(json.dumps(s, indent=2) + "\n")
+        if args.png:
+            plot(s, args.png)
+    except (SeedsError, ValueError, OSError) as e:
         print(f"tools.seeds: {e}", file=sys.stderr)
         return 2
-    print("\n".join(words(s)))
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(s, indent=2) + "\n")
-    if args.png:
-        plot(s, args.png)
     return 0
 
 

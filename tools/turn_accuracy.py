@@ -21,6 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
+from protocol.argtypes import check_output_file
+
 VARIANTS = ("fusion", "ground", "air")
 
 
@@ -129,6 +131,9 @@ def main(argv: list[str] | None = None) -> int:
         print("turn_accuracy: needs torch (pip install -e '.[train]')", file=sys.stderr)
         return 2
     try:
+        for path, flag in ((args.json, "--json"), (args.png, "--png")):
+            if path:
+                check_output_file(path, flag)  # before minutes of scoring
         result = turn_accuracy(out, bins)
     except (FileNotFoundError, OSError, ValueError) as e:  # no checkpoints, no labelled drives
         print(f"turn_accuracy: {e}", file=sys.stderr)

@@ -38,6 +38,7 @@ from onboard.aerial.patch import PATCHES, PatchSpec, patch_spec
 from onboard.estimator.estimator import Estimator
 from onboard.pilot import Pilot, PilotConfig
 from onboard.recorder.drivelog import DriveLogWriter
+from protocol.argtypes import non_negative_float, positive_float
 from trainer import children
 from trainer.rollout import Rollout
 
@@ -213,10 +214,15 @@ def collect(cfg: CollectConfig, progress_bar: bool = True) -> dict:
 
                 done = threading.Event()
                 results: list = []
+                failed: list[BaseException] = []
 
                 def run() -> None:
-                    results.append(_worker(cfg, 0, quotas[0], map_dir, queue))
-                    done.set()
+                    try:
+                        results.append(_worker(cfg, 0, quotas[0], map_dir, queue))
+                    except BaseException as e:  # noqa: BLE001 - handed to the caller below, not lost in the thread
+                        failed.append(e)
+                    finally:
+                        done.set()
 
                 th = threading.Thread(target=run, daemon=True)
                 th.start()
@@ -226,6 +232,8 @@ def collect(cfg: CollectConfig, progress_bar: bool = True) -> dict:
                     except Exception:
                         pass
                 th.join()
+                if failed:
+                    raise failed[0]
             else:
                 with ctx.Pool(cfg.workers, initializer=children.stop_with_parent) as pool:
                     pending = [pool.apply_async(_worker, (cfg, w, q, map_dir, queue)) for w, q in enumerate(quotas)]
@@ -249,11 +257,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", required=True, help="new folder: drives/, map/ and collect.json go there")
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--map", help="an aligned aerial map to use instead of making one")
-    ap.add_argument("--episode-s", type=float, default=300.0)
-    ap.add_argument("--cruise-speed", type=float, default=2.0)
-    ap.add_argument("--hold-mean-s", type=float, default=CollectConfig.hold_mean_s,
+    ap.add_argument("--episode-s", type=positive_float, default=300.0)
+    ap.add_argument("--cruise-speed", type=positive_float, default=2.0)
+    ap.add_argument("--hold-mean-s", type=positive_float, default=CollectConfig.hold_mean_s,
                     help=f"mean time a random steering is held [{CollectConfig.hold_mean_s}]")
-    ap.add_argument("--hold-std-s", type=float, default=CollectConfig.hold_std_s,
+    ap.add_argument("--hold-std-s", type=non_negative_float, default=CollectConfig.hold_std_s,
                     help=f"its standard deviation [{CollectConfig.hold_std_s}]")
     ap.add_argument("--proximity-stop", choices=("on", "off"), default="on",
                     help="the board's stop for an obstacle 1 m ahead along the path (PRX_STOP_DIST); off: drives end in "

@@ -38,7 +38,9 @@ from onboard.estimator.estimator import Estimator
 from onboard.obstacles import StopConfig
 from onboard.pilot import Engage, Pilot, PilotConfig
 from onboard.plan import PlanResult
+from onboard.plan.config import SAMPLERS
 from onboard.recorder.drivelog import DriveLogWriter
+from protocol.argtypes import positive_float, positive_int
 from trainer import children
 from trainer.cores import usable_cores
 from trainer.rollout import Rollout
@@ -128,13 +130,13 @@ def check(cfg: EvalConfig) -> dict:
                 check_map_reach(cfg.map_dir, cfg.world, s.info.aerial_patch or PatchSpec())
             except AerialMapError as e:
                 raise EvalError(str(e)) from e
-        if cfg.class_costs is not None:
-            from onboard.plan import PlannerConfig
+        from onboard.plan import PlannerConfig
 
-            try:
-                PlannerConfig(class_costs=cfg.class_costs)
-            except ValueError as e:
-                raise EvalError(str(e)) from e
+        try:  # the planner's settings, checked as the episodes will build them
+            PlannerConfig(k=cfg.k, sampler=cfg.sampler, class_costs=cfg.class_costs)
+        except ValueError as e:
+            raise EvalError(f"planner: {e}") from e
+        if cfg.class_costs is not None:
             if len(cfg.class_costs) != len(CLASS_NAMES):
                 raise EvalError(f"--class-costs needs {len(CLASS_NAMES)} costs, one per class ({', '.join(CLASS_NAMES)})")
             info["class_costs"] = list(cfg.class_costs)
@@ -443,15 +445,15 @@ def main(argv: list[str] | None = None) -> int:
     who.add_argument("--policy", choices=("random",), help="a baseline instead of a model")
     ap.add_argument("--world", default="test")
     ap.add_argument("--episodes", type=int, default=30)
-    ap.add_argument("--episode-s", type=float, default=120.0)
+    ap.add_argument("--episode-s", type=positive_float, default=120.0)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--workers", type=int, default=1)
-    ap.add_argument("--k", type=int, default=1024, help="sequences per planning step [1024]")
-    ap.add_argument("--sampler", default="uniform")
+    ap.add_argument("--k", type=positive_int, default=1024, help="sequences per planning step [1024]")
+    ap.add_argument("--sampler", default="uniform", choices=SAMPLERS)
     ap.add_argument("--class-costs", help="the planner's cost per class, e.g. 0,1,2,9 [the SPEC's 0,1,2,3]")
     ap.add_argument("--horizon", type=int, default=12, help="the horizon the model must have [12]")
     ap.add_argument("--map", help="the world's aligned aerial map (made if not given)")
-    ap.add_argument("--cruise-speed", type=float, default=2.0, metavar="MPS",
+    ap.add_argument("--cruise-speed", type=positive_float, default=2.0, metavar="MPS",
                     help="the vehicle's speed at full throttle [2.0]; a model whose steps are another length is refused")
     ap.add_argument("--json", required=True, help="results here (per episode and in total)")
     ap.add_argument("--plots", help="folder for the trajectory and terrain-share plots")
@@ -472,6 +474,8 @@ def main(argv: list[str] | None = None) -> int:
                      class_costs=costs, horizon=args.horizon, map_dir=args.map, logs_dir=logs, cruise_speed_mps=args.cruise_speed)
     try:
         ensure_writable(out.parent)
+        if out.is_dir():
+            raise EvalError(f"--json {out}: is a folder, not a file")
         if args.plots:
             ensure_writable(Path(args.plots))
         if logs and Path(logs).exists() and any(Path(logs).iterdir()):

@@ -38,6 +38,7 @@ import onnx
 import torch
 from onnx import TensorProto, helper, numpy_helper
 
+from protocol.argtypes import check_output_file, non_negative_int, positive_int
 from trainer.model import ModelConfig, TerrainModel, frames_to_input
 
 FORMAT_VERSION = 1
@@ -395,13 +396,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, required=True, help="the .onnx file to write")
     ap.add_argument("--checkpoint", default="best",
                     help="'best' (the lowest validation loss, the default), 'last', or a checkpoint file")
-    ap.add_argument("--parity-windows", type=int, default=1000, help="validation windows for the parity check")
+    ap.add_argument("--parity-windows", type=non_negative_int, default=1000, help="validation windows for the parity check")
     ap.add_argument("--data", default=None, help="dataset for the parity windows (default: the run's)")
-    ap.add_argument("--rollout-chunk", type=int, default=DEFAULT_ROLLOUT_CHUNK, help="rows per LSTM call inside the graph")
+    ap.add_argument("--rollout-chunk", type=positive_int, default=DEFAULT_ROLLOUT_CHUNK, help="rows per LSTM call inside the graph")
     ap.add_argument("--no-parity-k4096", action="store_true", help="check parity at K = 1 only (slow machines)")
     args = ap.parse_args(argv)
 
     try:
+        check_output_file(args.out, "--out")  # before the minutes of building and checking
         run = tr.load_run(args.run, checkpoint=args.checkpoint)
     except (FileNotFoundError, ValueError) as e:
         print(f"offroad export: {e}", file=sys.stderr)
@@ -423,6 +425,9 @@ def main(argv: list[str] | None = None) -> int:
     except RuntimeError as e:
         print(f"offroad export: {e}", file=sys.stderr)
         return 1
+    except OSError as e:
+        print(f"offroad export: cannot write {args.out}: {e.strerror or e}", file=sys.stderr)
+        return 2
     d = report.to_dict()
     d["parity"]["source"] = source
     d["checkpoint"] = str(run.checkpoint_path)

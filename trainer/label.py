@@ -26,6 +26,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -34,6 +35,7 @@ import numpy as np
 
 from onboard.obstacles import StopConfig, VehicleGeometry, distance_along_path, points_in_vehicle_frame
 from onboard.recorder.drivelog import DriveLog, DriveLogError, find_drives, write_json_atomic
+from protocol.argtypes import positive_float
 
 LABELS = "labels.npz"
 SIM_CLASSES = ("smooth", "medium", "rough", "obstacle")
@@ -65,6 +67,9 @@ class LabelConfig:
     def __post_init__(self) -> None:
         if self.source not in LABEL_SOURCES:
             raise ValueError(f"label source must be one of {LABEL_SOURCES}, not {self.source!r}")
+        if len(self.classes) < 2 or len(set(self.classes)) != len(self.classes) or not all(self.classes):
+            # one terrain class at least beside the obstacle, each named once
+            raise ValueError(f"--classes needs 2 or more distinct names, smoothest first and the obstacle last, not {list(self.classes)}")
         if self.source == "truth" and len(self.classes) != len(SIM_CLASSES):
             raise ValueError(f"the emulator's truth has the classes {SIM_CLASSES}, not {tuple(self.classes)}")
 
@@ -353,7 +358,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("drives", nargs="+", help="drive log folders (or folders of them)")
     ap.add_argument("--classes", default=",".join(SIM_CLASSES), help="class names, smoothest first, obstacle last")
     ap.add_argument("--sample", choices=("step", "distance"), default="step", help="every control step (sim) or every --every-m")
-    ap.add_argument("--every-m", type=float, default=0.35)
+    ap.add_argument("--every-m", type=positive_float, default=0.35)
     ap.add_argument("--source", choices=LABEL_SOURCES, default="imu",
                     help="labels from the IMU and Lidar (self-supervised) or the emulator's truth (simulated drives only) [imu]")
     ap.add_argument("--report", default=None, help="folder for the report (JSON, PNG) [first drive's parent]")
@@ -362,12 +367,16 @@ def main(argv: list[str] | None = None) -> int:
     if not folders:
         print("offroad label: no drive logs found in " + " ".join(args.drives), file=sys.stderr)
         return 2
-    cfg = LabelConfig(classes=tuple(c.strip() for c in args.classes.split(",")), sample=args.sample, every_m=args.every_m,
-                      source=args.source)
     report_dir = Path(args.report) if args.report else Path(folders[0]).parent / "labels_report"
     try:
+        cfg = LabelConfig(classes=tuple(c.strip() for c in args.classes.split(",")), sample=args.sample, every_m=args.every_m,
+                          source=args.source)
+        # the report's folder, made before any drive's labels are rewritten
+        report_dir.mkdir(parents=True, exist_ok=True)
+        if not os.access(report_dir, os.W_OK):
+            raise LabelError(f"--report {report_dir}: not writable")
         rep = label_drives(folders, cfg, report_dir)
-    except LabelError as e:
+    except (LabelError, ValueError, OSError) as e:
         print(f"offroad label: {e}", file=sys.stderr)
         return 2
     for s in rep.skipped:

@@ -115,7 +115,9 @@ class Stage:
         self.out = out
         self.log = log
         self.state_path = out / "state.json"
-        self.state = json.loads(self.state_path.read_text()) if self.state_path.exists() else {"done": {}}
+        self.state = _json_object(self.state_path) if self.state_path.exists() else {"done": {}}
+        if not isinstance(self.state.get("done"), dict):
+            raise ValueError(f"{self.state_path} is corrupt: no 'done' stages (move it away to start the run again)")
 
     def done(self, name: str) -> bool:
         return name in self.state["done"]
@@ -133,7 +135,18 @@ class Stage:
 def saved_profile(path: Path) -> dict:
     """A run's profile.json, with Profile's defaults for the fields it lacks: a run from before an
     option ran without it, so each such field's default is what runs did before it existed."""
-    return {f.name: f.default for f in fields(Profile) if f.default is not MISSING} | json.loads(path.read_text())
+    return {f.name: f.default for f in fields(Profile) if f.default is not MISSING} | _json_object(path)
+
+
+def _json_object(path: Path) -> dict:
+    """A run file (state.json, profile.json) read whole, or a ValueError naming it."""
+    try:
+        value = json.loads(path.read_text())
+    except (ValueError, UnicodeDecodeError) as e:
+        raise ValueError(f"{path} is corrupt: {e}") from None
+    if not isinstance(value, dict):
+        raise ValueError(f"{path} is corrupt: a JSON {type(value).__name__}, not an object")
+    return value
 
 
 def _patch_words(name: str) -> str:

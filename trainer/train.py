@@ -75,6 +75,18 @@ class TrainConfig:
     resume: str | None = None  # a checkpoint path, or "last"; the run dir's last one is used anyway unless no_auto_resume
     no_auto_resume: bool = False
 
+    def __post_init__(self) -> None:
+        counts = {"batch_size": 1, "max_steps": 1, "eval_every": 1, "checkpoint_every": 1, "keep_checkpoints": 1,
+                  "hidden_size": 1, "state_fc_size": 1, "val_max_windows": 0, "num_workers": 0, "torch_threads": 0}
+        for name, least in counts.items():
+            if getattr(self, name) < least:
+                raise ValueError(f"--{name.replace('_', '-')} must be {least} or more, not {getattr(self, name)}")
+        if not (0 < self.lr < math.inf) or not (0 <= self.l2 < math.inf):
+            raise ValueError(f"--lr must be positive and --l2 not negative (finite), not {self.lr} and {self.l2}")
+        for name in ("dropout", "view_dropout", "mirror"):
+            if not 0 <= getattr(self, name) < 1:
+                raise ValueError(f"--{name.replace('_', '-')} must be in [0, 1), not {getattr(self, name)}")
+
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
 
@@ -83,10 +95,12 @@ class TrainConfig:
 
 def open_data(data: str, config: TrainConfig | None = None):
     """(train_ds, val_ds, info) for `--data`: synthetic[:N] or a dataset path (trainer.dataset)."""
-    if data.startswith("synthetic"):
+    if data == "synthetic" or data.startswith("synthetic:"):
         from trainer.synthetic import open_synthetic
 
         _, _, n = data.partition(":")
+        if n and (not n.isdigit() or int(n) < 4):
+            raise ValueError(f"--data {data}: synthetic:N needs a whole number N of 4 or more windows")
         return open_synthetic(int(n) if n else 512, seed=config.seed if config else 0)
     from trainer.dataset import open_dataset  # the dataset module (data collection, labels, windows)
 
@@ -349,7 +363,10 @@ def pick_device(name: str) -> torch.device:
         name = "cuda" if torch.cuda.is_available() else "cpu"
     if name == "cuda" and "LOCAL_RANK" in os.environ:
         name = f"cuda:{int(os.environ['LOCAL_RANK'])}"
-    dev = torch.device(name)
+    try:
+        dev = torch.device(name)
+    except RuntimeError:
+        raise ValueError(f"--device {name}: not a device (cpu, cuda, cuda:N or auto)") from None
     if dev.type == "cuda" and not torch.cuda.is_available():
         raise ValueError(f"--device {name}: this torch has no CUDA (install the CUDA build: docs/install.md)")
     if dev.type == "cuda" and dev.index is not None and dev.index >= torch.cuda.device_count():
@@ -693,7 +710,11 @@ def parse_args(argv: list[str] | None) -> TrainConfig:
 
 
 def main(argv: list[str] | None = None) -> int:
-    config = parse_args(argv)
+    try:
+        config = parse_args(argv)
+    except ValueError as e:
+        print(f"offroad train: {e}", file=sys.stderr)
+        return 2
     if not config.data:
         print("offroad train: --data is required (a dataset path, or synthetic[:N])", file=sys.stderr)
         return 2

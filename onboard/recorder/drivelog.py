@@ -136,8 +136,10 @@ class DriveLog:
             raise DriveLogError(f"{self.folder} is not a drive log (no {META})")
         try:
             self.meta = json.loads((self.folder / META).read_text())
-        except json.JSONDecodeError as e:
+        except (ValueError, UnicodeDecodeError) as e:  # not JSON, or not text at all
             raise DriveLogError(f"{self.folder / META} is corrupt: {e}") from e
+        if not isinstance(self.meta, dict):
+            raise DriveLogError(f"{self.folder / META} is corrupt: a JSON {type(self.meta).__name__}, not an object")
         if self.meta.get("format") != FORMAT:
             raise DriveLogError(f"{self.folder} holds {self.meta.get('format')!r}, not a {FORMAT}")
         self.store = StoreReader(self.folder)

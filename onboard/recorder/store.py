@@ -154,7 +154,9 @@ class StoreReader:
         while mm is not None and pos + HEADER_LEN <= self.size:
             if mm[pos : pos + 4] != MAGIC:
                 nxt = mm.find(MAGIC, pos + 1)
-                if nxt < 0:
+                if nxt < 0:  # no record start in the rest: it is not records, and is said to be unreadable
+                    self.scan.corrupt_records += 1
+                    self.scan.torn_tail_bytes = self.size - pos
                     break
                 self.scan.corrupt_records += 1
                 pos = nxt

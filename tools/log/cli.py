@@ -18,12 +18,16 @@ import os
 import sys
 from pathlib import Path
 
+from protocol.argtypes import check_output_file
+
 
 def _window(text: str) -> tuple[float, float]:
     try:
         a, b = (float(v) for v in text.split(":"))
     except ValueError as e:
         raise argparse.ArgumentTypeError(f"a window is START:END in seconds, not {text!r}") from e
+    if not (0 <= a < b < float("inf")):
+        raise argparse.ArgumentTypeError(f"a window's START must be 0 or more and before its END: {text!r}")
     return a, b
 
 
@@ -138,14 +142,19 @@ def main(argv: list[str] | None = None) -> int:
         from tools.log.estimator import analyse
 
         try:
+            if args.json:
+                check_output_file(args.json, "--json")
             report = analyse(args.tlog, args.window)
         except (OSError, ValueError) as e:
             return _err(str(e))
         text = json.dumps(report, indent=2)
         print(text)
         if args.json:
-            with open(args.json, "w") as f:
-                f.write(text + "\n")
+            try:
+                with open(args.json, "w") as f:
+                    f.write(text + "\n")
+            except OSError as e:
+                return _err(f"cannot write {args.json}: {e.strerror or e}")
         return 0
     run = {"summary": _summary, "plot": _plot, "dump": _dump}[args.command]
     try:

@@ -1,0 +1,57 @@
+"""Every command refuses nonsense with the reason and exit code 2, before any work: counts,
+durations and speeds out of range, ports past 65535, a world file that is not an object, an
+output path that cannot be written (not a traceback, and not after the work is done)."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from conftest import offroad_in_process
+
+
+@pytest.mark.parametrize("args,said", [
+    (["sim", "--world", "train", "--duration", "-1"], "--duration: must be more than 0"),
+    (["sim", "--world", "train", "--speedup", "0"], "--speedup: must be more than 0"),
+    (["sim", "--world", "train", "--cruise-speed", "nan"], "--cruise-speed: must be finite"),
+    (["sim", "--world", "train", "--no-gcs", "--link", "udpin:0.0.0.0:99999"], "port 99999 is not in 1..65535"),
+    (["sim", "--world", "train", "--no-gcs", "--no-peripherals", "--fault", "gps-glitch:at=-1,for=3"], "at= must be 0 or more"),
+    (["onboard", "--record-only", "--throttle", "5"], "--throttle: must be in (0, 1]"),
+    (["onboard", "--record-only", "--k", "0"], "--k: must be 1 or more"),
+    (["collect", "--episode-s", "0", "--out", "{tmp}/c"], "--episode-s: must be more than 0"),
+    (["label", "{tmp}", "--every-m", "0"], "--every-m: must be more than 0"),
+    (["train", "--data", "synthetic:32", "--batch-size", "0", "--run-dir", "{tmp}/r"], "--batch-size must be 1 or more"),
+    (["train", "--data", "synthetic:0", "--run-dir", "{tmp}/r"], "synthetic:N needs a whole number N of 4 or more"),
+    (["train", "--data", "synthetic:32", "--device", "bogus", "--run-dir", "{tmp}/r"], "--device bogus: not a device"),
+    (["export", "{tmp}/r", "--out", "{tmp}/m.onnx", "--rollout-chunk", "0"], "--rollout-chunk: must be 1 or more"),
+    (["export", "{tmp}/r", "--out", "{tmp}/a-file/m.onnx"], "a-file is a file, so the folder cannot be made"),
+    (["eval", "--policy", "random", "--json", "{tmp}/a-dir"], "is a folder, not a file"),
+    (["eval", "--policy", "random", "--json", "{tmp}/e.json", "--k", "0"], "--k: must be 1 or more"),
+    (["demo", "--out", "{tmp}/demo", "--episodes", "0"], "--episodes: must be 1 or more"),
+    (["log", "estimator", "{tmp}/x.tlog", "--window", "5:1"], "before its END"),
+])
+def test_refused_with_the_reason(tmp_path, capsys, args, said):
+    (tmp_path / "a-file").write_text("")
+    (tmp_path / "a-dir").mkdir()
+    args = [a.replace("{tmp}", str(tmp_path)) for a in args]
+    try:
+        code, _, err = offroad_in_process(capsys, *args)
+    except SystemExit as e:  # argparse's own refusal
+        code, err = e.code, capsys.readouterr().err
+    assert code == 2, err
+    assert said in err and "Traceback" not in err, err
+
+
+def test_a_world_file_that_is_not_an_object(tmp_path, capsys):
+    for text, said in (("[1, 2]", "a world is a JSON object, not a list"), ('{"size_north_m": 50, "size_east_m": 50, "home": "x"}', "malformed world")):
+        (tmp_path / "w.json").write_text(text)
+        code, _, err = offroad_in_process(capsys, "sim", "--world", str(tmp_path / "w.json"), "--no-gcs", "--no-peripherals")
+        assert code == 2 and said in err, err
+
+
+def test_a_drive_whose_meta_is_not_an_object(tmp_path, capsys):
+    drive = tmp_path / "drive"
+    drive.mkdir()
+    (drive / "meta.json").write_text(json.dumps([1]))
+    code, _, err = offroad_in_process(capsys, "log", "summary", str(drive))
+    assert code == 2 and "not an object" in err, err
