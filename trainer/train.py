@@ -36,7 +36,15 @@ from torch.utils.data import DataLoader, DistributedSampler
 
 from onboard.aerial.patch import PatchSpec
 from trainer.batch import HIDDEN_CANOPY, HIDDEN_GRASS, DatasetInfo, check_item, collate
-from trainer.model import DEFAULT_HIDDEN_SIZE, ConvBranch, ModelConfig, TerrainModel, frames_to_input, l2_penalty
+from trainer.model import (
+    DEFAULT_HIDDEN_SIZE,
+    ConvBranch,
+    ModelConfig,
+    TerrainModel,
+    check_view_dropout,
+    frames_to_input,
+    l2_penalty,
+)
 
 CHECKPOINT_FORMAT = 1
 
@@ -83,9 +91,10 @@ class TrainConfig:
                 raise ValueError(f"--{name.replace('_', '-')} must be {least} or more, not {getattr(self, name)}")
         if not (0 < self.lr < math.inf) or not (0 <= self.l2 < math.inf):
             raise ValueError(f"--lr must be positive and --l2 not negative (finite), not {self.lr} and {self.l2}")
-        for name in ("dropout", "view_dropout", "mirror"):
-            if not 0 <= getattr(self, name) < 1:
-                raise ValueError(f"--{name.replace('_', '-')} must be in [0, 1), not {getattr(self, name)}")
+        if not 0 <= self.dropout < 1:
+            raise ValueError(f"--dropout must be in [0, 1), not {self.dropout}")
+        check_view_dropout(self.view_dropout)
+        check_mirror(self.mirror)
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
