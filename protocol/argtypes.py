@@ -17,40 +17,23 @@ def _number(text: str, kind: type):
     return v
 
 
-def positive_float(text: str) -> float:
-    v = _number(text, float)
-    if v <= 0:
-        raise argparse.ArgumentTypeError(f"must be more than 0, not {text!r}")
-    return v
+def _ranged(kind: type, ok, must: str):
+    """An argparse type: a finite `kind` for which ok(value) holds, else "must MUST"."""
+
+    def parse(text: str):
+        v = _number(text, kind)
+        if not ok(v):
+            raise argparse.ArgumentTypeError(f"must {must}, not {text!r}")
+        return v
+
+    return parse
 
 
-def non_negative_float(text: str) -> float:
-    v = _number(text, float)
-    if v < 0:
-        raise argparse.ArgumentTypeError(f"must not be negative, not {text!r}")
-    return v
-
-
-def positive_int(text: str) -> int:
-    v = _number(text, int)
-    if v < 1:
-        raise argparse.ArgumentTypeError(f"must be 1 or more, not {text!r}")
-    return v
-
-
-def non_negative_int(text: str) -> int:
-    v = _number(text, int)
-    if v < 0:
-        raise argparse.ArgumentTypeError(f"must not be negative, not {text!r}")
-    return v
-
-
-def fraction(text: str) -> float:
-    """In (0, 1]: a share of something that must not be none of it (a throttle)."""
-    v = _number(text, float)
-    if not 0 < v <= 1:
-        raise argparse.ArgumentTypeError(f"must be in (0, 1], not {text!r}")
-    return v
+positive_float = _ranged(float, lambda v: v > 0, "be more than 0")
+non_negative_float = _ranged(float, lambda v: v >= 0, "not be negative")
+positive_int = _ranged(int, lambda v: v >= 1, "be 1 or more")
+non_negative_int = _ranged(int, lambda v: v >= 0, "not be negative")
+fraction = _ranged(float, lambda v: 0 < v <= 1, "be in (0, 1]")  # a share that must not be none of it (a throttle)
 
 
 def check_output_file(path: str, flag: str) -> None:
