@@ -55,3 +55,22 @@ def test_a_drive_whose_meta_is_not_an_object(tmp_path, capsys):
     (drive / "meta.json").write_text(json.dumps([1]))
     code, _, err = offroad_in_process(capsys, "log", "summary", str(drive))
     assert code == 2 and "not an object" in err, err
+
+
+def test_a_drive_whose_telemetry_is_a_folder(tmp_path, capsys):
+    from onboard.recorder.drivelog import DriveLogWriter
+
+    w = DriveLogWriter(tmp_path / "drive", {"source": "test"})
+    w.close()
+    (tmp_path / "drive" / "telemetry.tlog").unlink()
+    (tmp_path / "drive" / "telemetry.tlog").mkdir()
+    code, _, err = offroad_in_process(capsys, "log", "summary", str(tmp_path / "drive"))
+    assert code == 2 and "telemetry.tlog is not a file" in err, err
+
+
+def test_turn_accuracy_of_a_run_without_models(tmp_path, capsys):
+    from tools.turn_accuracy import turn_accuracy
+
+    (tmp_path / "run" / "runs").mkdir(parents=True)
+    with pytest.raises(FileNotFoundError, match="no trained model"):
+        turn_accuracy(tmp_path / "run", [0.0, 45.0, 180.0])

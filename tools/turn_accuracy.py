@@ -65,6 +65,8 @@ def window_accuracy(run_dir: Path, val, progress: bool) -> tuple[np.ndarray, int
 def turn_accuracy(out: Path, bins: list[float], progress: bool = True) -> dict:
     from trainer.dataset import open_dataset
 
+    if not any((out / "runs" / v).is_dir() for v in VARIANTS):
+        raise FileNotFoundError(f"{out / 'runs'}: no trained model ({', '.join(VARIANTS)}) to score")
     _, val, _ = open_dataset(out / "data", progress=progress)
     labels, now, turn = val.horizon_labels()
     ranges = bin_masks(turn, bins)

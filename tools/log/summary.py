@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from onboard.recorder.drivelog import META, TLOG, DriveLog
+from onboard.recorder.drivelog import META, TLOG, DriveLog, DriveLogError
 from protocol import ids
 from protocol.statustext import TextJoiner
 from protocol.tlog import TlogScan, read_tlog
@@ -112,6 +112,8 @@ def read_drive(folder: str | Path) -> DriveData:
     joiner = TextJoiner()
     home = None
     path = log.folder / TLOG
+    if path.exists() and not path.is_file():
+        raise DriveLogError(f"{path} is not a file: the drive's telemetry cannot be read")
     if path.is_file():
         for rec in read_tlog(path, scan):
             m = rec.msg
