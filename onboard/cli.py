@@ -18,7 +18,7 @@ import time
 from pathlib import Path
 
 from onboard.daemon import Daemon, DaemonConfig, install_signal_handlers
-from onboard.pilot import PilotConfig
+from onboard.pilot import PilotConfig, model_speed_mps
 from protocol.argtypes import check_output_file, fraction, non_negative_float, positive_float, positive_int
 
 DEFAULT_LINK = "udpout:127.0.0.1:14551"
@@ -97,7 +97,7 @@ def main(argv: list[str] | None = None) -> int:
             inputs, patch = info.image_inputs, info.aerial_patch or patch
             # the speed at which a control step is as long as the model's steps (the pilot
             # brakes while the board's CRUISE_SPEED x --throttle is another)
-            speed = info.step_m / DaemonConfig.control_period_s if info.step_m is not None else None
+            speed = model_speed_mps(info.step_m, DaemonConfig.control_period_s)
             if "aerial" in inputs and not args.map:
                 raise ValueError(f"the {model_meta['variant']} model needs the aerial map: --map MAP_DIR")
         if args.map:

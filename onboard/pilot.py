@@ -148,7 +148,7 @@ class Pilot:
             elif self.state == Engage.ENGAGING and self.board_mode == COMPANION and prev != COMPANION:
                 self.state = Engage.ENGAGED
                 self._event(ev.Kind.ENGAGED, ev.INFO, "engaged: driving")
-        elif t == "PARAM_VALUE" and _param_name(msg) == CRUISE_SPEED_PARAM and math.isfinite(msg.param_value):
+        elif t == "PARAM_VALUE" and ids.param_name(msg) == CRUISE_SPEED_PARAM and math.isfinite(msg.param_value):
             if self.board_cruise_mps is None:  # "waiting for it" is over: a mismatch says so anew
                 self._clear(ev.Kind.SPEED_MISMATCH, f"board's {CRUISE_SPEED_PARAM} {msg.param_value:.2f} m/s")
             self.board_cruise_mps = float(msg.param_value)  # also when a person sets it: the check follows
@@ -285,7 +285,7 @@ class Pilot:
                 self.outbox.append(_cruise_speed_request())
             return "speed_unknown", ev.Kind.SPEED_MISMATCH, f"braking: waiting for the board's {CRUISE_SPEED_PARAM}"
         speed = self.board_cruise_mps * self.cfg.throttle
-        if abs(speed - want) > self.cfg.speed_tolerance * want:
+        if not speed_fits(speed, want, self.cfg.speed_tolerance):
             return ("speed_mismatch", ev.Kind.SPEED_MISMATCH,
                     f"braking: the model's steps are driven at {want:.2f} m/s; the board's {CRUISE_SPEED_PARAM} "
                     f"{self.board_cruise_mps:.2f} m/s x throttle {self.cfg.throttle:.2f} drives {speed:.2f}")
@@ -356,16 +356,21 @@ class Pilot:
         return out
 
 
+def model_speed_mps(step_m: float | None, control_period_s: float) -> float | None:
+    """The speed at which control steps of `control_period_s` are as long as a model's steps
+    (PilotConfig.model_speed_mps); None for a model that does not say how long they are."""
+    return None if step_m is None else step_m / control_period_s
+
+
+def speed_fits(speed_mps: float, model_speed_mps: float, tolerance: float = PilotConfig.speed_tolerance) -> bool:
+    return abs(speed_mps - model_speed_mps) <= tolerance * model_speed_mps
+
+
 CRUISE_SPEED_PARAM = "CRUISE_SPEED"  # the board's speed at full throttle, m/s (as ArduPilot Rover's)
 
 
 def _cruise_speed_request():
     return mavlink.MAVLink_param_request_read_message(ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, CRUISE_SPEED_PARAM.encode(), -1)
-
-
-def _param_name(msg) -> str:
-    name = msg.param_id
-    return (name.decode(errors="replace") if isinstance(name, bytes) else str(name)).rstrip("\x00")
 
 
 def manual_control(steer: float, throttle: float):

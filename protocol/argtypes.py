@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
+from pathlib import Path
 
 
 def _number(text: str, kind: type):
@@ -39,9 +41,6 @@ fraction = _ranged(float, lambda v: 0 < v <= 1, "be in (0, 1]")  # a share that 
 def check_output_file(path: str, flag: str) -> None:
     """Raise ValueError, saying why, unless a file can be written at `path` (its folder is made):
     checked before the work whose result it will hold, not after."""
-    import os
-    from pathlib import Path
-
     p = Path(path)
     if p.is_dir():
         raise ValueError(f"{flag} {path}: is a folder, not a file")

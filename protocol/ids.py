@@ -26,6 +26,12 @@ def from_board(msg) -> bool:
     return msg.get_srcSystem() == VEHICLE_SYSTEM_ID and msg.get_srcComponent() == BOARD_COMPONENT_ID
 
 
+def param_name(msg) -> str:
+    """A PARAM_* message's parameter id as text (pymavlink gives str or bytes, NUL-padded)."""
+    name = msg.param_id
+    return (name.decode(errors="replace") if isinstance(name, bytes) else str(name)).rstrip("\x00")
+
+
 class CustomMode(IntEnum):
     """Board modes, carried in HEARTBEAT.custom_mode (numbers follow ArduPilot Rover's)."""
 

@@ -107,7 +107,7 @@ def _scan_drive(folder: Path, cfg: DatasetConfig, classes: tuple[str, ...]) -> D
     s = len(camera)
     starts = []
     need_aerial = "aerial" in cfg.views
-    by_step = sampled_by_step(lab, folder)
+    by_step = sampled_by_step(lab, label_config(folder))
     for j in range(m - 1, s - h):
         frames = seqs[j - m + 1 : j + 1]
         if by_step and np.any(np.diff(frames) != 1):  # a frame lost inside the history
@@ -139,10 +139,10 @@ def label_config(folder: Path) -> dict:
     return config if isinstance(config, dict) else {}
 
 
-def sampled_by_step(lab, folder: Path | None = None) -> bool:
-    """Sampled per control step, as labels.json says; for labels without it, when consecutive
-    samples are consecutive frames (else by distance)."""
-    said = label_config(folder).get("sample") if folder is not None else None
+def sampled_by_step(lab, config: dict) -> bool:
+    """Sampled per control step, as the labelling's config (label_config) says; for labels
+    without it, when consecutive samples are consecutive frames (else by distance)."""
+    said = config.get("sample")
     if said in ("step", "distance"):
         return said == "step"
     fi = lab["frame_index"]
@@ -158,7 +158,8 @@ def drive_sampling(folder: Path) -> dict | None:
     labelling's spacing); None with fewer than two moving samples. Each step of a model is one
     such step: the on-board stack checks that the vehicle will drive steps of the same length."""
     lab = np.load(folder / LABELS, allow_pickle=False)
-    by = "step" if sampled_by_step(lab, folder) else "distance"
+    config = label_config(folder)
+    by = "step" if sampled_by_step(lab, config) else "distance"
     t_s = lab["time_us"].astype(np.int64) * 1e-6
     speed = lab["speed_mps"].astype(float)
     dt = np.diff(t_s)
@@ -168,7 +169,6 @@ def drive_sampling(folder: Path) -> dict | None:
     if moving.sum() < 2:
         return None
     step_m = float(np.median(0.5 * (speed[:-1] + speed[1:])[moving] * dt[moving]))
-    config = label_config(folder)
     if by == "distance" and config.get("sample") == "distance" and config.get("every_m"):
         step_m = float(config["every_m"])
     return {"by": by, "step_s": float(np.median(dt[moving])), "step_m": step_m}

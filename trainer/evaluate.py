@@ -36,7 +36,7 @@ from firmware_sim.world import CLASS_NAMES, WorldError, load_world
 from onboard.aerial.patch import PatchSpec
 from onboard.estimator.estimator import Estimator
 from onboard.obstacles import StopConfig
-from onboard.pilot import Engage, Pilot, PilotConfig
+from onboard.pilot import Engage, Pilot, PilotConfig, model_speed_mps, speed_fits
 from onboard.plan import PlanResult
 from onboard.plan.config import SAMPLERS
 from onboard.recorder.drivelog import DriveLogWriter
@@ -118,8 +118,8 @@ def check(cfg: EvalConfig) -> dict:
             raise EvalError(f"{e} (the emulator's classes are {', '.join(CLASS_NAMES)}, its control rate {SimConfig.control_rate_hz:g} Hz; "
                             f"the evaluation's horizon is {cfg.horizon})") from e
         info = {"variant": s.info.variant, "class_names": list(s.info.class_names), "horizon": s.info.horizon, "path": cfg.model}
-        speed = model_speed_mps(s.info.step_m)
-        if speed is not None and abs(cfg.cruise_speed_mps - speed) > PilotConfig.speed_tolerance * speed:
+        speed = model_speed_mps(s.info.step_m, 1.0 / SimConfig.control_rate_hz)
+        if speed is not None and not speed_fits(cfg.cruise_speed_mps, speed):
             raise EvalError(f"the model learnt steps of {s.info.step_m:.3g} m, {speed:.2f} m/s at {SimConfig.control_rate_hz:g} Hz; "
                             f"at a cruise speed of {cfg.cruise_speed_mps:g} m/s the vehicle would brake at every step (--cruise-speed)")
         if cfg.map_dir and s.info.variant in ("fusion", "air"):
@@ -156,11 +156,6 @@ def ensure_writable(folder: Path) -> None:
         raise EvalError(f"cannot write to {folder}: {e.strerror or e}") from e
 
 
-def model_speed_mps(step_m: float | None) -> float | None:
-    """The speed at which the emulator's control steps are as long as a model's (None: it does not say)."""
-    return None if step_m is None else step_m * SimConfig.control_rate_hz
-
-
 def _planner(cfg: EvalConfig, threads: int, seed: int):
     if cfg.policy == "random":
         return RandomPolicy(cfg.horizon, seed), (), PatchSpec(), None
@@ -170,7 +165,7 @@ def _planner(cfg: EvalConfig, threads: int, seed: int):
     s = ModelSession(InferConfig(cfg.model, intra_op_threads=threads, warmup_k=cfg.k))
     planner = Planner(s, PlannerConfig(k=cfg.k, sampler=cfg.sampler, seed=seed, class_costs=cfg.class_costs))
     # the patch the model learnt from, and the speed its steps were driven at
-    return planner, s.info.image_inputs, s.info.aerial_patch or PatchSpec(), model_speed_mps(s.info.step_m)
+    return planner, s.info.image_inputs, s.info.aerial_patch or PatchSpec(), model_speed_mps(s.info.step_m, 1.0 / SimConfig.control_rate_hz)
 
 
 PLACES = ("canopy", "grass", "open")  # World.place: which view is blind where the vehicle stands

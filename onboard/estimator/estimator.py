@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 
 from onboard.estimator.ekf import EstimatorParams, PoseEkf
 from onboard.estimator.history import Pose, PoseHistory
+from protocol import ids
 from protocol.geo import Home
 
 
@@ -75,8 +76,7 @@ class Estimator:
         elif t == "HOME_POSITION":
             self.home = Home(msg.latitude * 1e-7, msg.longitude * 1e-7, msg.altitude * 1e-3)
         elif t == "PARAM_VALUE":
-            pid = msg.param_id if isinstance(msg.param_id, str) else msg.param_id.decode(errors="replace")
-            if pid.rstrip("\0") == "MAG_DEC" and math.isfinite(msg.param_value):
+            if ids.param_name(msg) == "MAG_DEC" and math.isfinite(msg.param_value):
                 self.declination_rad = math.radians(msg.param_value)
         elif t == "ESTIMATOR_STATUS":
             if math.isfinite(msg.pos_horiz_accuracy):
