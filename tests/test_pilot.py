@@ -133,3 +133,36 @@ def test_the_pilot_drives_only_at_the_speed_its_models_steps_were_driven(tmp_pat
         ro.step()
     assert reasons[-3:] == ["speed_unknown", "plan", "plan"], reasons[-3:]
     assert any(e.kind == ev.Kind.RECOVERED and "CRUISE_SPEED 2.00 m/s" in e.text for e in pilot.events)
+
+
+def test_a_cruise_speed_past_the_vehicles_top_speed_is_held_and_the_pilot_brakes(tmp_path):
+    """A model of 2 m/s steps on a vehicle whose top speed is 1.5 m/s: CRUISE_SPEED set to 2 m/s
+    would pass the pilot's check while the vehicle drove 1.5 m/s. The board holds it at 1.5 m/s
+    and its PARAM_VALUE says so, with a STATUSTEXT warning: the pilot brakes for the mismatch."""
+    from firmware_sim.simulation import SimConfig
+    from firmware_sim.vehicle import VehicleParams
+    from onboard.estimator.estimator import Estimator
+    from onboard.infer import InferConfig, ModelSession
+    from onboard.pilot import Pilot, PilotConfig
+    from onboard.plan import Planner, PlannerConfig
+    from protocol import ids
+    from protocol.dialect import mavlink
+    from trainer.export import export_onnx
+    from trainer.model import ModelConfig, TerrainModel
+    from trainer.rollout import Rollout
+
+    cfg = ModelConfig(variant="ground", step_m=2.0 / 6)
+    export_onnx(TerrainModel(cfg).eval(), cfg, tmp_path / "m.onnx", parity_ks=(1,))
+    sess = ModelSession(InferConfig(str(tmp_path / "m.onnx"), warmup_k=16))
+    pilot = Pilot(PilotConfig(model_speed_mps=2.0), Estimator(), Planner(sess, PlannerConfig(k=16)), None, None, sess.info.image_inputs)
+    ro = Rollout(SimConfig(world="train", seed=3, lidar=False, vehicle=VehicleParams(cruise_speed_mps=1.5)), pilot)
+    reasons = []
+    on_frame = pilot.on_frame
+    pilot.on_frame = lambda frame: reasons.append(on_frame(frame).reason)
+    pilot.outbox.append(mavlink.MAVLink_param_set_message(ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, b"CRUISE_SPEED", 2.0,
+                                                          mavlink.MAV_PARAM_TYPE_REAL32))
+    speeds = [ro.step().speed_mps for _ in range(60)]
+    assert pilot.board_cruise_mps == 1.5 and reasons[-30:] == ["speed_mismatch"] * 30, (pilot.board_cruise_mps, reasons[-30:])
+    assert max(speeds) < 0.05 and ro.sim.board.params.cruise_speed_mps == 1.5
+    said = [(sev, text) for _, sev, text in ro.sim.board.events if "CRUISE_SPEED" in text]
+    assert said == [(mavlink.MAV_SEVERITY_WARNING, "param CRUISE_SPEED = 2 out of range: held at 1.5")], said

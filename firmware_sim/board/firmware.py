@@ -222,8 +222,14 @@ class Board:
         elif t == "PARAM_SET":
             name = FIELD_BY_ID.get(msg.param_id)
             if name is not None and math.isfinite(msg.param_value):
-                setattr(self.params, name, float(msg.param_value))
-                self._event(mav.MAV_SEVERITY_INFO, f"param {msg.param_id} = {msg.param_value:g}")
+                value = held = float(msg.param_value)
+                if name == "cruise_speed_mps":  # the speed controller cannot pass the motor's top speed: hold what it can drive
+                    held = min(max(value, 0.0), self.vehicle.cruise_speed_mps)
+                setattr(self.params, name, held)
+                if held == value:
+                    self._event(mav.MAV_SEVERITY_INFO, f"param {msg.param_id} = {value:g}")
+                else:  # the PARAM_VALUE that answers says the value held, as the parameter protocol has it
+                    self._event(mav.MAV_SEVERITY_WARNING, f"param {msg.param_id} = {value:g} out of range: held at {held:g}")
                 self.outbox.append(Outgoing(self._param_value(name, list(PARAM_IDS).index(name))))
         elif t == "MISSION_REQUEST_LIST":
             self.outbox.append(Outgoing(mav.MAVLink_mission_count_message(src[0], src[1], 0, msg.mission_type), link))
@@ -459,7 +465,8 @@ class Board:
         if self._proximity_blocked(steer):
             throttle, brake = 0.0, True
         # The speed controller: a throttle command is a fraction of CRUISE_SPEED; the motor's
-        # output a fraction of the vehicle's top speed (the two are equal unless CRUISE_SPEED is set).
+        # output a fraction of the vehicle's top speed (the two are equal unless CRUISE_SPEED is
+        # set, and PARAM_SET holds it at most at the top speed).
         top_mps = self.vehicle.cruise_speed_mps
         throttle = min(1.0, throttle * max(0.0, p.cruise_speed_mps) / top_mps) if top_mps > 0 else 0.0
         self.actuation = Actuation(steer=steer, throttle=throttle, brake=brake)
