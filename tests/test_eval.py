@@ -7,11 +7,13 @@ import json
 import math
 import subprocess
 import time
+from pathlib import Path
 
 import pytest
 from conftest import offroad_cmd, offroad_in_process
 
 from firmware_sim.simulation import SimConfig, Simulation
+from firmware_sim.vehicle import VehicleParams
 from firmware_sim.world import load_world
 from tools.log.summary import episode_return
 from trainer.evaluate import VIEW_HALF_DEG, contact_sides
@@ -46,6 +48,13 @@ def test_random_and_model_episodes_and_their_returns_from_the_logs(tmp_path, mod
             assert ep["place_steps"]["canopy"] == sum(world.under_canopy(n, e) for n, e, _ in ep["track"])
             assert ep["place_steps"]["grass"] == sum(world.in_grass(n, e) and not world.under_canopy(n, e) for n, e, _ in ep["track"])
             again = episode_return(ep["log"], 4)
+            # the drive log names the model as the daemon's do: with its step and steering scale
+            logged = json.loads((Path(ep["log"]) / "meta.json").read_text())["model"]
+            if name == "random":
+                assert logged is None
+            else:
+                assert logged["path"] == str(model.resolve()) and logged["variant"] == "fusion" and "step_m" in logged
+                assert logged["steer_max_rad"] == pytest.approx(VehicleParams().max_steer_rad)
             assert again["return"] == ep["return"] and again["steps_counted"] == ep["steps"], (again, ep["return"], ep["steps"])
     # two processes share the episodes out and give the same ones (each is seeded and in lockstep)
     out = run("eval", "--policy", "random", "--world", "test", "--episodes", "2", "--episode-s", "10", "--workers", "2",

@@ -156,16 +156,30 @@ def ensure_writable(folder: Path) -> None:
         raise EvalError(f"cannot write to {folder}: {e.strerror or e}") from e
 
 
-def _planner(cfg: EvalConfig, threads: int, seed: int):
+@dataclass(frozen=True)
+class Driver:
+    """What an episode drives with: the planner (or the random policy), the images it takes, the
+    aerial patch it learnt from, the speed its steps were driven at, and its description for
+    the drive log (the daemon's: its step and steering scale, which `offroad log plot` draws
+    the planned paths with)."""
+
+    planner: object
+    inputs: tuple = ()
+    patch: PatchSpec = PatchSpec()
+    speed_mps: float | None = None
+    meta: dict | None = None
+
+
+def _driver(cfg: EvalConfig, threads: int, seed: int) -> Driver:
     if cfg.policy == "random":
-        return RandomPolicy(cfg.horizon, seed), (), PatchSpec(), None
+        return Driver(RandomPolicy(cfg.horizon, seed))
     from onboard.infer import InferConfig, ModelSession
     from onboard.plan import Planner, PlannerConfig
 
     s = ModelSession(InferConfig(cfg.model, intra_op_threads=threads, warmup_k=cfg.k))
     planner = Planner(s, PlannerConfig(k=cfg.k, sampler=cfg.sampler, seed=seed, class_costs=cfg.class_costs))
-    # the patch the model learnt from, and the speed its steps were driven at
-    return planner, s.info.image_inputs, s.info.aerial_patch or PatchSpec(), model_speed_mps(s.info.step_m, 1.0 / SimConfig.control_rate_hz)
+    return Driver(planner, s.info.image_inputs, s.info.aerial_patch or PatchSpec(),
+                  model_speed_mps(s.info.step_m, 1.0 / SimConfig.control_rate_hz), s.describe())
 
 
 PLACES = ("canopy", "grass", "open")  # World.place: which view is blind where the vehicle stands
@@ -180,8 +194,7 @@ def place_steps(world, track) -> dict[str, int]:
     return {k: int(counts[k]) for k in PLACES}
 
 
-def run_episode(cfg: EvalConfig, episode: int, planner, inputs, amap, world, patch: PatchSpec = PatchSpec(),
-                model_speed: float | None = None) -> dict:
+def run_episode(cfg: EvalConfig, episode: int, driver: Driver, amap, world) -> dict:
     seed = cfg.seed * 100_000 + episode
     board = BoardParams()
     if not cfg.proximity_stop:
@@ -191,12 +204,13 @@ def run_episode(cfg: EvalConfig, episode: int, planner, inputs, amap, world, pat
     rec = None
     if cfg.logs_dir:
         rec = DriveLogWriter(Path(cfg.logs_dir) / f"ep{episode:04d}", {"source": "sim", "world": cfg.world, "seed": seed, "episode": episode,
-                                                                         "policy": cfg.policy, "model": cfg.model, "aerial_map": cfg.map_dir,
-                                                                         "aerial_patch": patch.to_meta()})
+                                                                         "policy": cfg.policy, "model": driver.meta, "aerial_map": cfg.map_dir,
+                                                                         "aerial_patch": driver.patch.to_meta()})
     stop = StopConfig() if cfg.proximity_stop else StopConfig(stop_distance_m=-1.0)
-    pilot = Pilot(PilotConfig(stop=stop, patch=patch, model_speed_mps=model_speed), Estimator(), planner, amap, rec, inputs)
-    if hasattr(planner, "reset"):
-        planner.reset(seed)
+    pilot = Pilot(PilotConfig(stop=stop, patch=driver.patch, model_speed_mps=driver.speed_mps), Estimator(), driver.planner, amap, rec,
+                  driver.inputs)
+    if hasattr(driver.planner, "reset"):
+        driver.planner.reset(seed)
     ro = Rollout(sim_cfg, pilot, rec, world=world)
     c = len(CLASS_NAMES)
     max_steps = int(round(cfg.episode_s * sim_cfg.control_rate_hz))
@@ -262,11 +276,11 @@ def run_part(cfg: EvalConfig, episodes: list[int], threads: int, done=lambda n: 
     """Some of an evaluation's episodes, in this process, on `threads` ONNX Runtime threads;
     `done` (a queue's put, or a progress bar's update) after each."""
     world = load_world(cfg.world)
-    planner, inputs, patch, speed = _planner(cfg, threads, cfg.seed)
+    driver = _driver(cfg, threads, cfg.seed)
     amap = _load_map(cfg)
     out = []
     for ep in episodes:
-        out.append(run_episode(cfg, ep, planner, inputs, amap, world, patch, speed))
+        out.append(run_episode(cfg, ep, driver, amap, world))
         done(1)
     return out
 
