@@ -2,6 +2,7 @@
 run, kill -9 then automatic resume (a real subprocess), the window format, and
 DistributedDataParallel under a real torchrun (gloo on CPU)."""
 
+import dataclasses
 import json
 import os
 import re
@@ -215,6 +216,22 @@ def test_resume_gives_the_uninterrupted_result(tmp_path):
     torch.save(ck, ck_path)
     resumed_old = train(small(old, max_steps=12, checkpoint_every=5, dropout=0.3), tr, va, info)
     assert same_weights(full.state_dict(), resumed_old.state_dict())
+    # a checkpoint from before the steps' length was recorded (no sampling, step_m nor period)
+    # resumes and takes the run's, here of a dataset sampled every 0.35 m; its weights are those
+    # of the same steps (the step's length says what the data was, not how the model computes)
+    field = dataclasses.replace(info, sampling={"by": "distance", "step_s": 0.2, "step_m": 0.35})
+    pre = tmp_path / "pre-sampling"
+    train(small(pre, max_steps=5, checkpoint_every=5, dropout=0.3), tr, va, field)
+    ck_path = checkpoint_paths(pre)[-1]
+    ck = load_checkpoint(ck_path)
+    assert ck["model_config"]["sampling"] == "distance" and ck["model_config"]["step_m"] == 0.35
+    for key in ("sampling", "step_m", "control_period_s"):
+        del ck["model_config"][key]
+    torch.save(ck, ck_path)
+    resumed_pre = train(small(pre, max_steps=12, checkpoint_every=5, dropout=0.3), tr, va, field)
+    assert same_weights(full.state_dict(), resumed_pre.state_dict())
+    after = load_checkpoint(checkpoint_paths(pre)[-1])["model_config"]
+    assert (after["sampling"], after["step_m"], after["control_period_s"]) == ("distance", 0.35, 0.2)
     # a mismatched run directory is refused
     with pytest.raises(ValueError, match="model config"):
         train(small(part, max_steps=13, hidden_size=16), tr, va, info)
