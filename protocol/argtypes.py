@@ -51,5 +51,16 @@ def check_output_file(path: str, flag: str) -> None:
         p.parent.mkdir(parents=True, exist_ok=True)
     except OSError as e:
         raise ValueError(f"{flag} {path}: cannot make its folder ({e.strerror or e})") from None
-    if not os.access(p.parent, os.W_OK) or (p.exists() and not os.access(p, os.W_OK)):
-        raise ValueError(f"{flag} {path}: not writable")
+    if p.exists() and not p.is_file():  # /dev/null and the like: opening a pipe to try it could block
+        if not os.access(p, os.W_OK):
+            raise ValueError(f"{flag} {path}: not writable")
+        return
+    # Tried, not asked of os.access: root passes os.access on a read-only mount or in /proc.
+    try:
+        if p.exists():
+            open(p, "ab").close()  # appends nothing: the file is left as it was
+        else:
+            open(p, "xb").close()
+            p.unlink()
+    except OSError as e:
+        raise ValueError(f"{flag} {path}: not writable ({e.strerror or e})") from None

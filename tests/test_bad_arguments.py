@@ -74,3 +74,18 @@ def test_turn_accuracy_of_a_run_without_models(tmp_path, capsys):
     (tmp_path / "run" / "runs").mkdir(parents=True)
     with pytest.raises(FileNotFoundError, match="no trained model"):
         turn_accuracy(tmp_path / "run", [0.0, 45.0, 180.0])
+
+
+def test_an_output_file_is_tried_not_asked_of_its_permissions(tmp_path):
+    """Root passes os.access anywhere: a file in /proc is refused because writing it was tried; a
+    file that is there keeps its bytes, and one that was not is not left behind."""
+    from protocol.argtypes import check_output_file
+
+    with pytest.raises(ValueError, match="--json /proc/version: not writable"):
+        check_output_file("/proc/version", "--json")
+    kept = tmp_path / "kept.json"
+    kept.write_text("{}")
+    check_output_file(str(kept), "--json")
+    check_output_file(str(tmp_path / "new" / "out.json"), "--json")
+    check_output_file("/dev/null", "--json")
+    assert kept.read_text() == "{}" and list((tmp_path / "new").iterdir()) == []
