@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import math
 import os
+import tempfile
 from pathlib import Path
 
 
@@ -55,12 +56,13 @@ def check_output_file(path: str, flag: str) -> None:
         if not os.access(p, os.W_OK):
             raise ValueError(f"{flag} {path}: not writable")
         return
-    # Tried, not asked of os.access: root passes os.access on a read-only mount or in /proc.
+    # Tried, not asked of os.access: root passes os.access on a read-only mount or in /proc. The
+    # folder too, where the file is: writers that replace a file make their new one beside it.
     try:
+        fd, probe = tempfile.mkstemp(dir=p.parent, prefix=".offroad-write-test-")
+        os.close(fd)
+        os.unlink(probe)
         if p.exists():
             open(p, "ab").close()  # appends nothing: the file is left as it was
-        else:
-            open(p, "xb").close()
-            p.unlink()
     except OSError as e:
         raise ValueError(f"{flag} {path}: not writable ({e.strerror or e})") from None

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import subprocess
 import time
 from pathlib import Path
@@ -53,7 +54,7 @@ def test_random_and_model_episodes_and_their_returns_from_the_logs(tmp_path, mod
             if name == "random":
                 assert logged is None
             else:
-                assert logged["path"] == str(model.resolve()) and logged["variant"] == "fusion" and "step_m" in logged
+                assert logged["path"] == os.path.abspath(model) and logged["variant"] == "fusion" and "step_m" in logged
                 assert logged["steer_max_rad"] == pytest.approx(VehicleParams().max_steer_rad)
             assert again["return"] == ep["return"] and again["steps_counted"] == ep["steps"], (again, ep["return"], ep["steps"])
     # two processes share the episodes out and give the same ones (each is seeded and in lockstep)

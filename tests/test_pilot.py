@@ -4,6 +4,7 @@ in the ground stack, one for one, even after a frame without a pose."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 
 def test_the_aerial_stack_is_cut_at_the_ground_stacks_frames(model_and_map):
@@ -136,9 +137,10 @@ def test_the_pilot_drives_only_at_the_speed_its_models_steps_were_driven(tmp_pat
 
 
 def test_a_cruise_speed_past_the_vehicles_top_speed_is_held_and_the_pilot_brakes(tmp_path):
-    """A model of 2 m/s steps on a vehicle whose top speed is 1.5 m/s: CRUISE_SPEED set to 2 m/s
-    would pass the pilot's check while the vehicle drove 1.5 m/s. The board holds it at 1.5 m/s
-    and its PARAM_VALUE says so, with a STATUSTEXT warning: the pilot brakes for the mismatch."""
+    """A model of 2 m/s steps on a vehicle whose top speed is 1.1 m/s: CRUISE_SPEED set to 2 m/s
+    would pass the pilot's check while the vehicle drove 1.1 m/s. The board holds it at 1.1 m/s
+    and its PARAM_VALUE says so, with a STATUSTEXT warning: the pilot brakes for the mismatch.
+    The top speed itself as a float32 (1.1000000238) is taken without a warning."""
     from firmware_sim.simulation import SimConfig
     from firmware_sim.vehicle import VehicleParams
     from onboard.estimator.estimator import Estimator
@@ -155,14 +157,19 @@ def test_a_cruise_speed_past_the_vehicles_top_speed_is_held_and_the_pilot_brakes
     export_onnx(TerrainModel(cfg).eval(), cfg, tmp_path / "m.onnx", parity_ks=(1,))
     sess = ModelSession(InferConfig(str(tmp_path / "m.onnx"), warmup_k=16))
     pilot = Pilot(PilotConfig(model_speed_mps=2.0), Estimator(), Planner(sess, PlannerConfig(k=16)), None, None, sess.info.image_inputs)
-    ro = Rollout(SimConfig(world="train", seed=3, lidar=False, vehicle=VehicleParams(cruise_speed_mps=1.5)), pilot)
+    ro = Rollout(SimConfig(world="train", seed=3, lidar=False, vehicle=VehicleParams(cruise_speed_mps=1.1)), pilot)
     reasons = []
     on_frame = pilot.on_frame
     pilot.on_frame = lambda frame: reasons.append(on_frame(frame).reason)
     pilot.outbox.append(mavlink.MAVLink_param_set_message(ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, b"CRUISE_SPEED", 2.0,
                                                           mavlink.MAV_PARAM_TYPE_REAL32))
     speeds = [ro.step().speed_mps for _ in range(60)]
-    assert pilot.board_cruise_mps == 1.5 and reasons[-30:] == ["speed_mismatch"] * 30, (pilot.board_cruise_mps, reasons[-30:])
-    assert max(speeds) < 0.05 and ro.sim.board.params.cruise_speed_mps == 1.5
+    assert pilot.board_cruise_mps == pytest.approx(1.1) and reasons[-30:] == ["speed_mismatch"] * 30, (pilot.board_cruise_mps, reasons[-30:])
+    assert max(speeds) < 0.05 and ro.sim.board.params.cruise_speed_mps == 1.1
+    pilot.outbox.append(mavlink.MAVLink_param_set_message(ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, b"CRUISE_SPEED", 1.1,
+                                                          mavlink.MAV_PARAM_TYPE_REAL32))
+    for _ in range(6):
+        ro.step()
     said = [(sev, text) for _, sev, text in ro.sim.board.events if "CRUISE_SPEED" in text]
-    assert said == [(mavlink.MAV_SEVERITY_WARNING, "param CRUISE_SPEED = 2 out of range: held at 1.5")], said
+    assert said == [(mavlink.MAV_SEVERITY_WARNING, "param CRUISE_SPEED = 2 out of range: held at 1.1"),
+                    (mavlink.MAV_SEVERITY_INFO, "param CRUISE_SPEED = 1.1")], said

@@ -322,9 +322,9 @@ def test_demo_end_to_end(tmp_path):
     summary = json.loads((out / "summary.json").read_text())
     assert set(summary["returns"]) == {"fusion", "random"} and summary["max_return_per_episode"] == 3 * 36
     assert len(summary["validation_accuracy"]["per_step"]) == 12
-    for png in ("trajectories.png", "terrain_shares.png"):
+    for png in ("trajectories.png", "terrain_shares.png", "planned_paths.png"):  # the last drawn with the model's step
         assert (out / png).read_bytes()[:4] == b"\x89PNG", png
-    assert "| fusion |" in (out / "report.md").read_text()
+    assert "no planned-path figure" not in r.stdout and "| fusion |" in (out / "report.md").read_text()
     ep = json.loads((out / "eval" / "fusion.json").read_text())["episodes"][0]
     assert episode_return(ep["log"], 4)["return"] == ep["return"]
 

@@ -190,7 +190,7 @@ def test_mirror_trains_other_weights_and_is_recorded(tmp_path):
         train(small(tmp_path / "bad", mirror=1.5), tr, va, info)
 
 
-def test_resume_gives_the_uninterrupted_result(tmp_path):
+def test_resume_gives_the_uninterrupted_result(tmp_path, capsys):
     """Across an epoch boundary (9 batches per epoch here) and with dropout (RNG state restored)."""
     tr, va, info = open_synthetic(48)
     full = train(small(tmp_path / "full", max_steps=12, checkpoint_every=5, dropout=0.3), tr, va, info)
@@ -228,7 +228,9 @@ def test_resume_gives_the_uninterrupted_result(tmp_path):
     for key in ("sampling", "step_m", "control_period_s"):
         del ck["model_config"][key]
     torch.save(ck, ck_path)
+    capsys.readouterr()
     resumed_pre = train(small(pre, max_steps=12, checkpoint_every=5, dropout=0.3), tr, va, field)
+    assert f"resumed from {ck_path} at step 5" in capsys.readouterr().err
     assert same_weights(full.state_dict(), resumed_pre.state_dict())
     after = load_checkpoint(checkpoint_paths(pre)[-1])["model_config"]
     assert (after["sampling"], after["step_m"], after["control_period_s"]) == ("distance", 0.35, 0.2)

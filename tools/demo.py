@@ -137,12 +137,12 @@ def _run(args, out: Path) -> int:
     plot_shares(results, out / "terrain_shares.png", "terrain traversed on policy, test world")
     plan_plot = None
     try:
-        from tools.log.plots import plot_plans
+        from tools.log.plots import path_model, plot_plans
         from tools.log.summary import read_drive
 
-        first = sorted((out / "eval" / "fusion-episodes").glob("ep*"))[0]
+        first = read_drive(sorted((out / "eval" / "fusion-episodes").glob("ep*"))[0])
         plan_plot = out / "planned_paths.png"
-        plot_plans(read_drive(first), plan_plot, steps=4)
+        plot_plans(first, plan_plot, steps=4, model=path_model(first.meta))
     except Exception as e:  # the report stands without this figure
         say(f"   (no planned-path figure: {e})")
         plan_plot = None

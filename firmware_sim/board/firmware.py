@@ -223,8 +223,11 @@ class Board:
             name = FIELD_BY_ID.get(msg.param_id)
             if name is not None and math.isfinite(msg.param_value):
                 value = held = float(msg.param_value)
-                if name == "cruise_speed_mps":  # the speed controller cannot pass the motor's top speed: hold what it can drive
-                    held = min(max(value, 0.0), self.vehicle.cruise_speed_mps)
+                top = self.vehicle.cruise_speed_mps
+                # the speed controller cannot pass the motor's top speed: hold what it can drive (a
+                # float32 of the top speed itself, as a station writes back what it read, is no more)
+                if name == "cruise_speed_mps" and (value < 0.0 or value > top * (1 + 1e-6)):
+                    held = min(max(value, 0.0), top)
                 setattr(self.params, name, held)
                 if held == value:
                     self._event(mav.MAV_SEVERITY_INFO, f"param {msg.param_id} = {value:g}")
