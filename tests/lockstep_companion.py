@@ -14,9 +14,11 @@ from pymavlink import mavutil  # noqa: E402
 url, steps = sys.argv[1], int(sys.argv[2])
 m = mavutil.mavlink_connection(url, source_system=1, source_component=191, dialect="common")
 mav = mavutil.mavlink
-# Announce ourselves until the board answers. The board is listening (the test starts us once
-# its links are open), so one heartbeat does; a second one, sent by a short retry on a loaded
-# machine, would reach the log and shift every later sequence number of this run.
+# Announce ourselves until the board answers (it sends nothing before). The board is listening
+# (the test starts us once its links are open), so the first heartbeat does; a second one, sent
+# by a short retry on a loaded machine, would reach the log and shift every later sequence
+# number of this run.
+m.mav.heartbeat_send(mav.MAV_TYPE_ONBOARD_CONTROLLER, mav.MAV_AUTOPILOT_INVALID, 0, 0, 0)
 while m.recv_match(blocking=True, timeout=5.0) is None:
     m.mav.heartbeat_send(mav.MAV_TYPE_ONBOARD_CONTROLLER, mav.MAV_AUTOPILOT_INVALID, 0, 0, 0)
 answered = 0

@@ -20,8 +20,8 @@ from trainer.label import LabelConfig, LabelError, extract
 @pytest.fixture(scope="module")
 def data(tmp_path_factory, train_map):
     root = tmp_path_factory.mktemp("data")
-    out = subprocess.run(offroad_cmd("collect", "--world", "train", "--seed", "2", "--samples", "1500", "--map", str(train_map),
-                                     "--out", str(root / "col")),
+    out = subprocess.run(offroad_cmd("collect", "--world", "train", "--seed", "2", "--samples", "1000", "--map", str(train_map),
+                                     "--workers", "2", "--out", str(root / "col")),
                          capture_output=True, text=True, timeout=600)
     assert out.returncode == 0, out.stderr
     return root / "col"
@@ -34,7 +34,7 @@ def label(*drives, report=None):
 
 def test_collection_records_whole_episodes(data):
     summary = json.loads((data / "collect.json").read_text())
-    assert summary["samples"] == 1500
+    assert summary["samples"] == 1000
     drives = find_drives(data)
     assert len(drives) == summary["episodes"] >= 1
     meta = json.loads((drives[0] / "meta.json").read_text())

@@ -101,7 +101,8 @@ def drives(tmp_path_factory, train_map):
 
     root = tmp_path_factory.mktemp("log_tools")
     col = root / "collect"
-    assert collect.main(["--world", "train", "--seed", "1", "--samples", "600", "--map", str(train_map), "--out", str(col)]) == 0
+    assert collect.main(["--world", "train", "--seed", "1", "--samples", "600", "--map", str(train_map), "--workers", "2",
+                         "--out", str(col)]) == 0
     assert label.main([str(col / "drives")]) == 0
     explore = sorted(p for p in (col / "drives").iterdir() if (p / "meta.json").exists())
     torch.manual_seed(0)

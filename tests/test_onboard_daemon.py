@@ -220,7 +220,9 @@ def test_bad_models_are_refused_before_anything_starts(tmp_path, model_and_map, 
 
 
 def lockstep_case(tmp_path, model, amap, seconds, *sim_extra):
-    return lockstep_pair(tmp_path, model, amap, seconds, 128, sim_extra), the_drive(tmp_path)
+    # --duration for the daemon too: without it, it ends its lockstep run 3 s after the emulator
+    # (no telemetry for DaemonConfig.board_lost_s)
+    return lockstep_pair(tmp_path, model, amap, seconds, 128, sim_extra, ("--duration", str(seconds))), the_drive(tmp_path)
 
 
 def test_gps_lost_brakes_with_a_typed_event(tmp_path, model_and_map):

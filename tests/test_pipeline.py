@@ -158,40 +158,39 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     for f in (out / "eval").glob("*.json"):
         for ep in json.loads(f.read_text())["episodes"]:
             assert episode_return(ep["log"], 4)["return"] == ep["return"], (f, ep["episode"])
-    # a rerun does only what the state file lacks; episodes are seeded and in lockstep, so an
-    # evaluation done again drives the same episodes
+    # A rerun does only what the state file lacks. Here one of two trainings at once fails (its run
+    # folder holds another variant's newer checkpoint), beside two evaluations done again: the
+    # other training's mark is kept, the error names the one that failed, the evaluations drive
+    # the same episodes as before (each is seeded and in lockstep, whichever worker drives it),
+    # and a second rerun resumes the failed training from its last checkpoint of its own, on the
+    # threads it started on, to the weights it had.
     was = {n: json.loads((out / "eval" / f"{n}.json").read_text())["episodes"] for n in ("ground-test", "random-test")}
     state = json.loads((out / "state.json").read_text())
-    del state["done"]["eval-ground-test"], state["done"]["eval-random-test"], state["done"]["report"]
-    (out / "state.json").write_text(json.dumps(state))
-    r = run("reproduce", "--out", str(out), "--profile", "smoke", *weighted)
-    assert r.returncode == 0, r.stderr[-3000:]
-    assert "[reproduce] train-fusion: done already" in r.stdout and "[reproduce] eval-random-test ..." in r.stdout
-    assert "[reproduce] eval-fusion-test: done already" in r.stdout and "[reproduce] eval-ground-test ..." in r.stdout
-    assert (out / "report.md").exists()
-    for n, episodes in was.items():
-        now = json.loads((out / "eval" / f"{n}.json").read_text())["episodes"]
-        assert [(e["return"], e["track"]) for e in episodes] == [(e["return"], e["track"]) for e in now], n
-    # one of two trainings at once fails (its run folder holds another variant's newer checkpoint):
-    # the other's mark is kept, the error names the one that failed, and a rerun resumes it from
-    # its last checkpoint of its own, on the threads it started on, to the weights it had
-    state = json.loads((out / "state.json").read_text())
-    del state["done"]["train-ground"], state["done"]["train-air"]
+    for name in ("train-ground", "train-air", "eval-ground-test", "eval-random-test", "report"):
+        del state["done"][name]
     (out / "state.json").write_text(json.dumps(state))
     ground = out / "runs" / "ground" / "checkpoints"
     finished = torch.load(ground / "step_00000020.pt", weights_only=False)["model"]
     (ground / "step_00000020.pt").unlink()
     shutil.copy(sorted((out / "runs" / "air" / "checkpoints").glob("step_*.pt"))[-1], ground / "step_99999999.pt")
     same = dict(class_weights="1,1,1,2", mirror=0.5, torch_threads=threads)
+    capfd.readouterr()
     with pytest.raises(RuntimeError, match=r"training ground \(exit 2\) failed; rerun to resume it"):
         reproduce(out, "smoke", train_jobs=2, **same)
+    said = capfd.readouterr().out
+    assert "[reproduce] train-fusion: done already" in said and "[reproduce] eval-fusion-test: done already" in said
+    assert "[reproduce] eval-random-test ..." in said and "[reproduce] eval-ground-test ..." in said
     done = json.loads((out / "state.json").read_text())["done"]
     assert "train-ground" not in done and done["train-air"]["jobs"] == 2 and done["train-fusion"] == marks["train-fusion"]
+    assert "eval-ground-test" in done and "eval-random-test" in done
+    for n, episodes in was.items():
+        now = json.loads((out / "eval" / f"{n}.json").read_text())["episodes"]
+        assert [(e["return"], e["track"]) for e in episodes] == [(e["return"], e["track"]) for e in now], n
     (ground / "step_99999999.pt").unlink()
-    capfd.readouterr()
     reproduce(out, "smoke", train_jobs=2, **same)
     assert f"resumed from {ground / 'step_00000010.pt'} at step 10" in capfd.readouterr().err
-    assert json.loads((out / "state.json").read_text())["done"]["train-ground"]["jobs"] == 1
+    done = json.loads((out / "state.json").read_text())["done"]
+    assert done["train-ground"]["jobs"] == 1 and "report" in done  # the report written again, once all is done
     resumed = torch.load(ground / "step_00000020.pt", weights_only=False)["model"]
     assert all(torch.equal(finished[k], resumed[k]) for k in finished)
     # and a folder that holds another profile's run is refused before any work: once through the

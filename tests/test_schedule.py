@@ -1,5 +1,6 @@
 """The task runner under `offroad reproduce` (trainer/schedule.py): real spawned processes,
-short sleeps standing in for trainings and evaluations, and the times each task ran."""
+short sleeps standing in for trainings and evaluations, and the times and processes each task
+ran in."""
 
 from __future__ import annotations
 
@@ -38,6 +39,12 @@ def fail(row: int) -> dict:
     raise ValueError("no such model")
 
 
+def fail_saying_pid(row: int, path: str) -> dict:
+    with open(path, "w") as f:
+        f.write(str(os.getpid()))
+    raise ValueError("no such model")
+
+
 def leave(row: int) -> dict:
     raise SystemExit(2)  # argparse's way out
 
@@ -68,7 +75,18 @@ def test_a_task_starts_when_what_it_needs_is_done_on_the_core_left_free(tmp_path
                     cores=2)
     assert failed == {} and r["long"]["saw_it"], r
     assert r["evaluate"]["row"] != r["long"]["row"]
-    assert len({x["pid"] for x in r.values()}) == 3  # a process of its own per task
+    assert r["evaluate"]["pid"] == r["short"]["pid"] != r["long"]["pid"]  # the worker "short" left idle, taken again
+
+
+def test_a_worker_is_taken_again_unless_its_task_was_fresh_or_failed(tmp_path):
+    said = tmp_path / "pid"
+    failed, r = run([Task("a", nap, (0.0,)), Task("b", nap, (0.0,), needs=("a",)), Task("train", nap, (0.0,), needs=("b",), fresh=True),
+                     Task("c", nap, (0.0,), needs=("train",)), Task("bad", fail_saying_pid, (str(said),), needs=("c",)),
+                     Task("d", nap, (0.0,), needs=("c",))], cores=1)
+    assert failed == {"bad": "ValueError: no such model"}
+    assert r["a"]["pid"] == r["b"]["pid"] == r["c"]["pid"]  # one worker, its imports done once
+    assert r["train"]["pid"] != r["a"]["pid"]  # a process of its own, ended with it: not taken by c
+    assert int(said.read_text()) == r["a"]["pid"] != r["d"]["pid"]  # the worker a task failed in is not taken again
 
 
 def test_group_limit_and_strict_priority():

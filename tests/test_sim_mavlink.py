@@ -79,12 +79,13 @@ def turned(msgs) -> float:
 
 
 def test_telemetry_rates_rover_type_and_rtk_fixed(sim):
-    proc, url = sim("--speedup", str(SPEEDUP))
+    speedup = 2 * SPEEDUP  # no commands to keep fresh: the rates are measured on 20 s of the board's time in 5 s
+    proc, url = sim("--speedup", str(speedup))
     c = Client(url, sysid=255, compid=190, mav_type=6)  # a ground station
     c.heartbeat()
     c.wait_ready()
-    c.pump(4.0)  # let the GPS converge to RTK fixed
-    msgs = c.pump(10.0)
+    c.pump(8.0 / speedup)  # let the GPS converge to RTK fixed
+    msgs = c.pump(20.0 / speedup)
     c.close()
     by = {}
     for m in msgs:
@@ -93,7 +94,7 @@ def test_telemetry_rates_rover_type_and_rtk_fixed(sim):
              "LOCAL_POSITION_NED": lambda m: m.time_boot_ms / 1e3, "GLOBAL_POSITION_INT": lambda m: m.time_boot_ms / 1e3,
              "GPS_RAW_INT": lambda m: m.time_usec / 1e6, "RC_CHANNELS": lambda m: m.time_boot_ms / 1e3,
              "ESTIMATOR_STATUS": lambda m: m.time_usec / 1e6,
-             "HEARTBEAT": lambda m: m._arrival * SPEEDUP, "SYS_STATUS": lambda m: m._arrival * SPEEDUP}
+             "HEARTBEAT": lambda m: m._arrival * speedup, "SYS_STATUS": lambda m: m._arrival * speedup}
     expected = {"HIGHRES_IMU": 60, "ATTITUDE": 30, "LOCAL_POSITION_NED": 30, "GLOBAL_POSITION_INT": 30, "GPS_RAW_INT": 10,
                 "RC_CHANNELS": 5, "ESTIMATOR_STATUS": 5, "HEARTBEAT": 1, "SYS_STATUS": 1}
     rates = {}

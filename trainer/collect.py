@@ -18,6 +18,7 @@ OUT/map unless --map gives one.
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import multiprocessing as mp
 import os
@@ -33,7 +34,7 @@ from firmware_sim.explore import ExploreParams
 from firmware_sim.simulation import SimConfig
 from firmware_sim.vehicle import VehicleParams
 from firmware_sim.world import WorldError, load_world
-from onboard.aerial import AerialMapError, load_map
+from onboard.aerial import AerialMap, AerialMapError, load_map
 from onboard.aerial.patch import PATCHES, PatchSpec, patch_spec
 from onboard.estimator.estimator import Estimator
 from onboard.pilot import Pilot, PilotConfig
@@ -100,13 +101,30 @@ def ensure_map(world_name: str, folder: Path) -> Path:
     return folder
 
 
+def map_of(map_dir: str | Path) -> AerialMap:
+    """load_map, kept for the next check or evaluation of the same map in this process (a
+    reproduce worker runs several, and the image takes half a second to decode). It is keyed by
+    its files' names, sizes and times, so a map written again is read again; its image is
+    read-only, as every user shares it."""
+    p = Path(map_dir).resolve()
+    files = tuple((f.name, f.stat().st_size, f.stat().st_mtime_ns) for f in sorted(p.iterdir()) if f.is_file()) if p.is_dir() else ()
+    return _map_of(str(p), files)
+
+
+@functools.lru_cache(maxsize=2)  # both worlds' maps: a worker evaluates in train and in test
+def _map_of(path: str, files: tuple) -> AerialMap:
+    amap = load_map(path)
+    amap.image.flags.writeable = False
+    return amap
+
+
 def check_map_reach(map_dir: str | Path, world_name: str, patch: PatchSpec) -> None:
     """A map given by hand must hold data up to `patch.reach_m` beyond the world's fence, all round:
     the vehicle brakes (aerial_off_map) wherever its patch runs off the map, so a short map would
     bias an evaluation and cost collection its windows near the fence. Raises AerialMapError
     naming a point it lacks."""
     world = load_world(world_name)
-    amap = load_map(map_dir).in_frame(world.home)
+    amap = map_of(map_dir).in_frame(world.home)
     r = patch.reach_m
     n, e = np.meshgrid(np.arange(world.north_min_m - r, world.north_max_m + r + 1e-9, 1.0),
                        np.arange(world.east_min_m - r, world.east_max_m + r + 1e-9, 1.0), indexing="ij")

@@ -260,9 +260,9 @@ def run_episode(cfg: EvalConfig, episode: int, driver: Driver, amap, world) -> d
 def _load_map(cfg: EvalConfig):
     if cfg.policy == "random" or not cfg.map_dir:
         return None
-    from onboard.aerial import load_map
+    from trainer.collect import map_of
 
-    return load_map(cfg.map_dir)
+    return map_of(cfg.map_dir)
 
 
 def episode_parts(episodes: int, parts: int) -> list[list[int]]:

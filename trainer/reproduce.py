@@ -445,7 +445,8 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     # exports, then the evaluations, each in parts of its episodes on one ONNX Runtime thread
     # (an episode is seeded by its number and runs in lockstep: the part that drives it changes
     # nothing of it, so the returns are those of an evaluation run on its own).
-    tasks = [Task(f"train-{v}", _train_task, (train_args(out, v, prof, seed, device, threads),), cores=train_cores, group="train")
+    tasks = [Task(f"train-{v}", _train_task, (train_args(out, v, prof, seed, device, threads),), cores=train_cores, group="train",
+                  fresh=True)
              for v in todo]
     for v in VARIANTS:
         if st.done(f"export-{v}"):

@@ -2,11 +2,14 @@
 the process's share and starts once the tasks it needs are done, so an evaluation runs beside
 the training still going instead of after it, and no core idles while there is work ready.
 
-Each task runs in a spawned process of its own (torch's thread pools do not survive a fork; a
-training's memory goes with its process), highest priority first (the order given); a task that
-does not fit the free cores holds back those after it, so a training is not kept waiting behind
-a queue of short tasks. A process that dies (the OOM killer) fails its own task only. The main
-process keeps the books: `on_start` and `on_done` run there, in the order things happen.
+Tasks run in spawned worker processes (torch's thread pools do not survive a fork), highest
+priority first (the order given); a task that does not fit the free cores holds back those after
+it, so a training is not kept waiting behind a queue of short tasks. A task marked `fresh` (a
+training: its memory and thread pools go with its process) gets a process of its own; the others
+take a worker that an earlier task left idle, which has its imports, and its caches of worlds
+and maps, done already (2 to 3 s a task). A process that dies (the OOM killer) fails the task it
+ran only, and is not used again. The main process keeps the books: `on_start` and `on_done` run
+there, in the order things happen.
 """
 
 from __future__ import annotations
@@ -29,6 +32,7 @@ class Task:
     cores: int = 1  # of the share it takes while it runs (a task wider than the share takes all of it)
     needs: tuple[str, ...] = ()  # tasks that must have succeeded first; a name not in the run was done before it
     group: str | None = None  # at most limits[group] of a group run at once
+    fresh: bool = False  # run in a process of its own, ended with the task (not a worker another task left)
 
     def __post_init__(self) -> None:
         if self.cores < 1:
@@ -51,6 +55,7 @@ def run_tasks(tasks: list[Task], cores: int, limits: dict[str, int] | None = Non
     ok: set[str] = set()
     failed: dict[str, str] = {}
     running: dict[Future, tuple[Task, int, ProcessPoolExecutor]] = {}
+    idle: list[ProcessPoolExecutor] = []  # workers whose last task was not fresh, free for the next
     spawn = multiprocessing.get_context("spawn")
     try:
         while pending or running:
@@ -70,9 +75,12 @@ def run_tasks(tasks: list[Task], cores: int, limits: dict[str, int] | None = Non
                 if min(t.cores, cores) > free:
                     break  # strict priority: nothing after it starts first
                 row = min(set(range(len(running) + 1)) - {r for _, r, _ in running.values()})
-                # one executor per task: a worker that dies breaks its own pool only; the
+                # one worker per executor: a worker that dies breaks its own pool only; the
                 # initializer ends the worker with this process (kill -9 of the run)
-                ex = ProcessPoolExecutor(max_workers=1, mp_context=spawn, initializer=stop_with_parent)
+                if idle and not t.fresh:
+                    ex = idle.pop()
+                else:
+                    ex = ProcessPoolExecutor(max_workers=1, mp_context=spawn, initializer=stop_with_parent)
                 running[ex.submit(t.fn, row, *t.args)] = (t, row, ex)
                 pending.remove(t)
                 free -= min(t.cores, cores)
@@ -84,14 +92,17 @@ def run_tasks(tasks: list[Task], cores: int, limits: dict[str, int] | None = Non
             finished, _ = wait(running, return_when=FIRST_COMPLETED)
             for fut in finished:
                 t, _, ex = running.pop(fut)
-                ex.shutdown(wait=True)  # its worker is idle or gone: reaped now
                 try:
                     res = fut.result()
                 except BrokenProcessPool:
                     failed[t.name] = "its process died (killed, or out of memory)"
-                    continue
                 except BaseException as e:  # the task's own error as it raised it, SystemExit included
                     failed[t.name] = f"{type(e).__name__}: {e}"
+                if t.name not in failed and not t.fresh and len(idle) < cores:
+                    idle.append(ex)  # for the next task that is not fresh
+                else:
+                    ex.shutdown(wait=True)  # reaped now; a worker a task failed in is not trusted with another
+                if t.name in failed:
                     continue
                 try:
                     why = on_done(t, res) if on_done else None
@@ -104,4 +115,6 @@ def run_tasks(tasks: list[Task], cores: int, limits: dict[str, int] | None = Non
     finally:
         for _, _, ex in running.values():  # interrupted (Ctrl-C): the workers got the signal too
             ex.shutdown(wait=False, cancel_futures=True)
+        for ex in idle:
+            ex.shutdown(wait=True)
     return failed
