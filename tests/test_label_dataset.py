@@ -3,9 +3,12 @@ points 1 and 7, on a small collection)."""
 
 from __future__ import annotations
 
+import contextlib
+import io
 import json
 import shutil
 import subprocess
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -27,9 +30,18 @@ def data(tmp_path_factory, train_map):
     return root / "col"
 
 
-def label(*drives, report=None):
+def label(*drives, report=None, process=False):
+    """`offroad label` on the drives: through the command's own main() in this process (its
+    output captured), or, with process=True, as the installed command in a process of its own."""
     args = ["label", *map(str, drives)] + (["--report", str(report)] if report else [])
-    return subprocess.run(offroad_cmd(*args), capture_output=True, text=True, timeout=600)
+    if process:
+        return subprocess.run(offroad_cmd(*args), capture_output=True, text=True, timeout=600)
+    from tools.cli import main
+
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        code = main(args)
+    return SimpleNamespace(returncode=code, stdout=out.getvalue(), stderr=err.getvalue())
 
 
 def test_collection_records_whole_episodes(data):
@@ -56,7 +68,7 @@ def test_without_the_proximity_stop_exploration_ends_in_collisions(tmp_path, tra
 
 
 def test_labels_agree_with_the_truth(data, tmp_path):
-    out = label(data / "drives", report=tmp_path / "rep")
+    out = label(data / "drives", report=tmp_path / "rep", process=True)
     assert out.returncode == 0, out.stderr
     rep = json.loads((tmp_path / "rep" / "labels_report.json").read_text())
     agree = rep["agreement"]
