@@ -141,7 +141,7 @@ def main(argv: list[str] | None = None) -> int:
             recorder.close(summary={k: report.get(k) for k in ("steps", "brake_steps", "skipped_frames", "late_steps")})
         if args.report:
             Path(args.report).write_text(json.dumps(report, indent=2, default=str) + "\n")
-    print("offroad onboard: done " + json.dumps({k: report.get(k) for k in ("board_time_s", "steps", "brake_steps", "late_steps")}))
+    print("offroad onboard: done " + json.dumps({k: report.get(k) for k in ("board_time_s", "ended", "steps", "brake_steps", "late_steps")}))
     return 0
 
 

@@ -42,6 +42,7 @@ class DaemonConfig:
     signing: SigningConfig | None = None
     status_period_s: float = 5.0
     board_lost_s: float = 3.0  # no telemetry this long: BOARD_LOST (and, in lockstep, the run is over)
+    lockstep_end_s: float = 0.5  # lockstep: the emulator closed the peripheral stream and sent nothing this long: its run is over
     pilot: PilotConfig = field(default_factory=PilotConfig)
     estimator: EstimatorConfig = field(default_factory=EstimatorConfig)
 
@@ -71,6 +72,7 @@ class Daemon:
         self._last_scan_seq = -1
         self.skipped_frames = 0
         self.late_steps = 0
+        self.ended = "running"  # why the loop ended, for the report
 
     def _open_camera(self):
         if self.cfg.camera == "stream":
@@ -147,16 +149,23 @@ class Daemon:
         period = cfg.control_period_s
         links = [self.ep.link]
         self._heartbeat()
+        self.ended = "stopped"  # by a signal, unless one of the ends below comes first
         while not self._stop:
             now = time.monotonic()
             if cfg.duration_s is not None and self._first_board_us is not None and \
                     (self.pilot.est.now_us - self._first_board_us) * 1e-6 >= cfg.duration_s - period:
+                self.ended = "duration"
+                break
+            if cfg.lockstep and self._emulator_done(now):
+                # the emulator's run is over (it closes its stream as it exits): an end, not a lost board
+                self.ended = "emulator_done"
                 break
             if self._last_board_host is not None and now - self._last_board_host > cfg.board_lost_s:
                 if not self._board_lost:
                     self._board_lost = True
                     self.pilot._event(ev.Kind.BOARD_LOST, ev.CRITICAL, f"no telemetry from the board for {cfg.board_lost_s:g} s")
                 if cfg.lockstep:
+                    self.ended = "board_lost"
                     break  # a lockstep run ends when the emulator does
             if not cfg.lockstep and now - self._last_hb_host >= cfg.heartbeat_period_s:
                 self._heartbeat()
@@ -188,6 +197,13 @@ class Daemon:
             if not self._queue or (cfg.lockstep and self._cue_ms < self._queue[0].time_usec // 1000):
                 wait_readable(links + self._camera_links(), 0.02)
         return self.report()
+
+    def _emulator_done(self, now: float) -> bool:
+        """Lockstep: every frame answered, the peripheral stream closed by the emulator and no
+        telemetry for lockstep_end_s (what was in flight is read first)."""
+        closed = getattr(self.camera, "closed_by_server", False)
+        return (closed and not self._queue and self._last_board_host is not None
+                and now - self._last_board_host > self.cfg.lockstep_end_s)
 
     def _camera_links(self) -> list:
         sock = getattr(self.camera, "link", None)
@@ -226,6 +242,7 @@ class Daemon:
         cam = self.camera.status() if hasattr(self.camera, "status") else None
         return {
             "board_time_s": round(p.est.now_us / 1e6, 3),
+            "ended": self.ended,
             "state": p.state.value,
             "steps": p.steps,
             "brake_steps": p.brakes,

@@ -77,6 +77,7 @@ def run_lockstep(tmp_path, model, amap, seconds, k):
 
 def check_lockstep(rep, mc, engaged, log, scan, steps, seconds):
     assert rep["drive"]["failsafes"] == 0, rep["events"]
+    assert json.loads((log.folder.parents[1] / "onboard.json").read_text())["ended"] == "duration"
     rate = (len(mc) - 1) / ((mc[-1] - mc[0]) / 1e6)
     assert abs(rate - 6.0) <= 0.06, rate  # 6 Hz +- 1%
     assert len(mc) >= seconds * 6 - 2
@@ -220,9 +221,13 @@ def test_bad_models_are_refused_before_anything_starts(tmp_path, model_and_map, 
 
 
 def lockstep_case(tmp_path, model, amap, seconds, *sim_extra):
-    # --duration for the daemon too: without it, it ends its lockstep run 3 s after the emulator
-    # (no telemetry for DaemonConfig.board_lost_s)
-    return lockstep_pair(tmp_path, model, amap, seconds, 128, sim_extra, ("--duration", str(seconds))), the_drive(tmp_path)
+    """A lockstep pair where only the emulator has a --duration: the daemon ends its run when the
+    emulator closes its stream, as an end of the run rather than a lost board."""
+    rep, log = lockstep_pair(tmp_path, model, amap, seconds, 128, sim_extra), the_drive(tmp_path)
+    onboard = json.loads((tmp_path / "onboard.json").read_text())
+    assert onboard["ended"] == "emulator_done", onboard["ended"]
+    assert not any(e["event"] == "board_lost" for s in log.steps() for e in s.get("events", []))
+    return rep, log
 
 
 def test_gps_lost_brakes_with_a_typed_event(tmp_path, model_and_map):

@@ -79,6 +79,12 @@ class PeripheralStreamSource(FrameSource):
     def connected(self) -> bool:
         return self.link.sock is not None
 
+    @property
+    def closed_by_server(self) -> bool:
+        """Connected once and not now: the server closed the stream (in lockstep, the emulator's
+        run is over) or it is away; the link tries again every second."""
+        return self._ever_connected and self.link.sock is None
+
     def latest_scan(self) -> LidarScan | None:
         """The newest Lidar scan, or None when there is none or it is older than scan_stale_after_s."""
         self._pump()
