@@ -77,7 +77,8 @@ def run_lockstep(tmp_path, model, amap, seconds, k):
 
 def check_lockstep(rep, mc, engaged, log, scan, steps, seconds):
     assert rep["drive"]["failsafes"] == 0, rep["events"]
-    assert json.loads((log.folder.parents[1] / "onboard.json").read_text())["ended"] == "duration"
+    # both have the --duration: whichever end the daemon sees first, the run was not cut short
+    assert json.loads((log.folder.parents[1] / "onboard.json").read_text())["ended"] in ("duration", "emulator_done")
     rate = (len(mc) - 1) / ((mc[-1] - mc[0]) / 1e6)
     assert abs(rate - 6.0) <= 0.06, rate  # 6 Hz +- 1%
     assert len(mc) >= seconds * 6 - 2
