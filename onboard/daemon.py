@@ -199,11 +199,16 @@ class Daemon:
         return self.report()
 
     def _emulator_done(self, now: float) -> bool:
-        """Lockstep: every frame answered, the peripheral stream closed by the emulator and no
-        telemetry for lockstep_end_s (what was in flight is read first)."""
-        closed = getattr(self.camera, "closed_by_server", False)
-        return (closed and not self._queue and self._last_board_host is not None
-                and now - self._last_board_host > self.cfg.lockstep_end_s)
+        """Lockstep: the peripheral stream closed by the emulator, no telemetry for
+        lockstep_end_s and every frame answered, what came since the last look included."""
+        def quiet() -> bool:
+            return self._last_board_host is not None and now - self._last_board_host > self.cfg.lockstep_end_s
+
+        if not (getattr(self.camera, "closed_by_server", False) and quiet()):
+            return False
+        self._read_board()
+        self._read_camera()
+        return not self._queue and quiet()
 
     def _camera_links(self) -> list:
         sock = getattr(self.camera, "link", None)

@@ -227,7 +227,7 @@ def lockstep_case(tmp_path, model, amap, seconds, *sim_extra):
     rep, log = lockstep_pair(tmp_path, model, amap, seconds, 128, sim_extra), the_drive(tmp_path)
     onboard = json.loads((tmp_path / "onboard.json").read_text())
     assert onboard["ended"] == "emulator_done", onboard["ended"]
-    assert not any(e["event"] == "board_lost" for s in log.steps() for e in s.get("events", []))
+    assert not any(e["event"] == "board_lost" for e in onboard["events"])
     return rep, log
 
 

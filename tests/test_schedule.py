@@ -45,6 +45,22 @@ def fail_saying_pid(row: int, path: str) -> dict:
     raise ValueError("no such model")
 
 
+def say_pid(row: int, path: str) -> dict:
+    with open(path, "w") as f:
+        f.write(str(os.getpid()))
+    return {"row": row, "pid": os.getpid()}
+
+
+def kill_pid_in(row: int, path: str) -> dict:
+    """Kills the process whose pid the file holds (a worker left idle), as the OOM killer would."""
+    pid = int(open(path).read())
+    os.kill(pid, signal.SIGKILL)
+    while os.path.exists(f"/proc/{pid}") and "Z" not in open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()[0]:
+        time.sleep(0.01)
+    time.sleep(0.5)  # the run notices the worker's end
+    return {"row": row, "pid": os.getpid()}
+
+
 def leave(row: int) -> dict:
     raise SystemExit(2)  # argparse's way out
 
@@ -113,8 +129,12 @@ def test_a_failure_stops_what_needs_it_and_nothing_else():
     # without on_done too, and a task that exits (SystemExit) is a failure, not the run's end
     failed = run_tasks([Task("bad", fail), Task("after", nap, (0.0,), needs=("bad",)), Task("exits", leave)], 2)
     assert failed == {"bad": "ValueError: no such model", "after": "not started: needs bad", "exits": "SystemExit: 2"}
-    # on_done's verdict is the task's: an exit code that says it failed, or its result not kept
+    # on_done's verdict is the task's: an exit code that says it failed, or its result not kept;
+    # the worker of a task that failed so is not taken again either
+    pids = {}
+
     def verdict(t, res):
+        pids[t.name] = res["pid"]
         if t.name == "full":
             raise OSError(28, "No space left on device")
         return "exit 2" if t.name == "exit" else None
@@ -123,8 +143,17 @@ def test_a_failure_stops_what_needs_it_and_nothing_else():
                        on_done=verdict)
     assert failed == {"exit": "exit 2", "then": "not started: needs exit",
                       "full": "its result not kept (OSError: [Errno 28] No space left on device)"}
+    assert pids["exit"] != pids["full"]
     with pytest.raises(ValueError, match="unique"):
         run_tasks([Task("a", nap, (0.0,)), Task("a", nap, (0.0,))], 1)
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc"), reason="reads /proc")
+def test_a_worker_that_died_while_idle_is_not_given_a_task(tmp_path):
+    said = str(tmp_path / "pid")
+    failed, r = run([Task("a", say_pid, (said,)), Task("kill", kill_pid_in, (said,), needs=("a",), fresh=True),
+                     Task("b", nap, (0.0,), needs=("kill",))], cores=1)
+    assert failed == {} and r["b"]["pid"] not in (r["a"]["pid"], r["kill"]["pid"])
 
 
 def test_a_worker_killed_fails_its_own_task_only():

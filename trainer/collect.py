@@ -107,7 +107,8 @@ def map_of(map_dir: str | Path) -> AerialMap:
     its files' names, sizes and times, so a map written again is read again; its image is
     read-only, as every user shares it."""
     p = Path(map_dir).resolve()
-    files = tuple((f.name, f.stat().st_size, f.stat().st_mtime_ns) for f in sorted(p.iterdir()) if f.is_file()) if p.is_dir() else ()
+    folder = p if p.is_dir() else p.parent  # a map's folder, or its georef.json
+    files = tuple((f.name, f.stat().st_size, f.stat().st_mtime_ns) for f in sorted(folder.iterdir()) if f.is_file()) if folder.is_dir() else ()
     return _map_of(str(p), files)
 
 

@@ -77,11 +77,17 @@ def run_tasks(tasks: list[Task], cores: int, limits: dict[str, int] | None = Non
                 row = min(set(range(len(running) + 1)) - {r for _, r, _ in running.values()})
                 # one worker per executor: a worker that dies breaks its own pool only; the
                 # initializer ends the worker with this process (kill -9 of the run)
-                if idle and not t.fresh:
+                fut = None
+                while idle and not t.fresh and fut is None:
                     ex = idle.pop()
-                else:
+                    try:
+                        fut = ex.submit(t.fn, row, *t.args)
+                    except (BrokenProcessPool, RuntimeError):  # it died while idle (the OOM killer): a new one
+                        ex.shutdown(wait=False)
+                if fut is None:
                     ex = ProcessPoolExecutor(max_workers=1, mp_context=spawn, initializer=stop_with_parent)
-                running[ex.submit(t.fn, row, *t.args)] = (t, row, ex)
+                    fut = ex.submit(t.fn, row, *t.args)
+                running[fut] = (t, row, ex)
                 pending.remove(t)
                 free -= min(t.cores, cores)
                 if on_start:
@@ -98,20 +104,20 @@ def run_tasks(tasks: list[Task], cores: int, limits: dict[str, int] | None = Non
                     failed[t.name] = "its process died (killed, or out of memory)"
                 except BaseException as e:  # the task's own error as it raised it, SystemExit included
                     failed[t.name] = f"{type(e).__name__}: {e}"
-                if t.name not in failed and not t.fresh and len(idle) < cores:
-                    idle.append(ex)  # for the next task that is not fresh
+                if t.name not in failed:
+                    try:
+                        why = on_done(t, res) if on_done else None
+                    except Exception as e:  # keeping its result failed (a full disk): the task is not done
+                        why = f"its result not kept ({type(e).__name__}: {e})"
+                    if why is None:
+                        ok.add(t.name)
+                    else:
+                        failed[t.name] = why
+                # kept while tasks that may take it wait; a worker a task failed in is not trusted with another
+                if t.name not in failed and not t.fresh and sum(not p.fresh for p in pending) > len(idle):
+                    idle.append(ex)
                 else:
-                    ex.shutdown(wait=True)  # reaped now; a worker a task failed in is not trusted with another
-                if t.name in failed:
-                    continue
-                try:
-                    why = on_done(t, res) if on_done else None
-                except Exception as e:  # keeping its result failed (a full disk): the task is not done
-                    why = f"its result not kept ({type(e).__name__}: {e})"
-                if why is None:
-                    ok.add(t.name)
-                else:
-                    failed[t.name] = why
+                    ex.shutdown(wait=True)  # reaped now
     finally:
         for _, _, ex in running.values():  # interrupted (Ctrl-C): the workers got the signal too
             ex.shutdown(wait=False, cancel_futures=True)
