@@ -79,7 +79,7 @@ def turned(msgs) -> float:
 
 
 def test_telemetry_rates_rover_type_and_rtk_fixed(sim):
-    speedup = 2 * SPEEDUP  # no commands to keep fresh: the rates are measured on 20 s of the board's time in 5 s
+    speedup = 2 * SPEEDUP  # no commands to keep fresh: the rates are measured on 20 s of the board's time in 5 s, on its clock
     proc, url = sim("--speedup", str(speedup))
     c = Client(url, sysid=255, compid=190, mav_type=6)  # a ground station
     c.heartbeat()
@@ -88,18 +88,22 @@ def test_telemetry_rates_rover_type_and_rtk_fixed(sim):
     msgs = c.pump(20.0 / speedup)
     c.close()
     by = {}
+    board_s = None  # HEARTBEAT and SYS_STATUS carry no time: the board time of the ATTITUDE before each
     for m in msgs:
+        if m.get_type() == "ATTITUDE":
+            board_s = m.time_boot_ms / 1e3
+        m._board_s = board_s
         by.setdefault(m.get_type(), []).append(m)
     stamp = {"HIGHRES_IMU": lambda m: m.time_usec / 1e6, "ATTITUDE": lambda m: m.time_boot_ms / 1e3,
              "LOCAL_POSITION_NED": lambda m: m.time_boot_ms / 1e3, "GLOBAL_POSITION_INT": lambda m: m.time_boot_ms / 1e3,
              "GPS_RAW_INT": lambda m: m.time_usec / 1e6, "RC_CHANNELS": lambda m: m.time_boot_ms / 1e3,
              "ESTIMATOR_STATUS": lambda m: m.time_usec / 1e6,
-             "HEARTBEAT": lambda m: m._arrival * speedup, "SYS_STATUS": lambda m: m._arrival * speedup}
+             "HEARTBEAT": lambda m: m._board_s, "SYS_STATUS": lambda m: m._board_s}
     expected = {"HIGHRES_IMU": 60, "ATTITUDE": 30, "LOCAL_POSITION_NED": 30, "GLOBAL_POSITION_INT": 30, "GPS_RAW_INT": 10,
                 "RC_CHANNELS": 5, "ESTIMATOR_STATUS": 5, "HEARTBEAT": 1, "SYS_STATUS": 1}
     rates = {}
     for name, hz in expected.items():
-        ts = sorted(stamp[name](m) for m in by.get(name, []))
+        ts = sorted(t for t in map(stamp[name], by.get(name, [])) if t is not None)
         assert len(ts) >= 10, f"{name}: only {len(ts)} messages"
         rates[name] = (len(ts) - 1) / (ts[-1] - ts[0])
         assert abs(rates[name] - hz) <= 0.1 * hz, f"{name} at {rates[name]:.2f} Hz, SPEC says {hz}"
