@@ -39,16 +39,15 @@ def fail(row: int) -> dict:
     raise ValueError("no such model")
 
 
-def fail_saying_pid(row: int, path: str) -> dict:
-    with open(path, "w") as f:
-        f.write(str(os.getpid()))
-    raise ValueError("no such model")
-
-
 def say_pid(row: int, path: str) -> dict:
     with open(path, "w") as f:
         f.write(str(os.getpid()))
     return {"row": row, "pid": os.getpid()}
+
+
+def fail_saying_pid(row: int, path: str) -> dict:
+    say_pid(row, path)
+    raise ValueError("no such model")
 
 
 def kill_pid_in(row: int, path: str) -> dict:

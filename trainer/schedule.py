@@ -101,20 +101,20 @@ def run_tasks(tasks: list[Task], cores: int, limits: dict[str, int] | None = Non
                 try:
                     res = fut.result()
                 except BrokenProcessPool:
-                    failed[t.name] = "its process died (killed, or out of memory)"
+                    why = "its process died (killed, or out of memory)"
                 except BaseException as e:  # the task's own error as it raised it, SystemExit included
-                    failed[t.name] = f"{type(e).__name__}: {e}"
-                if t.name not in failed:
+                    why = f"{type(e).__name__}: {e}"
+                else:
                     try:
                         why = on_done(t, res) if on_done else None
                     except Exception as e:  # keeping its result failed (a full disk): the task is not done
                         why = f"its result not kept ({type(e).__name__}: {e})"
-                    if why is None:
-                        ok.add(t.name)
-                    else:
-                        failed[t.name] = why
+                if why is None:
+                    ok.add(t.name)
+                else:
+                    failed[t.name] = why
                 # kept while tasks that may take it wait; a worker a task failed in is not trusted with another
-                if t.name not in failed and not t.fresh and sum(not p.fresh for p in pending) > len(idle):
+                if why is None and not t.fresh and sum(not p.fresh for p in pending) > len(idle):
                     idle.append(ex)
                 else:
                     ex.shutdown(wait=True)  # reaped now
