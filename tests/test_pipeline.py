@@ -64,6 +64,21 @@ def test_episodes_that_never_engaged_are_said_beside_table_i():
                                           "ground in test 2.", ""]
 
 
+def test_a_stage_made_from_one_to_be_done_again_is_done_again(tmp_path):
+    from trainer.reproduce import STAGE_NEEDS, Stage
+
+    (tmp_path / "state.json").write_text(json.dumps({"done": {n: {"at_unix_s": 1.0} for n in STAGE_NEEDS}}))
+    assert Stage(tmp_path, print).forget_stale() == []  # a whole run: nothing
+    state = json.loads((tmp_path / "state.json").read_text())
+    del state["done"]["train-air"], state["done"]["dataset"]  # by hand, to do them again
+    (tmp_path / "state.json").write_text(json.dumps(state))
+    st = Stage(tmp_path, print)
+    assert st.forget_stale() == ["train-fusion", "train-ground", "export-fusion", "export-ground", "export-air"] + [
+        f"eval-{p}-{w}" for p in ("fusion", "ground", "air") for w in ("train", "test")]
+    kept = json.loads((tmp_path / "state.json").read_text())["done"]  # and the file says so
+    assert sorted(kept) == ["collect", "eval-random-test", "eval-random-train", "label", "maps"]
+
+
 def test_failures_and_run_time_in_words():
     # what failed of itself is named; what was not started because it needed it is counted
     said = _failure_words({"train-ground": "exit 2", "export-ground": "not started: needs train-ground",
@@ -158,15 +173,16 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     for f in (out / "eval").glob("*.json"):
         for ep in json.loads(f.read_text())["episodes"]:
             assert episode_return(ep["log"], 4)["return"] == ep["return"], (f, ep["episode"])
-    # A rerun does only what the state file lacks. Here one of two trainings at once fails (its run
-    # folder holds another variant's newer checkpoint), beside two evaluations done again: the
-    # other training's mark is kept, the error names the one that failed, the evaluations drive
-    # the same episodes as before (each is seeded and in lockstep, whichever worker drives it),
-    # and a second rerun resumes the failed training from its last checkpoint of its own, on the
-    # threads it started on, to the weights it had.
-    was = {n: json.loads((out / "eval" / f"{n}.json").read_text())["episodes"] for n in ("ground-test", "random-test")}
+    # A rerun does only what the state file lacks, and what was made from that. Here one of two
+    # trainings at once fails (its run folder holds another variant's newer checkpoint), beside
+    # two evaluations done again: the other training's mark is kept, the exports and evaluations
+    # of both models are done again rather than taken from before, the error names the training
+    # that failed, the evaluations drive the same episodes as before (each is seeded and in
+    # lockstep, whichever worker drives it), and a second rerun resumes the failed training from
+    # its last checkpoint of its own, on the threads it started on, to the weights it had.
+    was = {n: json.loads((out / "eval" / f"{n}.json").read_text())["episodes"] for n in ("fusion-test", "random-test")}
     state = json.loads((out / "state.json").read_text())
-    for name in ("train-ground", "train-air", "eval-ground-test", "eval-random-test", "report"):
+    for name in ("train-ground", "train-air", "eval-fusion-test", "eval-random-test", "report"):
         del state["done"][name]
     (out / "state.json").write_text(json.dumps(state))
     ground = out / "runs" / "ground" / "checkpoints"
@@ -178,11 +194,15 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     with pytest.raises(RuntimeError, match=r"training ground \(exit 2\) failed; rerun to resume it"):
         reproduce(out, "smoke", train_jobs=2, **same)
     said = capfd.readouterr().out
-    assert "[reproduce] train-fusion: done already" in said and "[reproduce] eval-fusion-test: done already" in said
-    assert "[reproduce] eval-random-test ..." in said and "[reproduce] eval-ground-test ..." in said
+    assert "[reproduce] train-fusion: done already" in said and "[reproduce] eval-fusion-train: done already" in said
+    assert "[reproduce] eval-random-test ..." in said and "[reproduce] eval-fusion-test ..." in said
+    assert ("[reproduce] export-ground, export-air, eval-ground-train, eval-ground-test, eval-air-train, eval-air-test: "
+            "made from a stage to be done again, so done again too") in said
     done = json.loads((out / "state.json").read_text())["done"]
     assert "train-ground" not in done and done["train-air"]["jobs"] == 2 and done["train-fusion"] == marks["train-fusion"]
-    assert "eval-ground-test" in done and "eval-random-test" in done
+    assert "eval-fusion-test" in done and "eval-random-test" in done
+    assert done["export-air"]["at_unix_s"] > marks["export-air"]["at_unix_s"] and "eval-air-test" in done
+    assert not {"export-ground", "eval-ground-train", "eval-ground-test"} & done.keys()  # not started: ground failed
     for n, episodes in was.items():
         now = json.loads((out / "eval" / f"{n}.json").read_text())["episodes"]
         assert [(e["return"], e["track"]) for e in episodes] == [(e["return"], e["track"]) for e in now], n

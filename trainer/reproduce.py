@@ -131,6 +131,17 @@ class Stage:
             self.state["done"].pop(name, None)
         write_json_atomic(self.state_path, self.state)
 
+    def forget_stale(self) -> list[str]:
+        """Forget every stage marked done on the output of one that is not (its mark deleted by
+        hand to do it again): what it made would be used with what replaces its input."""
+        stale: list[str] = []  # in order, so that a stage forgotten makes those made from it stale too
+        for name, needs in STAGE_NEEDS.items():
+            if self.done(name) and any(m in stale or not self.done(m) for m in needs):
+                stale.append(name)
+        if stale:
+            self.forget(stale)
+        return stale
+
 
 def saved_profile(path: Path) -> dict:
     """A run's profile.json, with Profile's defaults for the fields it lacks: a run from before an
@@ -157,6 +168,13 @@ def _patch_words(name: str) -> str:
 
 
 DATA_STAGES = ("maps", "collect", "label", "dataset")  # what --data-from takes from another run
+# Each stage and the stages whose output it is made of, in the order they run.
+STAGE_NEEDS: dict[str, tuple[str, ...]] = {
+    "maps": (), "collect": ("maps",), "label": ("collect",), "dataset": ("label",),
+    **{f"train-{v}": ("dataset",) for v in VARIANTS},
+    **{f"export-{v}": (f"train-{v}",) for v in VARIANTS},
+    **{f"eval-{p}-{w}": ("maps",) if p == "random" else (f"export-{p}",) for p in POLICIES for w in WORLDS},
+}
 
 
 def check_data_source(src: Path, out: Path, prof: Profile, seed: int) -> dict:
@@ -373,6 +391,9 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
         check_worlds(st.state["done"]["maps"], str(out), "use another --out", unrecorded_ok=True)
     if entries is not None:
         take_data(out, Path(data_from), entries, st)
+    stale = st.forget_stale()
+    if stale:
+        print(f"[reproduce] {', '.join(stale)}: made from a stage to be done again, so done again too", flush=True)
     # An evaluation's mark names its planner's sampler (those from before it was kept planned
     # uniform); the random policy plans nothing.
     planned = sorted({m.get("sampler", "uniform") for n, m in st.state["done"].items()
