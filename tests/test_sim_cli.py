@@ -33,6 +33,8 @@ def test_unknown_command_and_help():
     assert out.returncode == 2 and "unknown command 'fly'" in out.stderr
     out = run("--help")
     assert out.returncode == 0 and "sim" in out.stdout
+    out = run("--version")
+    assert out.returncode == 0 and out.stdout.startswith("offroad 0.") and "onnxruntime 1." in out.stdout, out.stdout
 
 
 def test_a_short_run_reports(tmp_path):

@@ -27,7 +27,7 @@ COMMANDS = {
 
 def usage() -> str:
     width = max(len(c) for c in COMMANDS)
-    lines = ["usage: offroad COMMAND [options]   (offroad COMMAND --help for its options)", "", "commands:"]
+    lines = ["usage: offroad COMMAND [options]   (offroad COMMAND --help for its options; offroad --version)", "", "commands:"]
     lines += [f"  {name:<{width}}  {help_}" for name, (_, help_) in COMMANDS.items()]
     return "\n".join(lines)
 
@@ -36,6 +36,12 @@ def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if not argv or argv[0] in ("-h", "--help", "help"):
         print(usage())
+        return 0
+    if argv[0] in ("-V", "--version"):  # what a bug report should quote
+        from onboard.recorder.drivelog import software_versions
+
+        v = software_versions()
+        print(f"offroad {v.pop('offroad', 'unknown')} ({', '.join(f'{k} {x}' for k, x in v.items())})")
         return 0
     name, rest = argv[0], argv[1:]
     if name not in COMMANDS:

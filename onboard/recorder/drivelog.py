@@ -34,7 +34,9 @@ class DriveLogError(ValueError):
     pass
 
 
-def _versions() -> dict:
+def software_versions() -> dict:
+    """The versions of Python, the packages the stack runs on and offroad itself (a drive's
+    meta.json, `offroad --version`)."""
     out = {"python": platform.python_version()}
     for mod in ("numpy", "onnxruntime", "pymavlink", "cv2", "filterpy"):
         try:
@@ -71,7 +73,7 @@ class DriveLogWriter:
         if self.folder.exists() and any(self.folder.iterdir()):
             raise DriveLogError(f"{self.folder} exists and is not empty: a drive log is never appended to")
         self.folder.mkdir(parents=True, exist_ok=True)
-        self.meta = {"format": FORMAT, "version": FORMAT_VERSION, "started_unix_s": time.time(), "versions": _versions(), **meta}
+        self.meta = {"format": FORMAT, "version": FORMAT_VERSION, "started_unix_s": time.time(), "versions": software_versions(), **meta}
         write_json_atomic(self.folder / META, self.meta)
         self.tlog = TlogWriter(self.folder / TLOG, flush_period_s=0.25)
         self.store = StoreWriter(self.folder, flush_period_s=0.25)
