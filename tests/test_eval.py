@@ -16,8 +16,9 @@ from conftest import offroad_cmd, offroad_in_process
 from firmware_sim.simulation import SimConfig, Simulation
 from firmware_sim.vehicle import VehicleParams
 from firmware_sim.world import load_world
+from onboard.recorder.drivelog import DriveLog
 from tools.log.summary import episode_return
-from trainer.evaluate import VIEW_HALF_DEG, contact_sides
+from trainer.evaluate import VIEW_HALF_DEG, collisions_seen, contact_sides, plan_cost_per_step, seen_coming
 
 
 def run(*args, timeout=900):
@@ -57,6 +58,15 @@ def test_random_and_model_episodes_and_their_returns_from_the_logs(tmp_path, mod
                 assert logged["path"] == os.path.abspath(model) and logged["variant"] == "fusion" and "step_m" in logged
                 assert logged["steer_max_rad"] == pytest.approx(VehicleParams().max_steer_rad)
             assert again["return"] == ep["return"] and again["steps_counted"] == ep["steps"], (again, ep["return"], ep["steps"])
+            # a collision the model saw coming: its plans of the last second, as the drive log has them
+            if name == "random" or not ep["collided"]:
+                assert ep["collided_plan_cost"] is None and ep["collided_seen_coming"] is None
+            else:
+                plans = [r["plan"] for r in DriveLog(ep["log"]).steps() if r.get("plan") and r["state"] == "engaged"][-6:]
+                assert ep["collided_plan_cost"] == round(max(-p["score"] / 12 for p in plans), 3)
+                assert ep["collided_seen_coming"] == (ep["collided_plan_cost"] >= 1.5)
+        seen = res["totals"]["collisions_seen_unseen"]
+        assert sum(seen.values()) == (0 if name == "random" else res["totals"]["collisions"])
     # two processes share the episodes out and give the same ones (each is seeded and in lockstep)
     out = run("eval", "--policy", "random", "--world", "test", "--episodes", "2", "--episode-s", "10", "--workers", "2",
               "--json", str(tmp_path / "random2.json"), "--logs", str(tmp_path / "logs2"))
@@ -154,6 +164,19 @@ def test_collisions_count_ahead_within_the_cameras_half_view_and_beside_beyond_i
     eps = [ep(44.9), ep(45.0), ep(-45.1), ep(-90.0), ep(180.0), ep(None), ep(None, collided=False)]
     assert VIEW_HALF_DEG == 45.0 and contact_sides(eps) == {"ahead": 2, "side": 3}
     assert contact_sides([{"collided": True}]) is None  # an episode from before the bearing was kept
+
+
+def test_a_collision_was_seen_coming_when_even_the_best_plan_led_into_something():
+    plan = {"score": -18.0, "sequence": [0.0] * 12, "calls": 1}  # 1.5 per step: half an obstacle's cost (3)
+    assert plan_cost_per_step(plan) == 1.5 and seen_coming(1.5, 3.0) is True and seen_coming(1.49, 3.0) is False
+    assert plan_cost_per_step(plan | {"calls": 0}) is None and plan_cost_per_step(None) is None  # the random policy: no prediction
+    assert seen_coming(None, 3.0) is None and seen_coming(4.0, 9.0) is False  # under --class-costs, half of that obstacle's
+
+    def ep(seen, collided=True):
+        return {"collided": collided, "collided_seen_coming": seen}
+
+    assert collisions_seen([ep(True), ep(False), ep(False), ep(None), ep(None, collided=False)]) == {"seen": 1, "unseen": 2}
+    assert collisions_seen([{"collided": True}]) is None  # an episode from before it was kept
 
 
 def test_default_map_dir_is_named_after_the_world():

@@ -113,10 +113,11 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     assert all(marks[f"train-{v}"]["torch_threads"] == threads and marks[f"train-{v}"]["device"] == "cpu" for v in ("fusion", "ground", "air"))
     assert "Trained on cpu, " in report
     line = next(ln for ln in report.splitlines() if ln.startswith("| test | fusion | "))  # where the collisions stood
-    driven, collisions, places, sides = line.split(" | ")[6:10]
+    driven, collisions, places, sides, seen = line.split(" | ")[6:11]
     assert 0 <= sum(map(float, driven.split(" / "))) <= 100, line  # % of steps under canopy / in grass
     assert sum(map(int, places.split(" / "))) == int(collisions.split("/")[0]), line
     assert sum(map(int, sides.split(" / "))) == int(collisions.split("/")[0]), line  # ahead / to the side
+    assert sum(map(int, seen.split(" / "))) == int(collisions.split("/")[0]), line  # seen coming / not
     assert "Table I" in report and "| test (paper) |" in report and "majority class" in report
     assert "test fusion − ground " in report and json.loads((out / "report.json").read_text())["paired_return_difference"]["test"]["air-random"]["episodes"] == 1
     for png in ("horizon_accuracy.png", "terrain_shares_test.png", "terrain_shares_train.png", "eval/trajectories-fusion-test.png"):

@@ -22,7 +22,7 @@ import math
 import multiprocessing as mp
 import sys
 import time
-from collections import Counter
+from collections import Counter, deque
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
@@ -194,6 +194,22 @@ def place_steps(world, track) -> dict[str, int]:
     return {k: int(counts[k]) for k in PLACES}
 
 
+def plan_cost_per_step(plan: dict | None) -> float | None:
+    """The chosen sequence's predicted cost per step (its score, -sum_i sum_c cost_c p_i(c),
+    over the horizon): 0 where the model sees smooth ground all the way, the obstacle's cost
+    where it is sure of an obstacle at every step."""
+    if not plan or not plan.get("sequence") or not plan.get("calls"):  # the random policy predicts nothing
+        return None
+    return -float(plan["score"]) / len(plan["sequence"])
+
+
+def seen_coming(cost_per_step: float | None, obstacle_cost: float) -> bool | None:
+    """A collision the model saw coming: in its last second even the best of the planner's
+    sequences was predicted to cost half an obstacle's cost per step or more (every way it could
+    steer led into something: cornered); otherwise the model did not see what it hit."""
+    return None if cost_per_step is None else bool(cost_per_step >= obstacle_cost / 2)
+
+
 def run_episode(cfg: EvalConfig, episode: int, driver: Driver, amap, world) -> dict:
     seed = cfg.seed * 100_000 + episode
     board = BoardParams()
@@ -221,6 +237,7 @@ def run_episode(cfg: EvalConfig, episode: int, driver: Driver, amap, world) -> d
     t0 = time.perf_counter()
     start = (ro.sim.vehicle.s.north_m, ro.sim.vehicle.s.east_m, ro.sim.vehicle.s.yaw_rad)
     odo0 = None
+    plan_costs: deque[float] = deque(maxlen=int(round(sim_cfg.control_rate_hz)))  # the last second's plans
     while steps < max_steps:
         truth = ro.step()
         if pilot.state != Engage.ENGAGED:
@@ -230,6 +247,9 @@ def run_episode(cfg: EvalConfig, episode: int, driver: Driver, amap, world) -> d
             continue
         if odo0 is None:
             odo0 = ro.sim.vehicle.s.odometer_m
+        cost = plan_cost_per_step(ro.last_result.plan if ro.last_result is not None else None)
+        if cost is not None:
+            plan_costs.append(cost)
         y = c - 1 if truth.collided else min(truth.terrain_class, c - 1)
         ret += c - 1 - y
         counts[y] += 1
@@ -242,13 +262,19 @@ def run_episode(cfg: EvalConfig, episode: int, driver: Driver, amap, world) -> d
     collided_with = ro.sim.collided_with() if collided else None
     collided_where = ro.sim.collided_where() if collided else None
     collided_bearing = ro.sim.collided_bearing_deg() if collided else None
+    plan_cost = round(max(plan_costs), 3) if collided and plan_costs else None
+    costs = getattr(driver.planner, "costs", None)
+    obstacle_cost = float(costs[-1]) if costs is not None else float(c - 1)
     if rec is not None:
         rec.close({"return": int(ret), "steps": steps, "collided": collided})
     shares = counts / max(1, steps)
     return {
         "episode": episode, "seed": seed, "start": [round(v, 3) for v in start], "engaged": steps > 0,
         "return": int(ret), "steps": steps, "collided": collided, "collided_with": collided_with,
-        "collided_where": collided_where, "collided_bearing_deg": collided_bearing, "distance_m": round(distance, 2),
+        "collided_where": collided_where, "collided_bearing_deg": collided_bearing,
+        # the highest predicted cost per step of the chosen sequences in the last second before the collision
+        "collided_plan_cost": plan_cost, "collided_seen_coming": seen_coming(plan_cost, obstacle_cost),
+        "distance_m": round(distance, 2),
         "class_steps": {CLASS_NAMES[i]: int(counts[i]) for i in range(c)},
         "class_shares": {CLASS_NAMES[i]: round(float(shares[i]), 4) for i in range(c)},
         "place_steps": place_steps(world, track),
@@ -346,6 +372,16 @@ def contact_sides(episodes: list[dict]) -> dict[str, int] | None:
     return {"ahead": sum(b <= VIEW_HALF_DEG for b in bearings), "side": sum(b > VIEW_HALF_DEG for b in bearings)}
 
 
+def collisions_seen(episodes: list[dict]) -> dict[str, int] | None:
+    """Collisions the model saw coming (cornered) and those it did not see (seen_coming); a
+    collision without a plan in its last second (the random policy's) counts in neither; None
+    for episodes from before it was kept."""
+    hit = [e for e in episodes if e["collided"]]
+    if not all("collided_seen_coming" in e for e in hit):
+        return None
+    return {"seen": sum(e["collided_seen_coming"] is True for e in hit), "unseen": sum(e["collided_seen_coming"] is False for e in hit)}
+
+
 def totals(episodes: list[dict], max_steps: int = 720) -> dict:
     returns = np.array([e["return"] for e in episodes], dtype=float)
     steps = sum(e["steps"] for e in episodes)
@@ -364,6 +400,8 @@ def totals(episodes: list[dict], max_steps: int = 720) -> dict:
         "collisions_where": dict(sorted(Counter(e["collided_where"] for e in episodes if e.get("collided_where")).items())),
         # ahead (within the camera's view) or to the side (swept into while turning); None for episodes from before it was kept
         "collisions_ahead_side": contact_sides(episodes),
+        # seen coming (every sequence the planner had led into something) or not seen by the model
+        "collisions_seen_unseen": collisions_seen(episodes),
         # where it drove, as a share of steps (None for episodes from before it was kept)
         "place_shares": {k: round(places[k] / max(1, steps), 4) for k in PLACES} if places is not None else None,
         "distance_m_mean": round(float(np.mean([e["distance_m"] for e in episodes])), 1),

@@ -702,8 +702,8 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     lines += [f"(The most an episode can return is {max_ret}: {prof.episode_s:g} s at 6 Hz, 3 per step.)", ""]
     lines += ["## Terrain traversed on policy (% of steps)", "",
               "| world | policy | smooth | medium | rough | obstacle | steps under canopy / in grass | collisions | "
-              "under canopy / in grass / in the open | ahead / to the side | distance (m) |",
-              "|---|---|---|---|---|---|---|---|---|---|---|"]
+              "under canopy / in grass / in the open | ahead / to the side | seen coming / not | distance (m) |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for w in WORLDS:
         for p in POLICIES:
             t = results[(p, w)]["totals"]
@@ -714,14 +714,18 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
             driven = f"{100 * ps['canopy']:.1f} / {100 * ps['grass']:.1f}" if ps else ""
             sides = t.get("collisions_ahead_side")  # evaluations before it was kept: not known
             side = f"{sides['ahead']} / {sides['side']}" if sides else ""
+            seen = t.get("collisions_seen_unseen")  # evaluations before it was kept: not known; the random policy predicts nothing
+            seen = f"{seen['seen']} / {seen['unseen']}" if seen and p != "random" else ""
             lines.append(f"| {w} | {p} | {100 * s['smooth']:.1f} | {100 * s['medium']:.1f} | {100 * s['rough']:.2f} | {100 * s['obstacle']:.2f} | "
-                         f"{driven} | {t['collisions']}/{t['episodes']} | {places} | {side} | "
+                         f"{driven} | {t['collisions']}/{t['episodes']} | {places} | {side} | {seen} | "
                          f"{t['distance_m_mean']:.0f} |")
     fs, gs = results[("fusion", "test")]["totals"]["class_shares"], results[("ground", "test")]["totals"]["class_shares"]
     ratio = gs["rough"] / fs["rough"] if fs["rough"] > 0 else float("inf")
     lines += ["", f"Ahead / to the side: where a collision's contact was, seen from the footprint's centre: within {VIEW_HALF_DEG:g}° "
               "either side of the heading (the ground camera's half field of view) or further round (beside the vehicle: swept into "
-              "while turning)."]
+              "while turning). Seen coming / not: whether in its last second before the collision even the best of the planner's "
+              "sequences was predicted to cost half an obstacle's cost per step or more (the model saw it, but every way the planner "
+              "tried led into something), or the model did not see what it hit."]
     lines += ["", f"Test world: fusion keeps {100 * fs['smooth']:.1f}% of steps on smooth terrain (paper {100 * PAPER_TEST_SHARES['fusion_smooth']:.0f}%), "
               f"{100 * fs['rough']:.2f}% on rough (paper {100 * PAPER_TEST_SHARES['fusion_rough']:.2f}%), against {100 * gs['rough']:.2f}% for "
               f"ground-only (paper {100 * PAPER_TEST_SHARES['ground_rough']:.2f}%): {ratio:.1f}x less rough (paper 6.1x).", ""]

@@ -49,6 +49,7 @@ class Rollout:
         self.obc_ep = MavEndpoint(b, ids.VEHICLE_SYSTEM_ID, ids.ONBOARD_COMPONENT_ID, clock_utc_us=clock)
         self.steps = 0
         self.wall_s = {"sim": 0.0, "onboard": 0.0}
+        self.last_result = None  # the pilot's decision for this step's frame (onboard.pilot.StepResult), None without one
 
     def _unix_us(self) -> int:
         return LOCKSTEP_EPOCH_UNIX_US + self.sim.time_us
@@ -77,8 +78,9 @@ class Rollout:
             pilot.on_scan(s)
         if self.steps % 3 == 0:
             pilot.outbox.insert(0, pilot.heartbeat())
+        self.last_result = None
         if frame is not None:
-            pilot.on_frame(Frame(frame.seq, frame.time_usec, frame.image, time.monotonic(), "emulator"))
+            self.last_result = pilot.on_frame(Frame(frame.seq, frame.time_usec, frame.image, time.monotonic(), "emulator"))
         for m in pilot.take_outbox():
             buf = self.obc_ep.send(m)
             if rec is not None:
