@@ -631,7 +631,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from trainer.evaluate import PAPER_TABLE_I, PAPER_TEST_SHARES, PLACES, VIEW_HALF_DEG, plot_shares
+    from trainer.evaluate import PAPER_TABLE_I, PAPER_TEST_SHARES, PLACES, VIEW_HALF_DEG, collisions_seen, plot_shares
     from trainer.train import BLINDED_SUBSETS, exported_evaluation
 
     results = {(p, w): json.loads((out / "eval" / f"{p}-{w}.json").read_text()) for p in POLICIES for w in WORLDS}
@@ -714,7 +714,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
             driven = f"{100 * ps['canopy']:.1f} / {100 * ps['grass']:.1f}" if ps else ""
             sides = t.get("collisions_ahead_side")  # evaluations before it was kept: not known
             side = f"{sides['ahead']} / {sides['side']}" if sides else ""
-            seen = t.get("collisions_seen_unseen")  # evaluations before it was kept: not known; the random policy predicts nothing
+            seen = collisions_seen(results[(p, w)]["episodes"])  # evaluations before it was kept: not known; random predicts nothing
             seen = f"{seen['seen']} / {seen['unseen']}" if seen and p != "random" else ""
             lines.append(f"| {w} | {p} | {100 * s['smooth']:.1f} | {100 * s['medium']:.1f} | {100 * s['rough']:.2f} | {100 * s['obstacle']:.2f} | "
                          f"{driven} | {t['collisions']}/{t['episodes']} | {places} | {side} | {seen} | "
