@@ -206,7 +206,8 @@ def plan_cost_per_step(plan: dict | None) -> float | None:
 def seen_coming(cost_per_step: float | None, obstacle_cost: float) -> bool | None:
     """A collision the model saw coming: in its last second even the best of the planner's
     sequences was predicted to cost half an obstacle's cost per step or more (every way it could
-    steer led into something: cornered); otherwise the model did not see what it hit."""
+    steer led into something: cornered); below that, its chosen path looked clearer than the
+    collision it led to."""
     return None if cost_per_step is None else bool(cost_per_step >= obstacle_cost / 2)
 
 

@@ -725,7 +725,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
               "either side of the heading (the ground camera's half field of view) or further round (beside the vehicle: swept into "
               "while turning). Seen coming / not: whether in its last second before the collision even the best of the planner's "
               "sequences was predicted to cost half an obstacle's cost per step or more (the model saw it, but every way the planner "
-              "tried led into something), or the model did not see what it hit."]
+              "tried led into something), or its chosen sequences looked clearer than that (it did not see the collision coming)."]
     lines += ["", f"Test world: fusion keeps {100 * fs['smooth']:.1f}% of steps on smooth terrain (paper {100 * PAPER_TEST_SHARES['fusion_smooth']:.0f}%), "
               f"{100 * fs['rough']:.2f}% on rough (paper {100 * PAPER_TEST_SHARES['fusion_rough']:.2f}%), against {100 * gs['rough']:.2f}% for "
               f"ground-only (paper {100 * PAPER_TEST_SHARES['ground_rough']:.2f}%): {ratio:.1f}x less rough (paper 6.1x).", ""]
