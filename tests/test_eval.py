@@ -18,7 +18,7 @@ from firmware_sim.vehicle import VehicleParams
 from firmware_sim.world import load_world
 from onboard.recorder.drivelog import DriveLog
 from tools.log.summary import episode_return
-from trainer.evaluate import VIEW_HALF_DEG, collisions_seen, contact_sides, plan_cost_per_step, seen_coming
+from trainer.evaluate import VIEW_HALF_DEG, collisions_seen, contact_sides, plan_obstacle_p, seen_coming
 
 
 def run(*args, timeout=900):
@@ -58,13 +58,13 @@ def test_random_and_model_episodes_and_their_returns_from_the_logs(tmp_path, mod
                 assert logged["path"] == os.path.abspath(model) and logged["variant"] == "fusion" and "step_m" in logged
                 assert logged["steer_max_rad"] == pytest.approx(VehicleParams().max_steer_rad)
             assert again["return"] == ep["return"] and again["steps_counted"] == ep["steps"], (again, ep["return"], ep["steps"])
-            # a collision the model saw coming: its plans of the last second, as the drive log has them
+            # a collision the model saw coming: the plans of the second before it, as the drive log has them
             if name == "random" or not ep["collided"]:
-                assert ep["collided_plan_cost"] is None and ep["collided_seen_coming"] is None
+                assert ep["collided_obstacle_p"] is None and ep["collided_seen_coming"] is None
             else:
-                plans = [r["plan"] for r in DriveLog(ep["log"]).steps() if r.get("plan") and r["state"] == "engaged"][-6:]
-                assert ep["collided_plan_cost"] == round(max(-p["score"] / 12 for p in plans), 3)
-                assert ep["collided_seen_coming"] == (ep["collided_plan_cost"] >= 1.5)
+                before = [r.get("plan") for r in DriveLog(ep["log"]).steps() if r["state"] == "engaged"][-7:-1]
+                assert ep["collided_obstacle_p"] == round(max(max(p["obstacle_p"]) for p in before if p), 4)
+                assert ep["collided_seen_coming"] == (ep["collided_obstacle_p"] >= 0.5)
         seen = res["totals"]["collisions_seen_unseen"]
         assert sum(seen.values()) == (0 if name == "random" else res["totals"]["collisions"])
     # two processes share the episodes out and give the same ones (each is seeded and in lockstep)
@@ -166,11 +166,11 @@ def test_collisions_count_ahead_within_the_cameras_half_view_and_beside_beyond_i
     assert contact_sides([{"collided": True}]) is None  # an episode from before the bearing was kept
 
 
-def test_a_collision_was_seen_coming_when_even_the_best_plan_led_into_something():
-    plan = {"score": -18.0, "sequence": [0.0] * 12, "calls": 1}  # 1.5 per step: half an obstacle's cost (3)
-    assert plan_cost_per_step(plan) == 1.5 and seen_coming(1.5, 3.0) is True and seen_coming(1.49, 3.0) is False
-    assert plan_cost_per_step(plan | {"calls": 0}) is None and plan_cost_per_step(None) is None  # the random policy: no prediction
-    assert seen_coming(None, 3.0) is None and seen_coming(4.0, 9.0) is False  # under --class-costs, half of that obstacle's
+def test_a_collision_was_seen_coming_when_the_path_chosen_before_it_was_predicted_blocked():
+    plan = {"score": -5.0, "sequence": [0.0] * 12, "calls": 1, "obstacle_p": [0.1] * 11 + [0.5]}
+    assert plan_obstacle_p(plan) == 0.5 and seen_coming(0.5) is True and seen_coming(0.499) is False
+    assert plan_obstacle_p(plan | {"calls": 0}) is None and plan_obstacle_p(None) is None  # the random policy: no prediction
+    assert plan_obstacle_p(plan | {"obstacle_p": None}) is None and seen_coming(None) is None  # a plan from before it was kept
 
     def ep(seen, collided=True):
         return {"collided": collided, "collided_seen_coming": seen}

@@ -86,6 +86,10 @@ def test_picks_the_argmax_of_a_brute_force_computation(rig):
     assert [t[0] for t in res.top] == sorted((t[0] for t in res.top), reverse=True)
     assert set(res.timings_ms) >= {"sample_ms", "infer_ms", "score_ms", "total_ms"}
     assert res.to_log()["k"] == k
+    # the chosen sequence's obstacle probability per step, as the model gives it
+    p_best = model.plan_probs(torch.from_numpy(g), torch.from_numpy(a), torch.from_numpy(seqs[best][None])).double()[0]
+    assert np.allclose(res.obstacle_p, p_best[:, -1].numpy(), atol=1e-5)
+    assert res.to_log()["obstacle_p"] == [round(float(v), 4) for v in res.obstacle_p]
 
 
 def test_deterministic_for_a_seed(rig):
@@ -144,6 +148,8 @@ def test_cem_improves_over_its_iterations(rig):
     assert means[-1] > means[0] + 0.1, means  # the population moves to better sequences
     assert it[-1]["elite_mean"] >= it[0]["elite_mean"]
     assert res.score == pytest.approx(max(i["best"] for i in it))
+    assert -float((sess.run(g, a, res.sequence[None])[0] @ np.arange(4.0)).sum()) == pytest.approx(res.score, abs=1e-5)
+    assert np.allclose(sess.run(g, a, res.sequence[None])[0, :, -1], res.obstacle_p, atol=1e-6)  # the best's, not the last call's
     # and it beats plain shooting with the same number of sequences in one call
     uniform = Planner(sess, PlannerConfig(k=256, seed=0)).plan(g, a)
     assert res.score >= uniform.score

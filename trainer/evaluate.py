@@ -194,21 +194,22 @@ def place_steps(world, track) -> dict[str, int]:
     return {k: int(counts[k]) for k in PLACES}
 
 
-def plan_cost_per_step(plan: dict | None) -> float | None:
-    """The chosen sequence's predicted cost per step (its score, -sum_i sum_c cost_c p_i(c),
-    over the horizon): 0 where the model sees smooth ground all the way, the obstacle's cost
-    where it is sure of an obstacle at every step."""
-    if not plan or not plan.get("sequence") or not plan.get("calls"):  # the random policy predicts nothing
+def plan_obstacle_p(plan: dict | None) -> float | None:
+    """The highest probability of an obstacle the model gave any step of the sequence the
+    planner chose (None for the random policy, which predicts nothing)."""
+    if not plan or not plan.get("calls") or not plan.get("obstacle_p"):
         return None
-    return -float(plan["score"]) / len(plan["sequence"])
+    return float(max(plan["obstacle_p"]))
 
 
-def seen_coming(cost_per_step: float | None, obstacle_cost: float) -> bool | None:
-    """A collision the model saw coming: in its last second even the best of the planner's
-    sequences was predicted to cost half an obstacle's cost per step or more (every way it could
-    steer led into something: cornered); below that, its chosen path looked clearer than the
-    collision it led to."""
-    return None if cost_per_step is None else bool(cost_per_step >= obstacle_cost / 2)
+SEEN_P = 0.5  # a collision seen coming: its chosen path predicted more likely blocked than not
+
+
+def seen_coming(obstacle_p: float | None) -> bool | None:
+    """A collision the model saw coming: in its last second the planner chose a path the model
+    predicted an obstacle on (every way it could steer looked blocked: cornered); otherwise the
+    path it chose looked clear."""
+    return None if obstacle_p is None else bool(obstacle_p >= SEEN_P)
 
 
 def run_episode(cfg: EvalConfig, episode: int, driver: Driver, amap, world) -> dict:
@@ -238,7 +239,7 @@ def run_episode(cfg: EvalConfig, episode: int, driver: Driver, amap, world) -> d
     t0 = time.perf_counter()
     start = (ro.sim.vehicle.s.north_m, ro.sim.vehicle.s.east_m, ro.sim.vehicle.s.yaw_rad)
     odo0 = None
-    plan_costs: deque[float] = deque(maxlen=int(round(sim_cfg.control_rate_hz)))  # the last second's plans
+    last_second: deque[float | None] = deque(maxlen=int(round(sim_cfg.control_rate_hz)))  # each step's plan's obstacle p
     while steps < max_steps:
         truth = ro.step()
         if pilot.state != Engage.ENGAGED:
@@ -248,24 +249,21 @@ def run_episode(cfg: EvalConfig, episode: int, driver: Driver, amap, world) -> d
             continue
         if odo0 is None:
             odo0 = ro.sim.vehicle.s.odometer_m
-        cost = plan_cost_per_step(ro.last_result.plan if ro.last_result is not None else None)
-        if cost is not None:
-            plan_costs.append(cost)
         y = c - 1 if truth.collided else min(truth.terrain_class, c - 1)
         ret += c - 1 - y
         counts[y] += 1
         steps += 1
         track.append((round(truth.north_m, 2), round(truth.east_m, 2), int(y)))
-        if truth.collided:
+        if truth.collided:  # (this step's plan was made on a frame from after the contact)
             collided = True
             break
+        last_second.append(plan_obstacle_p(ro.last_result.plan if ro.last_result is not None else None))
     distance = ro.sim.vehicle.s.odometer_m - (odo0 or 0.0)
     collided_with = ro.sim.collided_with() if collided else None
     collided_where = ro.sim.collided_where() if collided else None
     collided_bearing = ro.sim.collided_bearing_deg() if collided else None
-    plan_cost = round(max(plan_costs), 3) if collided and plan_costs else None
-    costs = getattr(driver.planner, "costs", None)
-    obstacle_cost = float(costs[-1]) if costs is not None else float(c - 1)
+    planned = [p for p in last_second if p is not None]
+    obstacle_p = round(max(planned), 4) if collided and planned else None
     if rec is not None:
         rec.close({"return": int(ret), "steps": steps, "collided": collided})
     shares = counts / max(1, steps)
@@ -273,8 +271,8 @@ def run_episode(cfg: EvalConfig, episode: int, driver: Driver, amap, world) -> d
         "episode": episode, "seed": seed, "start": [round(v, 3) for v in start], "engaged": steps > 0,
         "return": int(ret), "steps": steps, "collided": collided, "collided_with": collided_with,
         "collided_where": collided_where, "collided_bearing_deg": collided_bearing,
-        # the highest predicted cost per step of the chosen sequences in the last second before the collision
-        "collided_plan_cost": plan_cost, "collided_seen_coming": seen_coming(plan_cost, obstacle_cost),
+        # the highest obstacle probability on the paths the planner chose in the second before the collision
+        "collided_obstacle_p": obstacle_p, "collided_seen_coming": seen_coming(obstacle_p),
         "distance_m": round(distance, 2),
         "class_steps": {CLASS_NAMES[i]: int(counts[i]) for i in range(c)},
         "class_shares": {CLASS_NAMES[i]: round(float(shares[i]), 4) for i in range(c)},
@@ -374,9 +372,9 @@ def contact_sides(episodes: list[dict]) -> dict[str, int] | None:
 
 
 def collisions_seen(episodes: list[dict]) -> dict[str, int] | None:
-    """Collisions the model saw coming (cornered) and those it did not see (seen_coming); a
-    collision without a plan in its last second (the random policy's) counts in neither; None
-    for episodes from before it was kept."""
+    """Collisions the model saw coming (cornered) and those it did not (seen_coming); a collision
+    without a plan in the second before it (the random policy's, one in the first step) counts
+    in neither; None for episodes from before it was kept."""
     hit = [e for e in episodes if e["collided"]]
     if not all("collided_seen_coming" in e for e in hit):
         return None

@@ -723,9 +723,9 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     ratio = gs["rough"] / fs["rough"] if fs["rough"] > 0 else float("inf")
     lines += ["", f"Ahead / to the side: where a collision's contact was, seen from the footprint's centre: within {VIEW_HALF_DEG:g}° "
               "either side of the heading (the ground camera's half field of view) or further round (beside the vehicle: swept into "
-              "while turning). Seen coming / not: whether in its last second before the collision even the best of the planner's "
-              "sequences was predicted to cost half an obstacle's cost per step or more (the model saw it, but every way the planner "
-              "tried led into something), or its chosen sequences looked clearer than that (it did not see the collision coming)."]
+              "while turning). Seen coming / not: whether in the second before the collision the planner chose a path on which the "
+              "model predicted an obstacle with probability 0.5 or more at some step (the model saw it, but every way the planner "
+              "tried looked blocked: cornered), or every path it chose looked clear (the model did not see the collision coming)."]
     lines += ["", f"Test world: fusion keeps {100 * fs['smooth']:.1f}% of steps on smooth terrain (paper {100 * PAPER_TEST_SHARES['fusion_smooth']:.0f}%), "
               f"{100 * fs['rough']:.2f}% on rough (paper {100 * PAPER_TEST_SHARES['fusion_rough']:.2f}%), against {100 * gs['rough']:.2f}% for "
               f"ground-only (paper {100 * PAPER_TEST_SHARES['ground_rough']:.2f}%): {ratio:.1f}x less rough (paper 6.1x).", ""]

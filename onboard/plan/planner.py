@@ -53,11 +53,14 @@ class PlanResult:
     iteration_scores: list[dict[str, float]] = field(default_factory=list)  # per call: best, mean, elite mean
     # distinct first actions of the best sequences, best first (PlannerConfig.alternatives)
     alternatives: list[float] = field(default_factory=list)
+    # [H] the best sequence's predicted probability of the last class (the obstacle) at each step
+    obstacle_p: np.ndarray | None = None
 
     def to_log(self) -> dict:
         return {"action": self.action, "score": self.score, "sequence": [round(float(v), 4) for v in self.sequence],
                 "score_stats": self.score_stats, "top": self.top, "calls": self.calls, "k": self.k,
-                "timings_ms": self.timings_ms, "iterations": self.iteration_scores}
+                "timings_ms": self.timings_ms, "iterations": self.iteration_scores,
+                "obstacle_p": None if self.obstacle_p is None else [round(float(v), 4) for v in self.obstacle_p]}
 
 
 class Planner:
@@ -91,7 +94,7 @@ class Planner:
         else:
             best, stats_src, iters, calls = self._refine(ground, aerial, shifted, timings)
         scores, actions = stats_src
-        best_score, best_seq = best
+        best_score, best_seq, best_obstacle_p = best
         self._previous = best_seq.copy()
         t_stats = time.perf_counter()
         ranked = self._ranked(scores, max(cfg.top_n, cfg.alternatives))
@@ -99,12 +102,13 @@ class Planner:
             action=float(best_seq[0]), sequence=best_seq, score=float(best_score),
             score_stats=self._stats(scores), top=self._top(scores, actions, ranked[:cfg.top_n]), calls=calls, k=cfg.k,
             timings_ms=timings, iteration_scores=iters, alternatives=self._alternatives(actions, ranked[:cfg.alternatives]),
+            obstacle_p=best_obstacle_p,
         )
         timings["stats_ms"] = (time.perf_counter() - t_stats) * 1e3
         timings["total_ms"] = (time.perf_counter() - t0) * 1e3
         return result
 
-    def _evaluate(self, ground, aerial, actions: np.ndarray, timings: dict) -> np.ndarray:
+    def _evaluate(self, ground, aerial, actions: np.ndarray, timings: dict) -> tuple[np.ndarray, np.ndarray]:
         t0 = time.perf_counter()
         probs = self.scorer.run(ground, aerial, actions)
         t1 = time.perf_counter()
@@ -112,7 +116,7 @@ class Planner:
         t2 = time.perf_counter()
         timings["infer_ms"] += (t1 - t0) * 1e3
         timings["score_ms"] += (t2 - t1) * 1e3
-        return scores
+        return scores, probs
 
     def _shoot(self, ground, aerial, shifted, timings):
         cfg = self.config
@@ -124,10 +128,10 @@ class Planner:
         if shifted is not None:
             actions[0] = shifted
         timings["sample_ms"] += (time.perf_counter() - t0) * 1e3
-        scores = self._evaluate(ground, aerial, actions, timings)
+        scores, probs = self._evaluate(ground, aerial, actions, timings)
         i = int(np.argmax(scores))  # ties: the first, so a seed gives one answer
         iters = [{"best": float(scores[i]), "mean": float(scores.mean())}]
-        return (scores[i], actions[i].copy()), (scores, actions), iters, 1
+        return (scores[i], actions[i].copy(), probs[i, :, -1].copy()), (scores, actions), iters, 1
 
     def _refine(self, ground, aerial, shifted, timings):
         cfg = self.config
@@ -136,7 +140,7 @@ class Planner:
         opts = cfg.cem if is_cem else cfg.mppi
         mean = shifted.astype(np.float32) if shifted is not None else np.zeros(h, np.float32)
         std = np.full(h, opts.init_std, np.float32)
-        best_score, best_seq = -np.inf, mean.copy()
+        best_score, best_seq, best_obstacle_p = -np.inf, mean.copy(), None
         iters = []
         scores = actions = None
         for _ in range(opts.iterations):
@@ -144,10 +148,10 @@ class Planner:
             actions = samplers.gaussian(self.rng, cfg.k, mean, std)
             actions[0] = np.clip(mean, -1, 1)  # the current mean is always a candidate
             timings["sample_ms"] += (time.perf_counter() - t0) * 1e3
-            scores = self._evaluate(ground, aerial, actions, timings)
+            scores, probs = self._evaluate(ground, aerial, actions, timings)
             i = int(np.argmax(scores))
             if scores[i] > best_score:
-                best_score, best_seq = float(scores[i]), actions[i].copy()
+                best_score, best_seq, best_obstacle_p = float(scores[i]), actions[i].copy(), probs[i, :, -1].copy()
             t0 = time.perf_counter()
             if is_cem:
                 n_elite = max(2, int(round(cfg.cem.elite_fraction * cfg.k)))
@@ -166,7 +170,7 @@ class Planner:
             mean = mean.astype(np.float32)
             timings["sample_ms"] += (time.perf_counter() - t0) * 1e3
             iters.append({"best": float(scores[i]), "mean": float(scores.mean()), "elite_mean": elite_mean})
-        return (best_score, best_seq), (scores, actions), iters, opts.iterations
+        return (best_score, best_seq, best_obstacle_p), (scores, actions), iters, opts.iterations
 
     def _shifted_previous(self) -> np.ndarray | None:
         if self._previous is None:
