@@ -77,6 +77,9 @@ def test_a_stage_made_from_one_to_be_done_again_is_done_again(tmp_path):
         f"eval-{p}-{w}" for p in ("fusion", "ground", "air") for w in ("train", "test")]
     kept = json.loads((tmp_path / "state.json").read_text())["done"]  # and the file says so
     assert sorted(kept) == ["collect", "eval-random-test", "eval-random-train", "label", "maps"]
+    del kept["maps"]  # made again as they were: nothing after them is done again
+    (tmp_path / "state.json").write_text(json.dumps({"done": kept}))
+    assert Stage(tmp_path, print).forget_stale() == []
 
 
 def test_failures_and_run_time_in_words():

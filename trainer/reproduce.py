@@ -168,12 +168,14 @@ def _patch_words(name: str) -> str:
 
 
 DATA_STAGES = ("maps", "collect", "label", "dataset")  # what --data-from takes from another run
-# Each stage and the stages whose output it is made of, in the order they run.
+# Each stage and the stages whose output it is made of, in the order they run. (The maps are
+# made again as they were, from the worlds whose digests the maps mark checks, so nothing needs
+# to be done again after them.)
 STAGE_NEEDS: dict[str, tuple[str, ...]] = {
-    "maps": (), "collect": ("maps",), "label": ("collect",), "dataset": ("label",),
+    "maps": (), "collect": (), "label": ("collect",), "dataset": ("label",),
     **{f"train-{v}": ("dataset",) for v in VARIANTS},
     **{f"export-{v}": (f"train-{v}",) for v in VARIANTS},
-    **{f"eval-{p}-{w}": ("maps",) if p == "random" else (f"export-{p}",) for p in POLICIES for w in WORLDS},
+    **{f"eval-{p}-{w}": () if p == "random" else (f"export-{p}",) for p in POLICIES for w in WORLDS},
 }
 
 
@@ -451,7 +453,9 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     from trainer.evaluate import EvalConfig, episode_parts, plot_trajectories, result_of
 
     evals = [f"eval-{p}-{w}" for w in WORLDS for p in POLICIES]
-    if redo_eval and any(st.done(n) for n in evals):  # after a change to the evaluation: nothing of the old one lost
+    # After a change to the evaluation: nothing of the old one lost (also where the evaluations'
+    # marks went with a stage done again).
+    if redo_eval and (any(st.done(n) for n in evals) or any((out / "eval").glob("*.json"))):
         kept = out / f"eval-before-{int(time.time())}"
         if (out / "eval").exists():
             (out / "eval").rename(kept)

@@ -565,7 +565,8 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
         if ModelConfig.from_dict({**ck["model_config"], **steps}) != mc:
             raise ValueError(f"{path}: checkpoint model config {ck['model_config']} differs from this run's {mc.to_dict()}")
         if ck["dataset_hash"] != info.dataset_hash:
-            raise ValueError(f"{path}: trained on dataset {ck['dataset_hash']}, this run has {info.dataset_hash}")
+            raise ValueError(f"{path}: trained on dataset {ck['dataset_hash']}, this run has {info.dataset_hash} "
+                             "(move the run's folder away to train on this dataset anew)")
         model.load_state_dict(ck["model"])  # load_checkpoint maps to the CPU; the copy lands on the model's device
         optimizer.load_state_dict(ck["optimizer"])
         step, epoch, batch_in_epoch = ck["step"], ck["epoch"], ck["batch_in_epoch"]
