@@ -38,9 +38,16 @@ def main(argv: list[str] | None = None) -> int:
         print(usage())
         return 0
     if argv[0] in ("-V", "--version"):  # what a bug report should quote
+        from importlib.metadata import PackageNotFoundError, version
+
         from onboard.recorder.drivelog import software_versions
 
         v = software_versions()
+        for extra in ("torch", "onnx", "scikit-learn", "matplotlib"):  # the train extra's, where installed (not imported)
+            try:
+                v[extra] = version(extra)
+            except PackageNotFoundError:
+                pass
         print(f"offroad {v.pop('offroad', 'unknown')} ({', '.join(f'{k} {x}' for k, x in v.items())})")
         return 0
     name, rest = argv[0], argv[1:]
