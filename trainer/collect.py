@@ -108,7 +108,8 @@ def map_of(map_dir: str | Path) -> AerialMap:
     read-only, as every user shares it."""
     p = Path(map_dir).resolve()
     folder = p if p.is_dir() else p.parent  # a map's folder, or its georef.json
-    files = tuple((f.name, f.stat().st_size, f.stat().st_mtime_ns) for f in sorted(folder.iterdir()) if f.is_file()) if folder.is_dir() else ()
+    stats = ((f.name, f.stat()) for f in sorted(folder.iterdir()) if f.is_file()) if folder.is_dir() else ()
+    files = tuple((name, st.st_size, st.st_mtime_ns) for name, st in stats)
     return _map_of(str(p), files)
 
 

@@ -399,7 +399,7 @@ def totals(episodes: list[dict], max_steps: int = 720) -> dict:
         "collisions_where": dict(sorted(Counter(e["collided_where"] for e in episodes if e.get("collided_where")).items())),
         # ahead (within the camera's view) or to the side (swept into while turning); None for episodes from before it was kept
         "collisions_ahead_side": contact_sides(episodes),
-        # seen coming (every sequence the planner had led into something) or not seen by the model
+        # seen coming (the path chosen in the second before was predicted blocked: cornered) or not
         "collisions_seen_unseen": collisions_seen(episodes),
         # where it drove, as a share of steps (None for episodes from before it was kept)
         "place_shares": {k: round(places[k] / max(1, steps), 4) for k in PLACES} if places is not None else None,

@@ -635,7 +635,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from trainer.evaluate import PAPER_TABLE_I, PAPER_TEST_SHARES, PLACES, VIEW_HALF_DEG, collisions_seen, plot_shares
+    from trainer.evaluate import PAPER_TABLE_I, PAPER_TEST_SHARES, PLACES, SEEN_P, VIEW_HALF_DEG, collisions_seen, plot_shares
     from trainer.train import BLINDED_SUBSETS, exported_evaluation
 
     results = {(p, w): json.loads((out / "eval" / f"{p}-{w}.json").read_text()) for p in POLICIES for w in WORLDS}
@@ -728,7 +728,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
     lines += ["", f"Ahead / to the side: where a collision's contact was, seen from the footprint's centre: within {VIEW_HALF_DEG:g}° "
               "either side of the heading (the ground camera's half field of view) or further round (beside the vehicle: swept into "
               "while turning). Seen coming / not: whether in the second before the collision the planner chose a path on which the "
-              "model predicted an obstacle with probability 0.5 or more at some step (the model saw it, but every way the planner "
+              f"model predicted an obstacle with probability {SEEN_P:g} or more at some step (the model saw it, but every way the planner "
               "tried looked blocked: cornered), or every path it chose looked clear (the model did not see the collision coming)."]
     lines += ["", f"Test world: fusion keeps {100 * fs['smooth']:.1f}% of steps on smooth terrain (paper {100 * PAPER_TEST_SHARES['fusion_smooth']:.0f}%), "
               f"{100 * fs['rough']:.2f}% on rough (paper {100 * PAPER_TEST_SHARES['fusion_rough']:.2f}%), against {100 * gs['rough']:.2f}% for "
