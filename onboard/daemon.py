@@ -13,7 +13,7 @@ from __future__ import annotations
 import signal
 import sys
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from onboard import events as ev
 from onboard.camera.source import Frame
@@ -56,7 +56,10 @@ class Daemon:
         self.ep = MavEndpoint(open_link(config.link), ids.VEHICLE_SYSTEM_ID, ids.ONBOARD_COMPONENT_ID, config.signing)
         self.clock = BoardClock()
         self.camera = self._open_camera()
-        self.pilot = Pilot(config.pilot, Estimator(config.estimator), planner, aerial_map, recorder, model_inputs)
+        pilot_cfg = config.pilot
+        if not config.lockstep and pilot_cfg.plan_deadline_s is None:  # a plan that late is not driven
+            pilot_cfg = replace(pilot_cfg, plan_deadline_s=2 * config.control_period_s)
+        self.pilot = Pilot(pilot_cfg, Estimator(config.estimator), planner, aerial_map, recorder, model_inputs)
         self._stop = False
         self._queue: list[Frame] = []  # frames not yet planned (realtime keeps only the newest)
         self._cue_ms = -1

@@ -15,6 +15,7 @@ class Kind(str, Enum):
     ENGAGED = "engaged"
     DISENGAGED = "disengaged"
     STALE_CAMERA = "stale_camera"  # no new frame in time
+    CAMERA_INVALID = "camera_invalid"  # a frame of another size or type than the model takes
     FRAMES_DROPPED = "frames_dropped"
     STALE_POSE = "stale_pose"  # the estimator has no pose for the frame's time
     POSE_INVALID = "pose_invalid"  # not initialised, or too uncertain
@@ -22,6 +23,7 @@ class Kind(str, Enum):
     MODEL_FAILURE = "model_failure"
     PLAN_LATE = "plan_late"  # the step missed its deadline
     OBSTACLE_STOP = "obstacle_stop"  # the Lidar sees an obstacle ahead
+    LIDAR_STALE = "lidar_stale"  # the Lidar went silent (or sent a scan that cannot be one): the stop cannot see
     SPEED_MISMATCH = "speed_mismatch"  # the board's cruise speed drives steps of another length than the model's
     ESTIMATOR_DISAGREES = "estimator_disagrees"
     ESTIMATOR = "estimator"  # the filter's own notices (rejections, resets)

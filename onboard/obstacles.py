@@ -45,7 +45,7 @@ def obstacle_distance(scan: LidarScan, time_usec: int) -> object:
     angles = scan.angles_rad()
     idx = np.clip(((angles - scan.angle_min_rad) / fov * SECTORS).astype(int), 0, SECTORS - 1)
     nearest = np.full(SECTORS, np.inf)
-    finite = np.isfinite(r)
+    finite = valid_returns(scan)
     np.minimum.at(nearest, idx[finite], r[finite])
     max_cm = int(scan.range_max_m * 100)
     cm = np.where(np.isfinite(nearest), np.clip(nearest * 100, 0, max_cm), max_cm + 1).astype(int)
@@ -56,10 +56,18 @@ def obstacle_distance(scan: LidarScan, time_usec: int) -> object:
     )
 
 
+def valid_returns(scan: LidarScan) -> np.ndarray:
+    """The beams that saw something: a finite range from range_min on (a Lidar reports its
+    errors as ranges below range_min, 0 among them; +inf or NaN: no return)."""
+    r = np.asarray(scan.ranges_m, dtype=np.float64)
+    with np.errstate(invalid="ignore"):
+        return np.isfinite(r) & (r >= scan.range_min_m)
+
+
 def points_in_vehicle_frame(scan: LidarScan, geom: VehicleGeometry) -> np.ndarray:
     r = np.asarray(scan.ranges_m, dtype=np.float64)
     a = scan.angles_rad()
-    ok = np.isfinite(r)
+    ok = valid_returns(scan)
     return np.stack([geom.lidar_forward_m + r[ok] * np.cos(a[ok]), r[ok] * np.sin(a[ok])], axis=1)
 
 

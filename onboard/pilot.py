@@ -11,6 +11,7 @@ Lidar scans go to the board as OBSTACLE_DISTANCE and stop the vehicle for an obs
 from __future__ import annotations
 
 import math
+import time
 from collections import deque
 from dataclasses import dataclass, field
 from enum import Enum
@@ -25,6 +26,7 @@ from onboard.estimator.estimator import Estimator
 from onboard.obstacles import StopConfig, VehicleGeometry, obstacle_ahead, obstacle_distance, points_in_vehicle_frame
 from protocol import ids
 from protocol.dialect import mavlink
+from protocol.peripheral import PeripheralFormatError, check_lidar_meta
 from protocol.statustext import TextIds, statustext_messages
 
 COMPANION = int(ids.CustomMode.COMPANION)
@@ -58,6 +60,9 @@ class PilotConfig:
     # more than speed_tolerance of it. None: not checked (a model that does not say).
     model_speed_mps: float | None = None
     speed_tolerance: float = 0.15
+    # Realtime: a plan done this long after its frame arrived is not driven, the step brakes
+    # (the daemon's deadline: two control periods). None: not judged (lockstep, in-process).
+    plan_deadline_s: float | None = None
 
 
 @dataclass
@@ -80,6 +85,7 @@ class Pilot:
         self.planner = planner  # onboard.plan.Planner, or None: record only
         self.aerial_map = aerial_map  # onboard.aerial.AerialMap, or None
         self.cutter = None  # made once the board's home is known (the map is put in its frame)
+        self._cutter_home = None  # the home it was made for
         self.recorder = recorder  # onboard.recorder.DriveLogWriter, or None
         self.needs_aerial = planner is not None and "aerial" in model_inputs
         self.needs_ground = planner is not None and "ground" in model_inputs
@@ -140,6 +146,12 @@ class Pilot:
                 self.outbox.append(mavlink.MAVLink_param_request_read_message(ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, b"MAG_DEC", -1))
                 if self.cfg.model_speed_mps is not None:
                     self.outbox.append(_cruise_speed_request())
+                if self.state == Engage.WAITING and self.board_mode == int(ids.CustomMode.HOLD) \
+                        and not self.cfg.reengage_after_failsafe:
+                    # The board holds a failsafe from before this start (the daemon before it
+                    # died, say): a restart must not drive off by itself.
+                    self.state = Engage.HELD
+                    self._event(ev.Kind.BOARD_FAILSAFE, ev.WARNING, "board is in HOLD (a failsafe): not engaging")
             if self.state == Engage.ENGAGED and self.board_mode != COMPANION:
                 why = "failsafe" if self.board_mode == int(ids.CustomMode.HOLD) else "the remote took over"
                 self.state = Engage.WAITING if self.cfg.reengage_after_failsafe and self.board_mode == int(ids.CustomMode.HOLD) else Engage.HELD
@@ -163,6 +175,11 @@ class Pilot:
             self._cruise_asked_us = -(1 << 62)
 
     def on_scan(self, scan) -> None:
+        try:
+            check_lidar_meta(scan.angle_min_rad, scan.angle_increment_rad, scan.range_min_m, scan.range_max_m, len(scan.ranges_m))
+        except PeripheralFormatError as e:  # dropped: the steps brake once the last good scan is too old
+            self._event(ev.Kind.LIDAR_STALE, ev.WARNING, f"Lidar scan {scan.seq} dropped: {e}", once=True)
+            return
         self.last_scan = scan
         self.outbox.append(obstacle_distance(scan, scan.time_usec))
         if self.recorder is not None:
@@ -174,13 +191,27 @@ class Pilot:
         self.steps += 1
         if self.recorder is not None:
             self.recorder.camera(_as_camera_frame(frame))
-        if self.stacker.push(frame):  # the camera restarted: so does the patches' history
-            self.aerial_history.clear()
         t = frame.time_usec
+        try:
+            restarted = self.stacker.push(frame)
+        except ValueError as e:  # another camera mode than the model's: nothing to plan on
+            result = StepResult(t, frame.seq, 0.0, 0.0, True, "camera_invalid")
+            self._event(ev.Kind.CAMERA_INVALID, ev.WARNING, f"braking: {e}", once=True)
+            self._command(result)
+            if self.recorder is not None:
+                self.recorder.step(frame.seq, t, self._step_record(result, None, None))
+            return result
+        self._clear(ev.Kind.CAMERA_INVALID, "camera frames fit again")
+        if restarted:  # the camera restarted: so does the patches' history
+            self.aerial_history.clear()
         pose = self.est.pose_at(t)
-        status = self.est.status()
-        if self.cutter is None and self.aerial_map is not None and self.est.home is not None:
+        status = self.est.status(max(t, self.est.now_us))  # stale also when frames come on and the IMU does not
+        if self.aerial_map is not None and self.est.home is not None and self.est.home != self._cutter_home:
+            # The map put in the board's local frame, again when its home moves (the estimator
+            # then starts in the new frame): patches of the old frame would be cut elsewhere.
             self.cutter = PatchCutter(self.aerial_map.in_frame(self.est.home), self.cfg.patch)
+            self._cutter_home = self.est.home
+            self.aerial_history.clear()
         patch = None
         if pose is not None and self.cutter is not None:
             patch = self.cutter.cut(pose.north_m, pose.east_m, pose.yaw_rad, t, pose.pos_sigma_m)
@@ -240,6 +271,8 @@ class Pilot:
         mismatch = self._speed_mismatch(t)
         if mismatch is not None:
             return brake(*mismatch)
+        if self.state == Engage.HELD:
+            return StepResult(t, seq, 0.0, 0.0, True, "held")  # a person decides after a failsafe or override
         if self.state != Engage.ENGAGED:
             self._engage(t)
             return StepResult(t, seq, 0.0, 0.0, True, f"not_engaged:{self.state.value}")
@@ -250,10 +283,20 @@ class Pilot:
         if not math.isfinite(plan.action):
             return brake("model_failure", ev.Kind.MODEL_FAILURE, "braking: the model gave a non-finite plan")
         self._clear(ev.Kind.MODEL_FAILURE, "model working again")
+        if self.cfg.plan_deadline_s is not None:
+            late_s = time.monotonic() - frame.received_s
+            if late_s > self.cfg.plan_deadline_s:
+                return brake("plan_late", ev.Kind.PLAN_LATE,
+                             f"braking: the plan came {late_s:.2f} s after its frame (deadline {self.cfg.plan_deadline_s:.2f} s)")
+            self._clear(ev.Kind.PLAN_LATE, "plans in time again")
         steer = float(max(-1.0, min(1.0, plan.action)))
         throttle = self.cfg.throttle
         reason = "plan"
         scan = self.last_scan
+        if scan is not None and self.cfg.stop.stop_distance_m > 0 and (t - scan.time_usec) * 1e-6 > self.cfg.stop.max_age_s:
+            # The Lidar was there and went silent: the stop cannot see, so the vehicle does not go on.
+            return brake("lidar_stale", ev.Kind.LIDAR_STALE, f"braking: Lidar scan {(t - scan.time_usec) * 1e-6:.2f} s old")
+        self._clear(ev.Kind.LIDAR_STALE, "Lidar scans again")
         if scan is not None and (t - scan.time_usec) * 1e-6 <= self.cfg.stop.max_age_s:
             pts = points_in_vehicle_frame(scan, self.cfg.geometry)  # once for every steering checked
             d = obstacle_ahead(pts, steer, self.cfg.geometry, self.cfg.stop)

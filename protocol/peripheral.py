@@ -12,6 +12,7 @@ gap is a dropped record.
 
 from __future__ import annotations
 
+import math
 import struct
 import zlib
 from collections import Counter
@@ -106,9 +107,26 @@ def decode_payload(kind: int, sensor: int, seq: int, time_usec: int, flags: int,
         body = payload[LIDAR_META.size :]
         if len(body) != 4 * count:
             raise PeripheralFormatError(f"lidar payload holds {len(body)} bytes for {count} ranges")
+        check_lidar_meta(amin, ainc, rmin, rmax, count)
         ranges = np.frombuffer(body, dtype="<f4")
         return LidarScan(sensor, seq, time_usec, amin, ainc, rmin, rmax, ranges, flags)
     raise PeripheralFormatError(f"unknown record kind {kind}")
+
+
+MAX_LIDAR_RANGE_M = 655.35  # OBSTACLE_DISTANCE carries centimetres in a uint16
+
+
+def check_lidar_meta(angle_min_rad: float, angle_increment_rad: float, range_min_m: float, range_max_m: float, count: int) -> None:
+    """A scan whose geometry cannot be a Lidar's is refused (a record of the stream that is
+    corrupt though its CRC holds, or a bridge that fills it wrong), not handed on to crash or
+    mislead the obstacle stop."""
+    if count < 2:
+        raise PeripheralFormatError(f"lidar scan of {count} ranges (at least 2)")
+    if not (math.isfinite(angle_min_rad) and math.isfinite(angle_increment_rad) and angle_increment_rad > 0
+            and angle_increment_rad * (count - 1) <= 2 * math.pi + 1e-6):
+        raise PeripheralFormatError(f"lidar angles from {angle_min_rad} rad by {angle_increment_rad} rad over {count} ranges")
+    if not (math.isfinite(range_min_m) and math.isfinite(range_max_m) and 0 <= range_min_m < range_max_m <= MAX_LIDAR_RANGE_M):
+        raise PeripheralFormatError(f"lidar range {range_min_m}..{range_max_m} m (0 <= min < max <= {MAX_LIDAR_RANGE_M} m)")
 
 
 @dataclass

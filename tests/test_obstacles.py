@@ -1,6 +1,7 @@
 import math
 
 import numpy as np
+import pytest
 
 from onboard.obstacles import StopConfig, VehicleGeometry, obstacle_ahead, obstacle_distance
 from protocol.dialect import mavlink
@@ -74,3 +75,24 @@ def test_the_boards_stop_brakes_within_its_distance_and_never_when_off():
     assert not board_brakes_for([(G.front_reach_m + 2.0, 0.0)], 1.0)
     # PRX_STOP_DIST 0 is off: not even for a return beside the front (evaluation and collection rely on it)
     assert not board_brakes_for(ahead, 0.0) and not board_brakes_for(beside_front, 0.0)
+
+
+def test_a_scan_that_cannot_be_a_lidars_is_refused_by_the_stream_reader():
+    """CRC-valid records whose geometry is impossible (NaN or 0 increment, one range, a range
+    limit past OBSTACLE_DISTANCE's 655.35 m) are counted as corrupt and skipped; the good scan
+    after them is read; a range below range_min (a Lidar's error code) is no return."""
+    from dataclasses import replace
+
+    from onboard.obstacles import points_in_vehicle_frame
+    from protocol.peripheral import PeripheralDecoder, encode_lidar
+
+    good = LidarScan(0, 1, 1000, -math.radians(135), math.radians(0.25), 0.1, 30.0, np.full(1081, np.inf, np.float32))
+    bad = [replace(good, angle_increment_rad=float("nan")), replace(good, angle_increment_rad=0.0),
+           replace(good, ranges_m=good.ranges_m[:1]), replace(good, range_max_m=1e4), replace(good, range_min_m=-1.0)]
+    dec = PeripheralDecoder()
+    out = dec.feed(b"".join(encode_lidar(replace(b, seq=i)) for i, b in enumerate(bad)) + encode_lidar(replace(good, seq=9)))
+    assert [r.seq for r in out] == [9] and dec.stats.corrupt["payload_format"] == len(bad)
+    ranges = good.ranges_m.copy()
+    ranges[540], ranges[541] = 0.0, 2.0  # ahead: an error code, and a return at 2 m
+    pts = points_in_vehicle_frame(replace(good, ranges_m=ranges), G)
+    assert len(pts) == 1 and pts[0][0] == pytest.approx(G.lidar_forward_m + 2.0, abs=1e-4)

@@ -87,3 +87,35 @@ def test_bad_numbers_are_refused():
     est.ekf.fuse_speed(float("inf"))
     est.ekf.propagate(1, 0.016, (float("nan"), 0.0, 0.0), (0.0, 0.0, -9.8))
     assert est.ekf.rejected_inputs == 3 and not est.ekf.initialized
+
+
+def _feed(est, sim, seconds):
+    for _ in range(int(seconds * 240)):
+        sim.tick()
+        for o in sim.take_outbox():
+            est.handle(o.msg)
+
+
+def test_a_board_that_restarts_or_moves_its_home_restarts_the_filter(woodless_world):
+    """The board reboots (its clock starts again from 0) or is given another home (a new local
+    frame): what the filter and its pose history hold belongs to the old clock or frame, so the
+    estimator starts again, says so, and is usable again once it has converged."""
+    def board(seed):
+        return Simulation(SimConfig(world=woodless_world, seed=seed, lidar=False, camera=False))
+
+    est = Estimator()
+    first = board(1)
+    est.handle(mavlink.MAVLink_param_value_message(b"MAG_DEC", first.board.params.mag_declination_deg, 9, 1, 0))
+    _feed(est, first, 12)
+    assert est.status().usable and est.counts["restarts"] == 0
+    _feed(est, board(2), 12)  # the rebooted board: time_usec from 0 again
+    assert est.counts["restarts"] == 1 and any("clock went back" in n for n in est.pop_notices())
+    assert est.status().usable and est.pose_at(est.now_us) is not None
+    home = est.home
+    moved = mavlink.MAVLink_home_position_message(int(home.lat_deg * 1e7) + 100, int(home.lon_deg * 1e7), int(home.alt_m * 1e3),
+                                                  0, 0, 0, [1, 0, 0, 0], 0, 0, 0)
+    est.handle(moved)  # 1e-5 degrees of latitude: 1.1 m north
+    assert est.counts["restarts"] == 2 and est.pose_at(est.now_us) is None and not est.ekf.initialized
+    assert any("home moved by 1.1" in n for n in est.pop_notices())
+    est.handle(moved)  # the same home again: nothing restarts
+    assert est.counts["restarts"] == 2

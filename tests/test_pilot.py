@@ -173,3 +173,186 @@ def test_a_cruise_speed_past_the_vehicles_top_speed_is_held_and_the_pilot_brakes
     said = [(sev, text) for _, sev, text in ro.sim.board.events if "CRUISE_SPEED" in text]
     assert said == [(mavlink.MAV_SEVERITY_WARNING, "param CRUISE_SPEED = 2 out of range: held at 1.1"),
                     (mavlink.MAV_SEVERITY_INFO, "param CRUISE_SPEED = 1.1")], said
+
+
+def _engaged_rollout(model_file, pilot_config=None, **sim):
+    """A ground model's pilot on the emulated board, stepped until it drives."""
+    from firmware_sim.simulation import SimConfig
+    from onboard.estimator.estimator import Estimator
+    from onboard.infer import InferConfig, ModelSession
+    from onboard.pilot import Pilot, PilotConfig
+    from onboard.plan import Planner, PlannerConfig
+    from trainer.rollout import Rollout
+
+    sess = ModelSession(InferConfig(str(model_file), warmup_k=16, warmup_runs=0))
+    pilot = Pilot(pilot_config or PilotConfig(), Estimator(), Planner(sess, PlannerConfig(k=16)), None, None, sess.info.image_inputs)
+    ro = Rollout(SimConfig(world="train", seed=3, **{"lidar": False, **sim}), pilot)
+    reasons = []
+    on_frame = pilot.on_frame
+
+    def noted(frame):
+        r = on_frame(frame)
+        reasons.append(r.reason)
+        return r
+
+    pilot.on_frame = noted
+    for _ in range(200):
+        ro.step()
+        if pilot.state.value == "engaged" and reasons[-3:] == ["plan"] * 3:
+            return ro, pilot, reasons
+    raise AssertionError(f"never drove: {reasons[-5:]}")
+
+
+@pytest.fixture(scope="module")
+def ground_model(tmp_path_factory):
+    from trainer.export import export_onnx
+    from trainer.model import ModelConfig, TerrainModel
+
+    path = tmp_path_factory.mktemp("ground") / "m.onnx"
+    cfg = ModelConfig(variant="ground")
+    export_onnx(TerrainModel(cfg).eval(), cfg, path, parity_ks=(1,))
+    return path
+
+
+def _sent(pilot) -> list:
+    """What the pilot sends from now on, by message type (its outbox as the rollout takes it)."""
+    sent = []
+    take = pilot.take_outbox
+
+    def recording():
+        out = take()
+        sent.extend(out)
+        return out
+
+    pilot.take_outbox = recording
+    return sent
+
+
+def test_after_a_failsafe_or_the_remote_taking_over_the_pilot_brakes_and_does_not_take_control_again(ground_model):
+    """The board leaves COMPANION: by its failsafe (here the pilot's commands stop reaching it for
+    a second) or because the remote's sticks moved. Either way every step after brakes and the
+    pilot never asks for COMPANION again, also once the sticks are centred; a pilot started on a
+    board that holds a failsafe does not engage either, unless told to re-engage after one."""
+    from onboard import events as ev
+    from onboard.estimator.estimator import Estimator
+    from onboard.pilot import Pilot, PilotConfig
+    from protocol import ids
+    from protocol.dialect import mavlink
+
+    def set_modes(sent):
+        return [m for m in sent if m.get_type() == "COMMAND_LONG" and m.command == mavlink.MAV_CMD_DO_SET_MODE]
+
+    ro, pilot, reasons = _engaged_rollout(ground_model)
+    take = pilot.take_outbox
+    pilot.take_outbox = lambda: (take(), [])[1]  # the link to the board breaks for a second
+    for _ in range(6):
+        ro.step()
+    pilot.take_outbox = take
+    sent = _sent(pilot)
+    speeds = [ro.step().speed_mps for _ in range(60)]
+    assert ro.sim.board.state.mode == ids.CustomMode.HOLD and pilot.state.value == "held"
+    assert reasons[-50:] == ["held"] * 50 and max(speeds[-30:]) < 0.05, reasons[-52:]
+    assert not set_modes(sent) and any(e.kind == ev.Kind.BOARD_FAILSAFE for e in pilot.events)
+    # The daemon restarted (systemd) on the board that holds the failsafe: it stays held.
+    ro.pilot = fresh = Pilot(PilotConfig(), Estimator(), pilot.planner, None, None, ("ground",))
+    sent = _sent(fresh)
+    for _ in range(60):
+        ro.step()
+    assert fresh.state.value == "held" and not set_modes(sent) and ro.sim.board.state.mode == ids.CustomMode.HOLD
+    assert any(e.kind == ev.Kind.BOARD_FAILSAFE and "HOLD" in e.text for e in fresh.events)
+    # Told to re-engage after a failsafe, it does.
+    ro.pilot = told = Pilot(PilotConfig(reengage_after_failsafe=True), Estimator(), pilot.planner, None, None, ("ground",))
+    for _ in range(90):
+        ro.step()
+    assert told.state.value == "engaged" and ro.sim.board.state.mode == ids.CustomMode.COMPANION
+    # The remote's sticks move: the person drives. Centred again, the pilot still keeps off.
+    ro.sim._idle_remote[ids.RC_STEERING - 1] = ids.RC_NEUTRAL_US + 400
+    for _ in range(3):
+        ro.step()
+    ro.sim._idle_remote[ids.RC_STEERING - 1] = ids.RC_NEUTRAL_US
+    sent = _sent(told)
+    for _ in range(60):
+        ro.step()
+    assert ro.sim.board.state.mode == ids.CustomMode.MANUAL and told.state.value == "held" and not set_modes(sent)
+    assert any(e.kind == ev.Kind.DISENGAGED for e in told.events)
+
+
+def test_a_plan_past_its_deadline_is_not_driven(ground_model):
+    from dataclasses import replace
+
+    from onboard import events as ev
+    from onboard.pilot import PilotConfig
+
+    ro, pilot, reasons = _engaged_rollout(ground_model, PilotConfig(plan_deadline_s=10.0))
+    pilot.cfg = replace(pilot.cfg, plan_deadline_s=1e-6)  # every plan now comes too late
+    results = []
+    for _ in range(12):
+        ro.step()
+        results.append(ro.last_result)
+    assert [r.reason for r in results] == ["plan_late"] * 12 and all(r.braking and r.throttle == 0.0 for r in results)
+    assert sum(e.kind == ev.Kind.PLAN_LATE for e in pilot.events) == 1
+    pilot.cfg = replace(pilot.cfg, plan_deadline_s=10.0)
+    ro.step()
+    assert reasons[-1] == "plan" and any(e.kind == ev.Kind.RECOVERED and "in time" in e.text for e in pilot.events)
+
+
+def test_a_model_answering_nan_is_refused_at_load_and_braked_on_in_flight(ground_model, tmp_path):
+    """A model whose probabilities are NaN: refused when the session warms up; with no warm-up,
+    every step it plans brakes as a model failure (a NaN score would otherwise win the argmax at
+    random and the vehicle drive on it)."""
+    import onnx
+    from onnx import helper
+
+    from onboard.infer import InferConfig, ModelContractError, ModelSession
+
+    model = onnx.load(str(ground_model))
+    graph = model.graph
+    out = graph.output[0].name
+    nan = helper.make_tensor("nan_value", onnx.TensorProto.FLOAT, [], [float("nan")])
+    graph.initializer.append(nan)
+    for node in graph.node:  # the softmax's output feeds a multiplication by NaN
+        node.output[:] = [o + "_raw" if o == out else o for o in node.output]
+    graph.node.append(helper.make_node("Mul", [out + "_raw", "nan_value"], [out]))
+    bad = tmp_path / "nan.onnx"
+    onnx.save(model, str(bad))
+    with pytest.raises(ModelContractError, match="at warm-up.*non-finite"):
+        ModelSession(InferConfig(str(bad), warmup_k=16))
+    ro, pilot, reasons = _engaged_rollout(ground_model)
+    sess = ModelSession(InferConfig(str(bad), warmup_k=16, warmup_runs=0))
+    pilot.planner.scorer = sess
+    speeds = [ro.step().speed_mps for _ in range(30)]
+    assert reasons[-30:] == ["model_failure"] * 30 and speeds[-1] < 0.05, reasons[-30:]
+    assert any("non-finite" in e.text for e in pilot.events)
+
+
+def test_a_lidar_that_goes_silent_or_sends_what_cannot_be_a_scan_stops_the_vehicle(ground_model):
+    from dataclasses import replace
+
+    from onboard import events as ev
+
+    ro, pilot, reasons = _engaged_rollout(ground_model, lidar=True)
+    good = pilot.last_scan
+    for bad in (replace(good, range_max_m=float("nan")), replace(good, range_max_m=1e4), replace(good, angle_increment_rad=0.0),
+                replace(good, ranges_m=good.ranges_m[:1])):
+        pilot.on_scan(bad)  # dropped, with one event: no crash, the good scan stays the last
+    assert pilot.last_scan is good and sum(e.kind == ev.Kind.LIDAR_STALE for e in pilot.events) == 1
+    ro.sim.lidar_enabled = False
+    for _ in range(6):
+        ro.step()
+    assert reasons[-3:] == ["lidar_stale"] * 3, reasons[-6:]
+    ro.sim.lidar_enabled = True
+    for _ in range(2):
+        ro.step()
+    assert reasons[-1] in ("plan", "obstacle_avoid", "obstacle_stop") and any(
+        e.kind == ev.Kind.RECOVERED and "Lidar" in e.text for e in pilot.events)
+
+
+def test_a_frame_of_another_size_brakes_and_says_so(ground_model):
+    from onboard import events as ev
+    from onboard.camera.source import Frame
+
+    ro, pilot, reasons = _engaged_rollout(ground_model)
+    last = pilot.stacker.stack()
+    r = pilot.on_frame(Frame(last.seqs[-1] + 1, last.time_usec + 1, np.zeros((480, 640, 3), np.uint8), 0.0))
+    assert r.reason == "camera_invalid" and r.braking and pilot.outbox[-1].z == 0
+    assert any(e.kind == ev.Kind.CAMERA_INVALID and "480" in e.text for e in pilot.events)

@@ -17,6 +17,9 @@ from onboard.estimator.history import Pose, PoseHistory
 from protocol import ids
 from protocol.geo import Home
 
+BOARD_RESTART_S = 1.0  # IMU time this far behind the last: the board restarted, its clock began again
+HOME_MOVED_M = 0.05  # a HOME_POSITION this far from the one in use makes a new local frame
+
 
 @dataclass(frozen=True)
 class EstimatorConfig:
@@ -63,7 +66,7 @@ class Estimator:
         self._board_acc_m = 0.05
         self.check = CrossCheck()
         self.notices: list[str] = []
-        self.counts = {"imu": 0, "gps": 0, "gps_no_home": 0, "imu_gaps": 0, "odom": 0}
+        self.counts = {"imu": 0, "gps": 0, "gps_no_home": 0, "imu_gaps": 0, "odom": 0, "restarts": 0}
 
     def handle(self, msg) -> None:
         t = msg.get_type()
@@ -74,7 +77,12 @@ class Estimator:
         elif t == "WHEEL_DISTANCE":
             self._wheel(msg)
         elif t == "HOME_POSITION":
-            self.home = Home(msg.latitude * 1e-7, msg.longitude * 1e-7, msg.altitude * 1e-3)
+            home = Home(msg.latitude * 1e-7, msg.longitude * 1e-7, msg.altitude * 1e-3)
+            if self.home is not None and home != self.home:
+                n, e, _ = self.home.lla_to_ned(home.lat_deg, home.lon_deg, home.alt_m)
+                if math.hypot(n, e) > HOME_MOVED_M:  # the board rebooted or was told a new home
+                    self._restart(f"the board's home moved by {math.hypot(n, e):.2f} m")
+            self.home = home
         elif t == "PARAM_VALUE":
             if ids.param_name(msg) == "MAG_DEC" and math.isfinite(msg.param_value):
                 self.declination_rad = math.radians(msg.param_value)
@@ -86,6 +94,8 @@ class Estimator:
 
     def _imu(self, m) -> None:
         t_us = int(m.time_usec)
+        if self._last_imu_us is not None and t_us <= self._last_imu_us - BOARD_RESTART_S * 1e6:
+            self._restart(f"the board's clock went back {(self._last_imu_us - t_us) * 1e-6:.1f} s (it restarted)")
         if self._last_imu_us is not None and t_us <= self._last_imu_us:
             return  # duplicate or out of order
         dt = 0.0 if self._last_imu_us is None else (t_us - self._last_imu_us) * 1e-6
@@ -106,6 +116,17 @@ class Estimator:
             self.history.append(Pose(t_us, float(x[0]), float(x[1]), float(x[2]), float(x[3]), self.ekf.pos_sigma_m(),
                                      math.sqrt(max(0.0, self.ekf.P[2, 2]))))
         self.notices += self.ekf.pop_events()
+
+    def _restart(self, why: str) -> None:
+        """A new local frame or a new board clock: the filter's state and the pose history
+        belong to the old one, so both start again (the steps brake until it has converged)."""
+        self.ekf = PoseEkf(self.cfg.params)
+        self.history = PoseHistory(span_s=10.0)
+        self._last_imu_us = None
+        self._odom = None
+        self.check.disagreeing_since_us = None
+        self.counts["restarts"] += 1
+        self.notices.append(f"estimator: {why}; the filter starts again")
 
     def _gps(self, m) -> None:
         if m.fix_type < 3:

@@ -32,3 +32,8 @@ class ProviderError(ModelError):
 
 class InferenceInputError(ValueError):
     """A call with inputs that do not fit the loaded model (shape, dtype, missing image)."""
+
+
+class InferenceOutputError(ValueError):
+    """The model answered with something that is not a probability per class: non-finite values,
+    negative ones, rows that do not sum to 1, or the wrong shape. The pilot brakes on it."""

@@ -24,6 +24,7 @@ from onboard.aerial.patch import PatchSpec
 from onboard.infer.config import InferConfig
 from onboard.infer.errors import (
     InferenceInputError,
+    InferenceOutputError,
     ModelContractError,
     ModelFileError,
     ModelMismatchError,
@@ -244,7 +245,10 @@ class ModelSession:
         actions = rng.uniform(-1, 1, (self.config.warmup_k, self.info.horizon)).astype(np.float32)
         for _ in range(self.config.warmup_runs):
             t0 = time.perf_counter()
-            self.run(img if "ground" in self.info.image_inputs else None, img if "aerial" in self.info.image_inputs else None, actions)
+            try:
+                self.run(img if "ground" in self.info.image_inputs else None, img if "aerial" in self.info.image_inputs else None, actions)
+            except InferenceOutputError as e:  # a model that answers no probabilities is refused at load
+                raise ModelContractError(self.config.model_path, f"at warm-up: {e}") from e
             self.warmup_ms.append((time.perf_counter() - t0) * 1e3)
         self._timings_ms.clear()
 
@@ -287,6 +291,7 @@ class ModelSession:
         probs = self._session.run(["probs"], feeds)[0]
         self.last_call_ms = (time.perf_counter() - t0) * 1e3
         self._timings_ms.append(self.last_call_ms)
+        check_probs(probs, (len(actions), self.info.horizon, self.info.num_classes))
         return probs
 
     def stats(self) -> dict[str, float]:
@@ -308,3 +313,17 @@ class ModelSession:
                 "intra_op_threads": self.config.intra_op_threads, "allow_spinning": self.config.allow_spinning,
                 "stop_spinning_between_calls": self.config.stop_spinning_between_calls,
                 "warmup_ms": self.warmup_ms}
+
+
+PROB_SUM_TOLERANCE = 1e-3  # a softmax in float32 sums to 1 within about 1e-6
+
+
+def check_probs(probs: np.ndarray, shape: tuple[int, int, int]) -> None:
+    """Raise InferenceOutputError unless probs is [K, H, C] of finite probabilities: a NaN row
+    would otherwise win or lose the planner's argmax at random and the vehicle drive on it."""
+    if probs.shape != shape:
+        raise InferenceOutputError(f"the model answered probs of shape {list(probs.shape)}, expected {list(shape)}")
+    if not np.isfinite(probs).all():
+        raise InferenceOutputError(f"the model answered {int((~np.isfinite(probs)).sum())} non-finite probabilities")
+    if probs.min() < 0.0 or np.abs(probs.sum(-1) - 1.0).max() > PROB_SUM_TOLERANCE:
+        raise InferenceOutputError("the model's probabilities are negative or do not sum to 1 over the classes")
