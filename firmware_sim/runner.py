@@ -3,8 +3,8 @@
 Clock modes:
 - lockstep: simulated time runs as fast as the CPU allows. At every control step boundary the
   board sends SYSTEM_TIME (the cue), then waits (up to the failsafe timeout, in wall time) for
-  the next MANUAL_CONTROL of an active companion, and reads its links only there, so a run is
-  deterministic for a seed and the same companion inputs.
+  an active companion's MANUAL_CONTROL answering it (AnswersOwed), and reads its links only
+  there, so a run is deterministic for a seed and the same companion inputs.
 - realtime: simulated time is paced by the wall clock (times `speedup`); links are read every
   tick.
 
@@ -55,6 +55,49 @@ class RunStats:
     realtime_slips: int = 0
 
 
+class AnswersOwed:
+    """Lockstep: the cues a companion has not answered yet. It answers each cue with one
+    MANUAL_CONTROL, however late; counting them matches a late answer to its own cue, so the
+    next barrier still waits for the next one instead of passing on the late one (which would
+    put every later command one step late for the rest of the run).
+
+    A companion that lost or skipped a cue stays one answer short for good: each barrier then
+    gets the answer to its own cue and still times out. After WRITE_OFF_AFTER such barriers in
+    a row the missing answers are written off."""
+
+    WRITE_OFF_AFTER = 3
+
+    def __init__(self) -> None:
+        self.owed = 0
+        self._short_barriers = 0  # barriers in a row that ended owed answers although some came
+        self._answers_this_barrier = 0
+
+    def cued(self) -> None:
+        self.owed += 1
+
+    def answered(self) -> None:
+        self._answers_this_barrier += 1
+        self.owed = max(0, self.owed - 1)  # answers nobody was cued for pay nothing in advance
+
+    def settled(self) -> bool:
+        return self.owed == 0
+
+    def barrier_started(self) -> None:
+        self._answers_this_barrier = 0
+
+    def barrier_ended(self) -> None:
+        if self.settled() or not self._answers_this_barrier:
+            self._short_barriers = 0  # in step, or a companion that is only late
+            return
+        self._short_barriers += 1
+        if self._short_barriers >= self.WRITE_OFF_AFTER:
+            self.forget()
+
+    def forget(self) -> None:
+        self.owed = 0
+        self._short_barriers = 0
+
+
 class SimRunner:
     def __init__(
         self,
@@ -74,10 +117,11 @@ class SimRunner:
         self.stats = RunStats()
         self._stop = False
         self._wall0 = time.monotonic()
+        # The tlog's clock. Signatures keep the endpoints' own, the wall clock: a receiver judges a
+        # new stream by its clock (at most a minute behind), and simulated time runs behind it in
+        # lockstep (from 2026-01-01) and at --speedup below 1.
         self._utc0_us = LOCKSTEP_EPOCH_UNIX_US if config.lockstep else time.time_ns() // 1000
-        for ep in endpoints:
-            ep.clock_utc_us = self.utc_us
-        self._mc_seen_in_barrier = False
+        self._answers = AnswersOwed()
 
     # --- clock --------------------------------------------------------------------------
     def utc_us(self) -> int:
@@ -134,7 +178,7 @@ class SimRunner:
                 t = r.msg.get_type()
                 self.stats.messages_in[t] += 1
                 if t == "MANUAL_CONTROL":
-                    self._mc_seen_in_barrier = True
+                    self._answers.answered()
                 try:
                     board.handle(r.msg, idx)
                 except Exception as e:  # a message the firmware chokes on must not stop the vehicle
@@ -179,21 +223,38 @@ class SimRunner:
         return False
 
     def _lockstep_barrier(self) -> None:
-        self._mc_seen_in_barrier = False
+        """Wait until every cue sent to the companion so far has its answer, or the timeout."""
+        answers = self._answers
+        answers.barrier_started()
         self._read_links()
-        if self._mc_seen_in_barrier or not self._companion_active():
+        if not self._companion_active():
+            answers.forget()  # a companion that went away owes nothing
             return
-        self.stats.lockstep_waits += 1
+        if not answers.settled():
+            self.stats.lockstep_waits += 1
+            if self._wait_for_answers():
+                self.stats.lockstep_timeouts += 1
+        answers.barrier_ended()
+
+    def _wait_for_answers(self) -> bool:
+        """Read the links until no answer is owed; True if the timeout came first."""
         timeout = self.cfg.lockstep_timeout_s or self.sim.board.params.cmd_timeout_s
         deadline = time.monotonic() + timeout
         links = [ep.link for ep in self.endpoints]
-        while not self._mc_seen_in_barrier and not self._stop:
+        while not self._answers.settled() and not self._stop:
             left = deadline - time.monotonic()
             if left <= 0:
-                self.stats.lockstep_timeouts += 1
-                return
+                return True
             wait_readable(links, min(left, 0.05))
             self._read_links()
+        return False
+
+    def _send_cue(self) -> None:
+        sim = self.sim
+        if self.cfg.lockstep and self._companion_active():
+            self._answers.cued()
+        # In lockstep, the step cue: stamped with the boundary it announces, like the frame taken there.
+        sim.board.outbox.append(Outgoing(sim.board.system_time(self.utc_us(), sim.time_us // 1000)))
 
     # --- main loop ----------------------------------------------------------------------
     def run(self) -> RunStats:
@@ -218,8 +279,7 @@ class SimRunner:
                 self._update_link_health()
             sim.tick()
             if sim.tick_count % (sim.ticks_per_step if cfg.lockstep else TICK_HZ) == 0:
-                # In lockstep, the step cue: stamped with the boundary it announces, like the frame taken there.
-                sim.board.outbox.append(Outgoing(sim.board.system_time(self.utc_us(), sim.time_us // 1000)))
+                self._send_cue()
             self._flush_outbox()
             if cfg.lockstep and (sim.peripheral_out or at_step):
                 self._flush_peripherals()

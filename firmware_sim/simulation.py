@@ -239,10 +239,7 @@ class Simulation:
         while self._gps_queue and self._gps_queue[0][0] <= k:
             board.on_gps(self._gps_queue.pop(0)[1])
         if k % 4 == 0:  # the remote's receiver outputs a frame at 60 Hz
-            if self.explorer is not None and board.state.mode == ids.CustomMode.MANUAL:
-                board.on_rc_radio(self.explorer.channels(t_s))
-            else:
-                board.on_rc_radio(self._idle_remote if self.explorer is None else self._released_remote)
+            board.on_rc_radio(self._remote_frame(t_s))
         if self.base is not None and k % TICK_HZ == 0 and not self.faults.rtcm_lost(t_s):
             for m in self.base.epoch_messages():
                 self._base_tx.send(m)
@@ -287,6 +284,22 @@ class Simulation:
                 self.camera.capture(self.camera_seq, self.time_us, s.north_m, s.east_m, s.yaw_rad, sus.roll, sus.pitch)
             )
             self.camera_seq += 1
+
+    def _remote_frame(self, t_s: float) -> list[int]:
+        if self.explorer is None:
+            return self._idle_remote
+        if self._explorer_drives():
+            return self.explorer.channels(t_s)
+        self.explorer.update(t_s)  # keeps its schedule, so it takes the sticks back without a burst of steps
+        return self._released_remote
+
+    def _explorer_drives(self) -> bool:
+        """The exploration driver holds the sticks in MANUAL while no companion commands: it
+        lets go at a companion's first fresh MANUAL_CONTROL, so the companion can engage (the
+        board refuses COMPANION while the sticks are deflected). A heartbeat alone (a companion
+        that only records, as in data collection) leaves it driving."""
+        board = self.board
+        return board.state.mode == ids.CustomMode.MANUAL and not board.commanded_by_companion()
 
     def step(self) -> None:
         """Advance one control step (1/6 s by default)."""

@@ -67,6 +67,10 @@ class Received:
 
 
 class MavEndpoint:
+    """`clock_utc_us` is the signing clock, of what we sign and of what we judge: the wall clock
+    unless both ends share another (an in-process pair on simulated time). A receiver takes a
+    new stream only if it is at most a minute behind its own clock."""
+
     def __init__(
         self,
         link: Link,
@@ -78,7 +82,6 @@ class MavEndpoint:
     ):
         self.link = link
         self.name = name or link.url
-        self.clock_utc_us = clock_utc_us
         self.mav = mavlink.MAVLink(None, system_id, component_id)
         if signing is not None:
             self.mav.signing.secret_key = signing.key
@@ -87,12 +90,23 @@ class MavEndpoint:
         # Decoding uses a key-less instance: signatures were already judged by the gate.
         self._decoder = mavlink.MAVLink(None, 0, 0)
         self.gate = SignatureGate(signing, clock_utc_us)
+        self.clock_utc_us = clock_utc_us
         self.frame_stats = FrameStats()
         self._parsers: dict[Hashable, FrameParser] = {}
         self.decode_errors = 0
         self.tx_messages = 0
         self.rx_messages = 0
         self.rx_by_type: Counter = Counter()
+
+    @property
+    def clock_utc_us(self) -> Callable[[], int]:
+        return self._clock_utc_us
+
+    @clock_utc_us.setter
+    def clock_utc_us(self, clock: Callable[[], int]) -> None:
+        # One clock for both directions: signing by one and judging by another drops a peer's
+        # every frame as a replay, or takes its old ones.
+        self._clock_utc_us = self.gate.clock_utc_us = clock
 
     def pack(self, msg) -> bytes:
         mav = self.mav

@@ -1,6 +1,8 @@
 import pytest
 
 from protocol.dialect import mavlink
+from protocol.endpoint import MavEndpoint
+from protocol.links import MemoryLink
 from protocol.signing import KeyFileError, SignatureGate, SigningConfig, Verdict, load_key, utc_us_to_signing_timestamp
 
 KEY = bytes(range(32))
@@ -54,6 +56,21 @@ def test_forged_future_timestamp_does_not_lock_out_the_real_sender():
 def test_old_new_stream_rejected():
     old = utc_us_to_signing_timestamp(NOW_US - 120 * 1_000_000)
     assert gate().check(signed(ts=old)) == Verdict.REJECT_REPLAY
+
+
+def test_an_endpoint_signs_and_judges_by_one_clock():
+    """Two ends of an in-process pair on a shared simulated clock (years behind the wall clock)
+    take each other's signed frames, also when the clock is set after the endpoints are made."""
+    a_link, b_link = MemoryLink.pair("signed")
+    a = MavEndpoint(a_link, 1, 1, SigningConfig(KEY, require=True))
+    b = MavEndpoint(b_link, 1, 191, SigningConfig(KEY, require=True))
+    for ep in (a, b):
+        ep.clock_utc_us = lambda: 1_600_000_000 * 1_000_000
+    hb = mavlink.MAVLink_heartbeat_message(18, 8, 0, 0, 4, 3)
+    a.send(hb)
+    b.send(hb)
+    assert len(b.receive()) == 1 and len(a.receive()) == 1
+    assert a.gate.counts == b.gate.counts == {"signed": 1}
 
 
 def test_key_file_formats(tmp_path):

@@ -15,7 +15,13 @@ import numpy as np
 import pytest
 from mavclient import Client, SimProcess
 
+from firmware_sim.board.firmware import TICK_HZ
+from firmware_sim.simulation import SimConfig, Simulation
 from firmware_sim.world import load_world
+from protocol import ids
+from protocol.dialect import mavlink
+from protocol.endpoint import MavEndpoint
+from protocol.links import MemoryLink
 
 SPEEDUP = 2.0
 
@@ -223,6 +229,121 @@ def test_required_signing_drops_unsigned_wrong_key_and_replays(sim, tmp_path):
     proc.stop()
     counts = report(tmp_path)["links"][0]["dropped"]
     assert counts["unsigned_rejected"] > 0 and counts["bad_signature"] > 0 and counts["replayed"] >= len(arm_frames)
+
+
+def test_a_companion_takes_over_from_the_exploration_driver(sim):
+    proc, url = sim("--speedup", str(SPEEDUP), "--drive", "explore")
+    c = Client(url, speedup=SPEEDUP)
+    c.wait_ready()
+    engage(c)  # the driver lets go of the sticks at the companion's commands
+    right = c.drive(3.0, steer=+700)
+    assert turned(right[10:]) > 1.0, c.texts()
+    assert not any("REMOTE OVERRIDE" in t or "refused" in t for t in c.texts()), c.texts()
+    c.close()
+
+
+class WiredBoard:
+    """The emulated board at one end of an in-memory link and a companion's endpoint at the
+    other: the runner's path (packing, framing, decoding, the board's handler) in simulated time."""
+
+    def __init__(self, **config):
+        n, e, yaw_deg = (float(v) for v in START.split(","))
+        self.sim = Simulation(SimConfig(world="train", seed=3, start_pose=(n, e, math.radians(yaw_deg)), camera=False, lidar=False,
+                                        **config))
+        board_link, companion_link = MemoryLink.pair("wired")
+        self.board_ep = MavEndpoint(board_link, ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID)
+        self.ep = MavEndpoint(companion_link, ids.VEHICLE_SYSTEM_ID, ids.ONBOARD_COMPONENT_ID)
+        self.msgs: list = []
+
+    def send(self, msg) -> None:
+        self.ep.send(msg)
+
+    def run(self, seconds: float, steer: int | None = None, throttle: int = 0) -> list:
+        """Advance `seconds`; with `steer`, act as the companion (HEARTBEAT at 2 Hz, MANUAL_CONTROL at 6 Hz)."""
+        got = []
+        for _ in range(int(round(seconds * TICK_HZ))):
+            k = self.sim.tick_count
+            if steer is not None and k % (TICK_HZ // 2) == 0:
+                self.send(mavlink.MAVLink_heartbeat_message(mavlink.MAV_TYPE_ONBOARD_CONTROLLER, mavlink.MAV_AUTOPILOT_INVALID, 0, 0, 4, 3))
+            if steer is not None and k % self.sim.ticks_per_step == 0:
+                self.send(mavlink.MAVLink_manual_control_message(ids.VEHICLE_SYSTEM_ID, 0, steer, throttle, 0, 0))
+            for r in self.board_ep.receive():
+                self.sim.board.handle(r.msg, 0)
+            self.sim.tick()
+            for item in self.sim.take_outbox():
+                self.board_ep.send(item.msg)
+            got += [r.msg for r in self.ep.receive()]
+        self.msgs += got
+        return got
+
+    def command(self, command: int, *params: float) -> None:
+        p = list(params) + [0.0] * (7 - len(params))
+        self.send(mavlink.MAVLink_command_long_message(ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, command, 0, *p))
+
+    def set_param(self, name: str, value: float) -> None:
+        self.send(mavlink.MAVLink_param_set_message(ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, name.encode(), value,
+                                                    mavlink.MAV_PARAM_TYPE_REAL32))
+
+    def engage(self) -> None:
+        self.run(1.0, 0, 0)
+        self.command(mavlink.MAV_CMD_COMPONENT_ARM_DISARM, 1)
+        self.run(0.5, 0, 0)
+        self.command(mavlink.MAV_CMD_DO_SET_MODE, mavlink.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, ids.CustomMode.COMPANION)
+        self.run(0.5, 0, 0)
+        assert self.sim.board.state.mode == ids.CustomMode.COMPANION, [m.text for m in self.msgs if m.get_type() == "STATUSTEXT"]
+
+
+def of_type(msgs, t: str) -> list:
+    return [m for m in msgs if m.get_type() == t]
+
+
+def test_the_exploration_driver_keeps_the_sticks_for_a_companion_that_only_records():
+    w = WiredBoard(drive="explore")
+    hb = mavlink.MAVLink_heartbeat_message(mavlink.MAV_TYPE_ONBOARD_CONTROLLER, mavlink.MAV_AUTOPILOT_INVALID, 0, 0, 4, 3)
+    for _ in range(6):  # heartbeats alone, as the record-only stack of data collection sends
+        w.send(hb)
+        w.run(0.5)
+    assert max(m.chan3_raw for m in of_type(w.msgs, "RC_CHANNELS")) == 2000  # full throttle on the remote
+    w.engage()  # its MANUAL_CONTROL makes the driver let go
+    assert {m.chan3_raw for m in of_type(w.msgs[-8:] + w.run(1.0, 0, 0), "RC_CHANNELS")} == {1500}
+
+
+def heading_offset_deg(msgs) -> float:
+    """Mean of the board's heading (ATTITUDE) less the true one (OFFROAD_TRUTH), in degrees."""
+    est = [m.yaw for m in of_type(msgs, "ATTITUDE")]
+    true = [m.yaw for m in of_type(msgs, "OFFROAD_TRUTH")]
+    d = [math.remainder(a - b, 2 * math.pi) for a, b in zip(est, true)]
+    return math.degrees(sum(d) / len(d))
+
+
+def test_mag_dec_set_over_mavlink_turns_the_compass_heading_also_after_a_reset():
+    w = WiredBoard()  # standing still: the compass alone gives the heading
+    w.run(3.0)
+    before = heading_offset_deg(w.run(2.0))
+    dec = w.sim.board.params.mag_declination_deg
+    w.set_param("MAG_DEC", dec + 6.0)
+    w.run(3.0)
+    after = heading_offset_deg(w.run(2.0))
+    assert of_type(w.msgs, "PARAM_VALUE")[-1].param_value == pytest.approx(dec + 6.0)
+    assert after - before == pytest.approx(6.0, abs=1.0)
+    s = w.sim.vehicle.s
+    w.sim.reset_pose((s.north_m, s.east_m, s.yaw_rad))  # the estimator starts again where it stands
+    w.run(3.0)
+    assert heading_offset_deg(w.run(2.0)) - before == pytest.approx(6.0, abs=1.0)
+
+
+def test_cruise_speed_zero_brakes_a_driving_companion():
+    w = WiredBoard()
+    w.engage()
+    w.run(3.0, 0, 1000)
+    assert of_type(w.msgs, "OFFROAD_TRUTH")[-1].speed > 1.5
+    w.set_param("CRUISE_SPEED", 0.0)
+    got = w.run(1.0, 0, 1000)  # full throttle of a speed of 0
+    truth = of_type(got, "OFFROAD_TRUTH")
+    assert of_type(got, "PARAM_VALUE")[-1].param_value == 0.0
+    assert all(m.flags & mavlink.OFFROAD_TRUTH_BRAKING for m in truth[2:]), [m.flags for m in truth[:6]]
+    assert truth[len(truth) // 2].speed == 0.0  # stopped within half a second (coasting takes two)
+    assert {m.servo4_raw for m in of_type(got, "SERVO_OUTPUT_RAW")[1:]} == {2000}  # the brake servo
 
 
 def mutated_datagrams(n: int, seed: int = 0):

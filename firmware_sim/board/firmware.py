@@ -12,6 +12,7 @@ a companion uses to arm and engage, and the failsafe rules.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -229,6 +230,8 @@ class Board:
                 if name == "cruise_speed_mps" and (value < 0.0 or value > top * (1 + 1e-6)):
                     held = min(max(value, 0.0), top)
                 setattr(self.params, name, held)
+                if name == "mag_declination_deg":
+                    self._use_declination(held)
                 if held == value:
                     self._event(mav.MAV_SEVERITY_INFO, f"param {msg.param_id} = {value:g}")
                 else:  # the PARAM_VALUE that answers says the value held, as the parameter protocol has it
@@ -304,6 +307,11 @@ class Board:
             st.failsafe = ""
         ack(mav.MAV_RESULT_ACCEPTED)
 
+    def commanded_by_companion(self) -> bool:
+        """Some peer's MANUAL_CONTROL is fresh (within the command timeout)."""
+        timeout_us = self.params.cmd_timeout_s * 1e6
+        return any(self.now_us - p.last_command_us <= timeout_us for p in self.peers.values())
+
     def _engage_refusal(self, peer: Peer) -> str:
         p = self.params
         if not self.state.armed:
@@ -321,7 +329,11 @@ class Board:
     # ====================================================================================
     def reset_estimator(self) -> None:
         """Restart pose fusion (the emulator moved the vehicle, as carrying it would)."""
-        self.ekf = BoardEkf(self.ekf.p)
+        self.ekf = BoardEkf(self.ekf.p)  # with its parameters, MAG_DEC as last set included
+
+    def _use_declination(self, deg: float) -> None:
+        # The compass heading is corrected by it from the next fusion on.
+        self.ekf.p = dataclasses.replace(self.ekf.p, declination_rad=math.radians(deg))
 
     def tick(self, tick_count: int, now_us: int) -> None:
         self.tick_count = k = tick_count
@@ -471,7 +483,10 @@ class Board:
         # output a fraction of the vehicle's top speed (the two are equal unless CRUISE_SPEED is
         # set, and PARAM_SET holds it at most at the top speed).
         top_mps = self.vehicle.cruise_speed_mps
-        throttle = min(1.0, throttle * max(0.0, p.cruise_speed_mps) / top_mps) if top_mps > 0 else 0.0
+        want_mps = throttle * max(0.0, p.cruise_speed_mps)
+        if throttle > 0.0 and want_mps <= 0.0:
+            brake = True  # asked to drive at 0 m/s (CRUISE_SPEED 0): the speed controller holds it still
+        throttle = min(1.0, want_mps / top_mps) if top_mps > 0 else 0.0
         self.actuation = Actuation(steer=steer, throttle=throttle, brake=brake)
 
     def _proximity_blocked(self, steer: float) -> bool:
