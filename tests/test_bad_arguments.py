@@ -89,3 +89,30 @@ def test_an_output_file_is_tried_not_asked_of_its_permissions(tmp_path):
     check_output_file(str(tmp_path / "new" / "out.json"), "--json")
     check_output_file("/dev/null", "--json")
     assert kept.read_text() == "{}" and list((tmp_path / "new").iterdir()) == []
+
+
+def test_a_reproduce_run_continues_only_with_its_own_seed(tmp_path, capsys):
+    """Refused before any work (here before the check of the worlds its maps were made of, which
+    refuses this folder too): the seed in profile.json; for a run from before it was kept there,
+    its collection's; where neither says, the run goes on with a warning."""
+    from dataclasses import asdict
+
+    from trainer.reproduce import PROFILES
+
+    out = tmp_path / "run"
+    (out / "data").mkdir(parents=True)
+    (out / "state.json").write_text(json.dumps({"done": {"maps": {"worlds": {"train": "other", "test": "other"}}}}))
+    profile = {"name": "smoke", **asdict(PROFILES["smoke"])}
+    args = ("reproduce", "--out", str(out), "--profile", "smoke", "--seed", "2")
+    (out / "profile.json").write_text(json.dumps(profile | {"seed": 1}))
+    code, _, err = offroad_in_process(capsys, *args)
+    assert code == 2 and "holds a run made with --seed 1: pass it to continue the run, or use another --out for --seed 2" in err, err
+    (out / "profile.json").write_text(json.dumps(profile))
+    (out / "data" / "collect.json").write_text(json.dumps({"config": {"seed": 1}}))
+    code, _, err = offroad_in_process(capsys, *args)
+    assert code == 2 and "made with --seed 1" in err, err
+    (out / "data" / "collect.json").unlink()
+    code, said, err = offroad_in_process(capsys, *args)
+    assert "do not record the seed it was made with" in said and code == 2 and "other versions of the worlds" in err, (said, err)
+    assert sorted(p.name for p in out.iterdir()) == ["data", "profile.json", "state.json"]
+    assert "seed" not in json.loads((out / "profile.json").read_text())  # nothing written before the refusal

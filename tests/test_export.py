@@ -178,3 +178,51 @@ def test_metadata_carries_the_aerial_patch(fusion, tmp_path):
     bad = {**old, META_PREFIX + "aerial_patch": json.dumps({"width_m": 30.0})}
     with pytest.raises(ModelContractError, match="aerial patch"):
         parse_metadata(str(path), bad)
+
+
+
+def over_sharp_model(cfg: ModelConfig):
+    """A model whose logits are so large that the float32 summation order of torch and ONNX
+    Runtime shows in the probabilities where two classes come close (7e-4 at K = 4096)."""
+    m = sharp_model(cfg)
+    with torch.no_grad():
+        m.head.weight.mul_(1000.0)
+    return m
+
+
+def test_a_failed_parity_check_leaves_nothing_at_out(tmp_path):
+    """The model is written and checked beside --out and moved there only once it passes: one
+    that misses the parity target leaves no file at --out and no temporary beside it, and a model
+    already there stays as it was."""
+    from trainer.export import export_onnx
+
+    cfg = ModelConfig(variant="ground")
+    bad = over_sharp_model(cfg)
+    out = tmp_path / "models" / "ground.onnx"
+    with pytest.raises(RuntimeError, match="exceeds 0.0001: .*ground.onnx not written$"):
+        export_onnx(bad, cfg, out, parity_windows=random_windows(cfg, 2), parity_ks=(1, 4096))
+    assert list(out.parent.iterdir()) == []
+    _, _, good = export(tmp_path / "models", cfg, name="ground.onnx")
+    kept = out.read_bytes()
+    with pytest.raises(RuntimeError, match="the file there is as it was"):
+        export_onnx(bad, cfg, out, parity_windows=random_windows(cfg, 2), parity_ks=(1, 4096))
+    assert out.read_bytes() == kept and list(out.parent.iterdir()) == [out]
+    assert good.parity.ok and good.path == str(out)
+    # asked not to insist, the file is written whatever the parity
+    loose = export_onnx(bad, cfg, tmp_path / "loose.onnx", parity_windows=random_windows(cfg, 2), parity_ks=(4096,),
+                        require_parity=False)
+    assert not loose.parity.ok and (tmp_path / "loose.onnx").stat().st_size == loose.bytes
+
+
+def test_a_model_of_nan_fails_the_parity_check(tmp_path):
+    """NaN probabilities (in torch and ONNX Runtime alike) are no parity: every difference is
+    NaN, and a NaN never passes as the largest of them."""
+    from trainer.export import export_onnx
+
+    cfg = ModelConfig(variant="ground")
+    nan = sharp_model(cfg)
+    with torch.no_grad():
+        nan.head.bias.fill_(float("nan"))
+    with pytest.raises(RuntimeError, match="export parity nan exceeds"):
+        export_onnx(nan, cfg, tmp_path / "nan.onnx", parity_windows=random_windows(cfg, 2), parity_ks=(1, 8))
+    assert not (tmp_path / "nan.onnx").exists()

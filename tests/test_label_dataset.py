@@ -260,3 +260,71 @@ def test_a_dataset_says_how_long_its_steps_are(data, tmp_path):
     assert label(work / "drives", "--sample", "distance").returncode == 0
     s = open_dataset(work, progress=False)[2].sampling
     assert s["by"] == "distance" and s["step_m"] == 0.35 and 0.16 < s["step_s"] < 0.2, s
+
+
+def _slow_imu(drive) -> None:
+    """Rewrite a drive's telemetry with its IMU at 30 Hz: a drive `offroad label` refuses."""
+    keep, n = [], 0
+    for r in read_tlog(drive / "telemetry.tlog"):
+        if r.msg is not None and r.msg.get_type() == "HIGHRES_IMU":
+            n += 1
+            if n % 2:
+                continue
+        keep.append(r)
+    with TlogWriter(drive / "telemetry.tlog") as w:
+        for r in keep:
+            w.write(r.unix_us, r.frame)
+
+
+def test_a_drive_that_fails_relabelling_keeps_none_of_its_old_labels(data, tmp_path, capsys):
+    """Labelled once, then labelled again when one drive no longer can be: that drive's labels
+    from before (another clustering's) are moved aside and said, so the dataset leaves it out;
+    `offroad reproduce`'s label stage prints the drive and keeps it in its mark."""
+    work = tmp_path / "col"
+    for d in find_drives(data):
+        shutil.copytree(d, work / "drives" / d.name)
+    assert label(work / "drives").returncode == 0
+    failing = find_drives(work)[0]
+    old = (failing / "labels.npz").read_bytes()
+    _slow_imu(failing)
+    out = label(work / "drives", report=tmp_path / "rep")
+    assert out.returncode == 0, out.stderr
+    assert f"skipped {failing}: " in out.stderr and "30.0 Hz" in out.stderr
+    assert f"its labels from before moved aside to {failing / 'labels-stale.npz'}" in out.stderr
+    (entry,) = json.loads((tmp_path / "rep" / "labels_report.json").read_text())["skipped"]
+    assert entry["drive"] == str(failing) and "moved aside" in entry["old_labels"]
+    assert not (failing / "labels.npz").exists() and (failing / "labels-stale.npz").read_bytes() == old
+    assert (failing / "labels-stale.json").exists() and not (failing / "labels.json").exists()
+    train, val, _ = open_dataset(work, progress=False)
+    assert failing.name not in {d.name for d in train.drives + val.drives}
+    assert {"drive": str(failing), "reason": "not labelled"} in json.loads((work / "dataset.json").read_text())["skipped"]
+    # the same through reproduce's label stage, the old labels put back
+    from trainer.reproduce import PROFILES, Stage, label_stage
+
+    (failing / "labels.npz").write_bytes(old)
+    run = tmp_path / "run"
+    run.mkdir()
+    capsys.readouterr()
+    label_stage(work, PROFILES["smoke"], run / "labels", Stage(run, print))
+    said = capsys.readouterr().out
+    assert f"[reproduce] label: skipped {failing}: " in said and "moved aside" in said, said
+    mark = json.loads((run / "state.json").read_text())["done"]["label"]
+    assert [s["drive"] for s in mark["skipped"]] == [str(failing)] and "30.0 Hz" in mark["skipped"][0]["reason"]
+    assert not (failing / "labels.npz").exists() and mark["samples"] > 0
+
+
+def test_a_dataset_of_one_drive_is_refused_by_train_with_the_reason(data, tmp_path, capsys):
+    """The split is by drive: one drive all goes to training and validation has nothing."""
+    from conftest import offroad_in_process
+
+    longest = max(find_drives(data), key=lambda d: json.loads((d / "meta.json").read_text())["summary"]["steps"])
+    work = tmp_path / "one"
+    shutil.copytree(longest, work / "drives" / longest.name)
+    assert label(work / "drives").returncode == 0
+    code, _, err = offroad_in_process(capsys, "train", "--data", str(work), "--run-dir", str(tmp_path / "run"), "--no-progress",
+                                      "--max-steps", "1", "--batch-size", "2")
+    last = err.strip().splitlines()[-1]  # after the index's progress bar
+    assert code == 2 and "Traceback" not in err, err
+    assert last.startswith("offroad train: the dataset has no validation windows"), err
+    assert "1 drive(s)" in last and "collect more drives" in last
+    assert not (tmp_path / "run" / "checkpoints").exists()

@@ -6,6 +6,7 @@ import dataclasses
 import json
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -235,8 +236,96 @@ def test_resume_gives_the_uninterrupted_result(tmp_path, capsys):
     after = load_checkpoint(checkpoint_paths(pre)[-1])["model_config"]
     assert (after["sampling"], after["step_m"], after["control_period_s"]) == ("distance", 0.35, 0.2)
     # a mismatched run directory is refused
-    with pytest.raises(ValueError, match="model config"):
+    with pytest.raises(ValueError, match=r"--hidden-size 32 \(this run's 16\)"):
         train(small(part, max_steps=13, hidden_size=16), tr, va, info)
+
+
+def test_resume_with_other_settings_that_decide_the_weights_is_refused(tmp_path):
+    """Each setting that decides the weights is named with the checkpoint's value and this run's,
+    before any step; the ones that do not (a longer run, other evaluation and checkpoint
+    intervals) resume to the weights of an uninterrupted run."""
+    tr, va, info = open_synthetic(48)
+    run = tmp_path / "run"
+    train(small(run, max_steps=5, checkpoint_every=5, dropout=0.3), tr, va, info)
+    before = (run / "config.json").read_text()
+    changed = dict(lr=2e-3, batch_size=8, seed=3, mirror=0.5, l2=1e-5, class_weights="1,1,1,4", view_dropout=0.3,
+                   val_max_windows=8, dropout=0.1)
+    with pytest.raises(ValueError) as refused:
+        train(small(run, max_steps=12, checkpoint_every=5, **changed), tr, va, info)
+    said = str(refused.value)
+    for words in ("--lr 0.001 (this run's 0.002)", "--batch-size 4 (this run's 8)", "--seed 0 (this run's 3)",
+                  "--mirror 0.0 (this run's 0.5)", "--l2 1e-06 (this run's 1e-05)", "--class-weights none (this run's 1,1,1,4)",
+                  "--view-dropout 0.0 (this run's 0.3)", "--val-max-windows 16 (this run's 8)", "--dropout 0.3 (this run's 0.1)",
+                  "another --run-dir", "--no-auto-resume"):
+        assert words in said, (words, said)
+    assert "\n" not in said and (run / "config.json").read_text() == before  # nothing of the run touched
+    assert [p.name for p in checkpoint_paths(run)] == ["step_00000005.pt"]
+    shutil.copy(checkpoint_paths(run)[0], tmp_path / "run-5.pt")
+    with pytest.raises(ValueError, match=r"--lr 0.001 \(this run's 0.002\)"):  # a checkpoint named, into another folder too
+        train(small(tmp_path / "other", lr=2e-3, dropout=0.3, resume=str(checkpoint_paths(run)[0])), tr, va, info)
+    # the same class weights written otherwise are the same weights
+    weighted = tmp_path / "weighted"
+    train(small(weighted, max_steps=3, checkpoint_every=3, class_weights="1,1,1,4"), tr, va, info)
+    train(small(weighted, max_steps=4, checkpoint_every=4, class_weights="1.0,1,1,4.0"), tr, va, info)
+    # anew in the same folder with --no-auto-resume, or continued with the settings free to change
+    train(small(run, max_steps=2, no_auto_resume=True, **changed), tr, va, info)
+    full = train(small(tmp_path / "full", max_steps=8, checkpoint_every=5, dropout=0.3), tr, va, info)
+    resumed = train(small(run, max_steps=8, checkpoint_every=4, eval_every=4, keep_checkpoints=2, tensorboard=False,
+                          torch_threads=torch.get_num_threads(), dropout=0.3, resume=str(tmp_path / "run-5.pt")), tr, va, info)
+    assert same_weights(full.state_dict(), resumed.state_dict())
+
+
+def test_an_empty_split_is_refused_before_training(tmp_path):
+    tr, va, info = open_synthetic(24)
+    for train_ds, val_ds, empty in ((ListWindows([]), va, "no training windows"), (tr, ListWindows([]), "no validation windows"),
+                                    (ListWindows([]), ListWindows([]), "no training and no validation windows")):
+        with pytest.raises(ValueError, match=empty + ".*collect more drives"):
+            train(small(tmp_path, check_items=False), train_ds, val_ds, info)
+    assert not (tmp_path / "config.json").exists()
+
+
+def test_rng_state_round_trips_and_a_cpu_state_loads_anywhere():
+    """The random streams a checkpoint keeps: restored, the next draws are those after the save.
+    A state saved on the CPU has no GPU stream, and restoring it for a GPU leaves that stream be."""
+    import random
+
+    from trainer.train import _rng_state, _set_rng_state
+
+    state = _rng_state(torch.device("cpu"))
+    assert "cuda" not in state
+    drawn = (torch.rand(4), np.random.rand(4), random.random())
+    torch.manual_seed(123)
+    np.random.seed(123)
+    random.seed(123)
+    _set_rng_state(state, torch.device("cpu"))
+    again = (torch.rand(4), np.random.rand(4), random.random())
+    assert torch.equal(drawn[0], again[0]) and np.array_equal(drawn[1], again[1]) and drawn[2] == again[2]
+    _set_rng_state(state, torch.device("cuda"))  # a CPU checkpoint resumed on a GPU: no GPU stream to restore
+    assert torch.equal(torch.rand(4), drawn[0])
+
+
+@pytest.mark.skipif(not torch.cuda.is_available(), reason="needs a CUDA device")
+def test_resume_on_cuda_continues_the_gpu_random_stream(tmp_path):
+    """On a GPU dropout and the mirror draw from the device's generator: a resumed run restores
+    it, so it draws what the uninterrupted run draws."""
+    from trainer.train import _rng_state, _set_rng_state
+
+    dev = torch.device("cuda")
+    state = _rng_state(dev)
+    assert "cuda" in state
+    drawn = torch.rand(8, device=dev)
+    torch.cuda.manual_seed(123)
+    _set_rng_state(state, dev)
+    assert torch.equal(drawn, torch.rand(8, device=dev))
+    tr, va, info = open_synthetic(48)
+    kw = dict(device="cuda", dropout=0.3, mirror=0.5, checkpoint_every=5)
+    full = train(small(tmp_path / "full", max_steps=12, **kw), tr, va, info)
+    train(small(tmp_path / "part", max_steps=5, **kw), tr, va, info)
+    assert "cuda" in load_checkpoint(checkpoint_paths(tmp_path / "part")[-1])["rng"][0]
+    resumed = train(small(tmp_path / "part", max_steps=12, **kw), tr, va, info)
+    # the GPU's kernels need not sum in the same order run to run; another mirror or dropout
+    # draw would move the weights by far more than that
+    assert max_diff(full.state_dict(), resumed.state_dict()) < 1e-5
 
 
 def _worker(run_dir, *args, **popen):
@@ -308,6 +397,17 @@ def _ddp_pair(tmp_path, steps: int, extra=()):
 # 2-core machine: 6.7e-6 after 4 steps (tolerance 8e-5).
 def ddp_tolerance(steps: int, lr: float = 1e-3) -> float:
     return 0.02 * lr * steps
+
+
+def test_a_resume_under_another_process_count_is_refused(tmp_path):
+    """The global batch and each process's share of the data follow from the process count: a
+    run checkpointed by one process does not go on under torchrun with two."""
+    _run_worker([sys.executable], tmp_path / "run", 4, _worker_args(4, ["--checkpoint-every", "4"]))
+    r = subprocess.run([str(TORCHRUN), "--standalone", "--nproc_per_node", "2", str(WORKER), "--run-dir", str(tmp_path / "run"),
+                        "--batch-size", "4", *_worker_args(8)], cwd=REPO, capture_output=True, text=True, timeout=600,
+                       env={**os.environ, "OMP_NUM_THREADS": "1"})
+    assert r.returncode != 0 and "1 process(es) (this run's 2)" in r.stderr, r.stderr[-3000:]
+    assert [p.name for p in checkpoint_paths(tmp_path / "run")] == ["step_00000004.pt"]
 
 
 def test_ddp_two_processes_match_one_at_double_batch(tmp_path):

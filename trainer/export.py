@@ -288,11 +288,11 @@ class ParityReport:
 
     @property
     def max_abs_diff(self) -> float:
-        return max([self.max_abs_diff_windows, *self.max_abs_diff_by_k.values()])
+        return float(np.max([self.max_abs_diff_windows, *self.max_abs_diff_by_k.values()]))  # NaN stays NaN
 
     @property
     def ok(self) -> bool:
-        return self.max_abs_diff <= self.target
+        return self.max_abs_diff <= self.target  # False for NaN
 
 
 def parity_check(model: TerrainModel, config: ModelConfig, onnx_path: str | Path, windows: Iterable[Mapping],
@@ -325,7 +325,7 @@ def parity_check(model: TerrainModel, config: ModelConfig, onnx_path: str | Path
     for w in windows:
         gr, ae, act = _window_arrays(w, config)
         first = first or (gr, ae)
-        worst = max(worst, both(gr, ae, act))
+        worst = float(np.max([worst, both(gr, ae, act)]))  # NaN stays NaN (max() would drop it)
         count += 1
     if first is None:
         first = _window_arrays(random_windows(config, 1, seed)[0], config)[:2]
@@ -357,32 +357,35 @@ def export_onnx(model: TerrainModel, config: ModelConfig, path: str | Path, data
                 parity_windows: Iterable[Mapping] | None = None, parity_ks: Iterable[int] = (1, 4096),
                 git_rev: str | None = None, rollout_chunk: int = DEFAULT_ROLLOUT_CHUNK,
                 require_parity: bool = True) -> ExportReport:
-    """Write `model` to `path` (atomically) and check it: onnx.checker, then torch vs ONNX
-    Runtime over `parity_windows` (None: 16 random windows) and at each K in `parity_ks`.
-    Raises RuntimeError when the parity target is missed and require_parity is set."""
+    """Write `model` to `path` and check it: onnx.checker, then torch vs ONNX Runtime over
+    `parity_windows` (None: 16 random windows) and at each K in `parity_ks`. The file is written
+    and checked beside `path` and moved there only once it passes, so a model that misses the
+    parity target (RuntimeError, when require_parity is set) is never left at `path`, and a
+    file there before stays as it was."""
     path = Path(path)
     m = to_onnx(model, config, dataset_hash=dataset_hash, git_rev=git_rev, rollout_chunk=rollout_chunk)
     data = m.SerializeToString()
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name + ".", suffix=".tmp")
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix="." + path.name + ".", suffix=".tmp")
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(data)
             f.flush()
             os.fsync(f.fileno())
         os.chmod(tmp, 0o644)  # mkstemp makes it private; a model file is meant to be copied around
+        report = ExportReport(str(path), hashlib.sha256(data).hexdigest(), len(data),
+                              {k.removeprefix(META_PREFIX): v for k, v in ((p.key, p.value) for p in m.metadata_props)})
+        if parity_windows is None:
+            parity_windows = random_windows(config, 16)
+            report.notes.append("parity over random windows (no validation windows given)")
+        report.parity = parity_check(model, config, tmp, parity_windows, ks=parity_ks)
+        if require_parity and not report.parity.ok:
+            raise RuntimeError(f"export parity {report.parity.max_abs_diff:.3g} exceeds {report.parity.target:g}: "
+                               f"{path} not written" + (" (the file there is as it was)" if path.exists() else ""))
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
-    report = ExportReport(str(path), hashlib.sha256(data).hexdigest(), len(data),
-                          {k.removeprefix(META_PREFIX): v for k, v in ((p.key, p.value) for p in m.metadata_props)})
-    if parity_windows is None:
-        parity_windows = random_windows(config, 16)
-        report.notes.append("parity over random windows (no validation windows given)")
-    report.parity = parity_check(model, config, path, parity_windows, ks=parity_ks)
-    if require_parity and not report.parity.ok:
-        raise RuntimeError(f"export parity {report.parity.max_abs_diff:.3g} exceeds {report.parity.target:g}: {path}")
     return report
 
 

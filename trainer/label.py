@@ -38,6 +38,7 @@ from onboard.recorder.drivelog import DriveLog, DriveLogError, find_drives, writ
 from protocol.argtypes import positive_float
 
 LABELS = "labels.npz"
+STALE_LABELS = "labels-stale.npz"  # a drive's labels from before a labelling that failed on it: no dataset reads them
 SIM_CLASSES = ("smooth", "medium", "rough", "obstacle")
 LABEL_SOURCES = ("imu", "truth")
 
@@ -280,6 +281,24 @@ def truth_labels(s: DriveSamples, cfg: LabelConfig) -> np.ndarray:
     return lab
 
 
+def set_aside_labels(folder: str | Path) -> dict:
+    """Move a drive's labels from before (labels.npz, labels.json) aside, to labels-stale.*: a
+    drive that this labelling could not label must not join the dataset on another labelling's
+    classes. What the skipped entry of the report says of them."""
+    folder = Path(folder)
+    old = folder / LABELS
+    if not old.exists():
+        return {}
+    stale = folder / STALE_LABELS
+    try:
+        os.replace(old, stale)
+        if (folder / "labels.json").exists():
+            os.replace(folder / "labels.json", stale.with_suffix(".json"))
+    except OSError as e:
+        return {"old_labels": f"could not be moved aside ({e.strerror or e}): delete {old} before building a dataset"}
+    return {"old_labels": f"moved aside to {stale}"}
+
+
 def label_drives(folders: list[str | Path], cfg: LabelConfig, report_dir: Path | None = None, progress: bool = True) -> LabelReport:
     from tqdm import tqdm
 
@@ -289,7 +308,7 @@ def label_drives(folders: list[str | Path], cfg: LabelConfig, report_dir: Path |
             samples.append(extract(f, cfg))
             names.append(str(f))
         except (LabelError, DriveLogError, OSError, ValueError) as e:
-            skipped.append({"drive": str(f), "reason": str(e)})
+            skipped.append({"drive": str(f), "reason": str(e)} | set_aside_labels(f))
     if not samples:
         raise LabelError("no drive could be labelled: " + "; ".join(s["reason"] for s in skipped))
     labels, energy = fit_and_label(samples, cfg)
@@ -308,6 +327,11 @@ def label_drives(folders: list[str | Path], cfg: LabelConfig, report_dir: Path |
         write_json_atomic(report_dir / "labels_report.json", asdict(rep))
         plot_report(samples, labels, cfg, rep, report_dir)
     return rep
+
+
+def skipped_words(entry: dict) -> str:
+    """A skipped drive of a LabelReport in words: the drive, why, and what became of its old labels."""
+    return f"{entry['drive']}: {entry['reason']}" + (f"; its labels from before {entry['old_labels']}" if entry.get("old_labels") else "")
 
 
 def plot_report(samples, labels, cfg: LabelConfig, rep: LabelReport, out: Path) -> None:
@@ -380,7 +404,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"offroad label: {e}", file=sys.stderr)
         return 2
     for s in rep.skipped:
-        print(f"offroad label: skipped {s['drive']}: {s['reason']}", file=sys.stderr)
+        print(f"offroad label: skipped {skipped_words(s)}", file=sys.stderr)
     print(json.dumps(asdict(rep), indent=2))
     print(f"offroad label: {rep.samples} samples from {rep.drives} drives labelled; report in {report_dir}")
     return 0 if math.isfinite(rep.samples) else 1

@@ -247,6 +247,34 @@ def take_data(out: Path, src: Path, entries: dict, st: Stage) -> None:
         st.mark(s, {k: v for k, v in entries[s].items() if k != "at_unix_s"} | {"from": str(src)})
 
 
+def label_stage(data: Path, prof: Profile, report_dir: Path, st: Stage) -> None:
+    """Label the run's drives; a drive that could not be labelled is said, its labels from
+    before set aside (trainer/label.py), and kept in the stage's mark with the reason."""
+    from trainer.label import LabelConfig, label_drives, skipped_words
+
+    rep = label_drives(find_drives(data), LabelConfig(source=prof.label_source), report_dir)
+    for s in rep.skipped:
+        print(f"[reproduce] label: skipped {skipped_words(s)}", flush=True)
+    st.mark("label", {"agreement": rep.agreement, "samples": rep.samples, "skipped": rep.skipped})
+
+
+def check_seed(out: Path, before: dict, seed: int) -> None:
+    """Refuse to continue a run with another --seed than it was made with (its collection, its
+    trainings' initial weights and data order, its evaluations' episodes all follow from it). A
+    run from before profile.json kept the seed: its collection's, where there is one."""
+    was = before.get("seed")
+    if was is None:
+        try:
+            was = json.loads((out / "data" / "collect.json").read_text())["config"]["seed"]
+        except (OSError, ValueError, KeyError, TypeError):
+            print(f"[reproduce] {out}: its profile.json and collection do not record the seed it was made with (a run from "
+                  f"before they did): continuing with --seed {seed} unchecked", flush=True)
+            return
+    if was != seed:
+        raise ValueError(f"{out} holds a run made with --seed {was}: pass it to continue the run, or use another --out for "
+                         f"--seed {seed}")
+
+
 def default_train_jobs() -> int:
     """Models trained at once: one per core, up to the three. On 2 cores two trainings of one
     thread each step 1.2x more in all than one of two threads (fusion 5.9 + 5.9 against 10.0 steps/s)."""
@@ -325,7 +353,6 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
               aerial_patch: str | None = None, fusion_state_fc: int | None = None) -> Path:
     from trainer.collect import CollectConfig, collect, ensure_map
     from trainer.dataset import open_dataset
-    from trainer.label import LabelConfig, label_drives
     from trainer.model import check_view_dropout
     from trainer.train import check_mirror, parse_class_weights, pick_device
 
@@ -365,6 +392,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
         before = saved_profile(saved)
         if before["name"] != profile_name:
             raise ValueError(f"{out} holds a '{before['name']}' run: use another --out for '{profile_name}'")
+        check_seed(out, before, seed)
         if before["label_source"] != prof.label_source:
             raise ValueError(f"{out} holds a run labelled by '{before['label_source']}': use another --out for "
                              f"--labels {prof.label_source}")
@@ -403,7 +431,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     if planned and not redo_eval:
         raise ValueError(f"{out} holds evaluations planned with --sampler {', '.join(planned)}: pass it to continue them, "
                          f"or --redo-eval to evaluate the models again with --sampler {prof.sampler}")
-    saved.write_text(json.dumps({"name": profile_name, **asdict(prof)}, indent=2) + "\n")
+    saved.write_text(json.dumps({"name": profile_name, **asdict(prof), "seed": seed}, indent=2) + "\n")
     t0 = time.monotonic()
     data = out / "data"
     maps = {w: out / "maps" / w for w in WORLDS}
@@ -427,8 +455,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
                                   aerial_patch=prof.aerial_patch))
         st.mark("collect", {"samples": s["samples"], "episodes": s["episodes"], "wall_s": s["wall_s"]})
     if stage("label"):
-        rep = label_drives(find_drives(data), LabelConfig(source=prof.label_source), out / "labels")
-        st.mark("label", {"agreement": rep.agreement, "samples": rep.samples})
+        label_stage(data, prof, out / "labels", st)
     if stage("dataset"):
         tr, va, info = open_dataset(data)
         st.mark("dataset", {"hash": info.dataset_hash, "train_windows": len(tr), "val_windows": len(va)})

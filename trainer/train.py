@@ -167,14 +167,63 @@ def last_checkpoint(run_dir: str | Path) -> tuple[Path, dict] | None:
     return None
 
 
-def _rng_state() -> dict:
-    return {"torch": torch.get_rng_state(), "numpy": np.random.get_state(), "python": random.getstate()}
+def _rng_state(device: torch.device = torch.device("cpu")) -> dict:
+    """The random streams a training draws from: the CPU's, and on a GPU its own generator's
+    (dropout, view dropout and the mirror draw there when the model trains there)."""
+    state = {"torch": torch.get_rng_state(), "numpy": np.random.get_state(), "python": random.getstate()}
+    if device.type == "cuda":
+        state["cuda"] = torch.cuda.get_rng_state(device)
+    return state
 
 
-def _set_rng_state(s: dict) -> None:
+def _set_rng_state(s: dict, device: torch.device = torch.device("cpu")) -> None:
+    """Restore _rng_state's streams. A checkpoint saved on the CPU has no GPU stream (the GPU's
+    stays as seeded) and one saved on a GPU resumes on the CPU without its GPU stream."""
     torch.set_rng_state(s["torch"])
     np.random.set_state(s["numpy"])
     random.setstate(s["python"])
+    if device.type == "cuda" and s.get("cuda") is not None:
+        torch.cuda.set_rng_state(s["cuda"], device)
+
+
+# The settings of a training that decide its weights (beside the dataset and the model config
+# the dataset gives): a run resumed with another of them would go on as neither run, so it is
+# refused. The rest (max_steps: a longer run continuing; eval_every, checkpoint_every,
+# keep_checkpoints, progress, tensorboard, torch_threads, device, num_workers, data, run_dir
+# and how the run resumes) may change on resume. val_max_windows decides which checkpoint best.pt holds: the losses it
+# compares must be over the same windows.
+RESUME_FIXED = ("variant", "hidden_size", "state_fc_size", "dropout", "view_dropout", "lr", "batch_size", "l2", "seed",
+                "mirror", "class_weights", "val_max_windows")
+
+
+def _setting(name: str, value: Any) -> Any:
+    """A setting as compared on resume: class weights as numbers ("1,1,1,4" is "1,1,1,4.0")."""
+    if name == "class_weights" and value:
+        try:
+            return tuple(float(v) for v in str(value).split(","))
+        except ValueError:
+            return value
+    return value
+
+
+def _word(value: Any) -> str:
+    return "none" if value is None else str(value)
+
+
+def resume_differences(ck: dict, config: TrainConfig, world: int) -> list[str]:
+    """Each setting that decides the weights and is not the checkpoint's, in words. A key the
+    checkpoint lacks (a field added since) had the default it was trained with; a checkpoint
+    from before the process count was kept has one RNG state per process."""
+    defaults, saved = TrainConfig(), ck.get("train_config", {})
+    out = []
+    for name in RESUME_FIXED:
+        was, now = saved.get(name, getattr(defaults, name)), getattr(config, name)
+        if _setting(name, was) != _setting(name, now):
+            out.append(f"--{name.replace('_', '-')} {_word(was)} (this run's {_word(now)})")
+    was_world = int(ck.get("world_size", len(ck.get("rng", [None]))))
+    if was_world != world:
+        out.append(f"{was_world} process(es) (this run's {world}): the global batch and the data order are per process count")
+    return out
 
 
 @dataclass
@@ -502,6 +551,21 @@ def _steps(sampling: dict | None) -> dict:
             "step_m": round(float(sampling["step_m"]), 4)}
 
 
+def check_splits(train_ds, val_ds) -> None:
+    """Refuse a split without training or without validation windows, before any work. The
+    split is by drive (trainer/dataset.py): one drive all goes to training, and two whose first
+    in the split's order is short can both go to validation."""
+    empty = [name for name, ds in (("training", train_ds), ("validation", val_ds)) if len(ds) == 0]
+    if not empty:
+        return
+    split = ""  # in-memory windows (trainer/batch.py ListWindows) know no drives
+    if hasattr(train_ds, "drives") and hasattr(val_ds, "drives"):
+        split = (f" (its {len(train_ds.drives) + len(val_ds.drives)} drive(s) split by drive: {len(train_ds.drives)} to "
+                 f"training, {len(val_ds.drives)} to validation)")
+    raise ValueError(f"the dataset has no {' and no '.join(empty)} windows{split}: collect more drives (a quarter of the "
+                     "windows, by drive, go to validation)")
+
+
 def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     """Train (or resume) in config.run_dir. Runs under torchrun when WORLD_SIZE > 1. Returns the model."""
     # --- processes: torchrun sets WORLD_SIZE / RANK; gloo runs DDP on CPU
@@ -517,6 +581,7 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     flush_denormals()
 
     # --- the model's configuration comes from the dataset (classes, horizon, history)
+    check_splits(train_ds, val_ds)
     info = DatasetInfo.coerce(info)
     first = train_ds[0]
     horizon = info.horizon or int(np.asarray(first["actions"]).shape[0])
@@ -557,6 +622,11 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
             raise FileNotFoundError(f"--resume: no checkpoint in {run_dir / 'checkpoints'}")
     if found is not None:
         path, ck = found
+        differ = resume_differences(ck, config, world)
+        if differ:
+            raise ValueError(f"{path}: trained with other settings than this run's: {'; '.join(differ)}. They decide the weights, "
+                             "so the run cannot go on with these: pass the checkpoint's to continue it, or train anew in another "
+                             "--run-dir (or here with --no-auto-resume)")
         # Compared as configs, not dicts: a checkpoint from before a field existed lacks its key,
         # and from_dict gives it the default it was trained with; but for the steps' length,
         # which says what the data was, not how the model is made.
@@ -572,7 +642,7 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
         step, epoch, batch_in_epoch = ck["step"], ck["epoch"], ck["batch_in_epoch"]
         val_history = ck.get("val_history", [])
         states = ck["rng"]
-        _set_rng_state(states[rank] if rank < len(states) else states[0])
+        _set_rng_state(states[rank] if rank < len(states) else states[0], device)
         if main_proc:
             print(f"train: resumed from {path} at step {step}", file=sys.stderr)
     best = _best_on_resume(run_dir, None if found is None else found[1], step, info.dataset_hash) if main_proc else None
@@ -597,9 +667,9 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     def save_checkpoint(regular: bool, as_best: bool) -> None:
         states = [None] * world
         if world > 1:
-            dist.all_gather_object(states, _rng_state())
+            dist.all_gather_object(states, _rng_state(device))
         else:
-            states = [_rng_state()]
+            states = [_rng_state(device)]
         if main_proc:
             ck = {"format": CHECKPOINT_FORMAT, "step": step, "epoch": epoch, "batch_in_epoch": batch_in_epoch,
                   "model": model.state_dict(), "optimizer": optimizer.state_dict(), "rng": states,
