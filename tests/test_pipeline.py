@@ -173,6 +173,13 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
         if ev["turn_windows"]:
             assert turns["accuracy"][v][1] == pytest.approx(np.mean(ev["turn_horizon_accuracy"]), abs=1e-4), v
     assert (out / "turns.png").read_bytes()[:4] == b"\x89PNG"
+    # ... and by what hides each window's path: the items' own `hidden` bits
+    items = [val[i] for i in range(len(val))]
+    assert val.path_hidden().tolist() == [it["hidden"] for it in items]
+    for place, is_place in {"open": lambda b: b == 0, "grass": lambda b: b >= 0 and b & 1, "canopy": lambda b: b >= 0 and b & 2}.items():
+        part = turns["places"][place]
+        assert part["windows"][1] == sum(1 for it in items if it["turn"] and is_place(it["hidden"])), place
+        assert [y is None for y in part["accuracy"]["fusion"]] == [n == 0 for n in part["windows"]], place
     # each episode's return recomputed from its drive log (the evaluation issue's point 4)
     for f in (out / "eval").glob("*.json"):
         for ep in json.loads(f.read_text())["episodes"]:

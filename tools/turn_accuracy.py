@@ -5,7 +5,9 @@ image sees round the bend). This splits a reproduce run's validation windows by 
 change over their horizon (degrees, 0-180) and scores each model of the run (its best.pt, the
 checkpoint the report and the export use) on each range: mean accuracy over the horizon,
 fusion's lead over ground-only, and the report's "current class held" yardstick (how often the
-terrain ahead is the terrain of now).
+terrain ahead is the terrain of now); and each range again by what hides the window's path (in
+the open, through tall grass, under canopy: the emulator's truth), to tell a lead on turns from
+a lead in the grass.
 
     python -m tools.turn_accuracy runs/paper [--bins 0,45,90,135,180] [--json OUT] [--png OUT]
 
@@ -70,21 +72,42 @@ def turn_accuracy(out: Path, bins: list[float], progress: bool = True) -> dict:
     _, val, _ = open_dataset(out / "data", progress=progress)
     labels, now, turn = val.horizon_labels()
     ranges = bin_masks(turn, bins)
+    hidden = val.path_hidden()
     result = {"run": str(out), "bins_deg": bins, "windows": [int(m.sum()) for m in ranges], "accuracy": {}, "checkpoint_step": {}}
     # The yardstick of the report's "current class held": the window's own label for its whole
     # horizon (windows whose own label is known). Near it, the terrain ahead is the terrain of now.
     held = np.where(now >= 0, (labels == now[:, None]).mean(1), np.nan)
     result["current_class_held"] = [round(float(np.nanmean(held[m])), 4) if np.isfinite(held[m]).any() else None for m in ranges]
+    # Each range again by what hides the window's path (emulator drives only): where the ground
+    # camera sees the path, a lead of fusion's cannot come from the grass it cannot see through.
+    places = {name: [m & (hidden >= 0) & is_place(hidden) for m in ranges] for name, is_place in PLACES.items()}
+    result["places"] = {name: {"windows": [int(m.sum()) for m in masks], "accuracy": {}} for name, masks in places.items()}
     for v in VARIANTS:
         if not (out / "runs" / v).is_dir():
             continue
         acc, step = window_accuracy(out / "runs" / v, val, progress)
-        result["accuracy"][v] = [round(float(acc[m].mean()), 4) if m.any() else None for m in ranges]
+        result["accuracy"][v] = mean_per_range(acc, ranges)
         result["checkpoint_step"][v] = step
-    a = result["accuracy"]
-    if "fusion" in a and "ground" in a:
-        result["fusion_minus_ground"] = [None if f is None else round(f - g, 4) for f, g in zip(a["fusion"], a["ground"])]
+        for name, masks in places.items():
+            result["places"][name]["accuracy"][v] = mean_per_range(acc, masks)
+    for part in (result, *result["places"].values()):
+        a = part["accuracy"]
+        if "fusion" in a and "ground" in a:
+            part["fusion_minus_ground"] = [None if f is None or g is None else round(f - g, 4) for f, g in zip(a["fusion"], a["ground"])]
     return result
+
+
+# What hides a window's path (its `hidden` bits): the two overlap where grass grows under a crown.
+PLACES = {
+    "open": lambda h: h == 0,
+    "grass": lambda h: (h & 1) > 0,
+    "canopy": lambda h: (h & 2) > 0,
+}
+PLACE_WORDS = {"open": "in the open", "grass": "through tall grass", "canopy": "under canopy"}
+
+
+def mean_per_range(acc: np.ndarray, masks: list[np.ndarray]) -> list[float | None]:
+    return [round(float(acc[m].mean()), 4) if m.any() else None for m in masks]
 
 
 def plot(result: dict, path: Path) -> None:
@@ -150,6 +173,10 @@ def main(argv: list[str] | None = None) -> int:
         if result["current_class_held"][k] is not None:
             row += f"  (current class held {100 * result['current_class_held'][k]:.1f}%)"
         print(f"{lo:g}-{hi:g} deg, {result['windows'][k]:,} windows: {row}")
+        for name, part in result["places"].items():
+            if part["windows"][k]:
+                row = "  ".join(f"{v} {100 * ys[k]:.1f}%" for v, ys in part["accuracy"].items() if ys[k] is not None)
+                print(f"    path {PLACE_WORDS[name]}, {part['windows'][k]:,} windows: {row}")
     return 0
 
 

@@ -225,6 +225,12 @@ class WindowSet:
         turn = np.array([heading_change_deg(self.drives[d], int(j), h) for d, j in self.index], dtype=float)
         return labels, now, turn
 
+    def path_hidden(self) -> np.ndarray:
+        """Per window, in index order and without reading an image: what hides its path, the
+        items' `hidden` (bit 0 tall grass, bit 1 canopy, -1 unknown)."""
+        h = self.cfg.horizon
+        return np.array([hidden_bits(self.drives[d], int(j), h) for d, j in self.index], dtype=np.int64)
+
     def __getitem__(self, i: int) -> dict:
         d, j = self.index[i]
         dw = self.drives[d]
@@ -239,9 +245,15 @@ class WindowSet:
         if "aerial" in self.cfg.views:
             item["aerial"] = self._images(log, dw.aerial[j - m + 1 : j + 1])
         item["turn"] = bool(heading_change_deg(dw, int(j), h) >= self.cfg.turn_deg)  # NaN (no heading): not turning
-        path = dw.hidden[j + 1 : j + 1 + h]
-        item["hidden"] = -1 if (path < 0).any() else int(np.bitwise_or.reduce(path))
+        item["hidden"] = hidden_bits(dw, int(j), h)
         return item
+
+
+def hidden_bits(dw: DriveWindows, j: int, horizon: int) -> int:
+    """What hides the path (samples j+1..j+H) of the window at sample j: bit 0 tall grass, bit 1
+    canopy, -1 where a sample has no truth."""
+    path = dw.hidden[j + 1 : j + 1 + horizon]
+    return -1 if (path < 0).any() else int(np.bitwise_or.reduce(path))
 
 
 def heading_change_deg(dw: DriveWindows, j: int, horizon: int) -> float:
