@@ -23,7 +23,8 @@ class Kind(str, Enum):
     MODEL_FAILURE = "model_failure"
     PLAN_LATE = "plan_late"  # the step missed its deadline
     OBSTACLE_STOP = "obstacle_stop"  # the Lidar sees an obstacle ahead
-    LIDAR_STALE = "lidar_stale"  # the Lidar went silent (or sent a scan that cannot be one): the stop cannot see
+    LIDAR_STALE = "lidar_stale"  # the Lidar went silent, or sends only scans that cannot be one: the stop cannot see
+    LIDAR_INVALID = "lidar_invalid"  # a scan whose geometry cannot be a Lidar's, dropped
     SPEED_MISMATCH = "speed_mismatch"  # the board's cruise speed drives steps of another length than the model's
     ESTIMATOR_DISAGREES = "estimator_disagrees"
     ESTIMATOR = "estimator"  # the filter's own notices (rejections, resets)

@@ -99,7 +99,8 @@ class Pilot:
         self.board_mode: int | None = None
         self.board_armed = False
         self.board_seen = False
-        self.last_scan = None
+        self.last_scan = None  # the newest usable scan
+        self.lidar_heard = False  # any scan came, usable or not
         self.last_command: tuple[float, float] | None = None  # steer, throttle
         self._next_try_us = 0
         self._active_events: set[ev.Kind] = set()
@@ -131,7 +132,10 @@ class Pilot:
         """A MAVLink message from the board."""
         if not ids.from_board(msg):
             return
+        restarts = self.est.counts["restarts"]
         self.est.handle(msg)
+        if self.est.counts["restarts"] > restarts and self.est.home is None:
+            self._ask_for_origin()  # the board restarted: its home and declination are asked again
         t = msg.get_type()
         if t == "HEARTBEAT":
             first = not self.board_seen
@@ -139,11 +143,7 @@ class Pilot:
             self.board_armed = bool(msg.base_mode & mavlink.MAV_MODE_FLAG_SAFETY_ARMED)
             prev, self.board_mode = self.board_mode, int(msg.custom_mode)
             if first:
-                # What the estimator needs from the board: the local origin and the declination.
-                self.outbox.append(mavlink.MAVLink_command_long_message(
-                    ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, mavlink.MAV_CMD_REQUEST_MESSAGE, 0,
-                    mavlink.MAVLINK_MSG_ID_HOME_POSITION, 0, 0, 0, 0, 0, 0))
-                self.outbox.append(mavlink.MAVLink_param_request_read_message(ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, b"MAG_DEC", -1))
+                self._ask_for_origin()
                 if self.cfg.model_speed_mps is not None:
                     self.outbox.append(_cruise_speed_request())
                 if self.state == Engage.WAITING and self.board_mode == int(ids.CustomMode.HOLD) \
@@ -167,6 +167,13 @@ class Pilot:
         for note in self.est.pop_notices():
             self._event(ev.Kind.ESTIMATOR_DISAGREES if "disagrees" in note else ev.Kind.ESTIMATOR, ev.NOTICE, note)
 
+    def _ask_for_origin(self) -> None:
+        """What the estimator needs from the board: the local origin and the declination."""
+        self.outbox.append(mavlink.MAVLink_command_long_message(
+            ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, mavlink.MAV_CMD_REQUEST_MESSAGE, 0,
+            mavlink.MAVLINK_MSG_ID_HOME_POSITION, 0, 0, 0, 0, 0, 0))
+        self.outbox.append(mavlink.MAVLink_param_request_read_message(ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, b"MAG_DEC", -1))
+
     def on_board_back(self) -> None:
         """The board's telemetry came back after a silence (it may have rebooted): what it said of
         its parameters is asked again before driving on it."""
@@ -175,11 +182,13 @@ class Pilot:
             self._cruise_asked_us = -(1 << 62)
 
     def on_scan(self, scan) -> None:
+        self.lidar_heard = True  # a Lidar is fitted: from now on the stop needs its scans
         try:
             check_lidar_meta(scan.angle_min_rad, scan.angle_increment_rad, scan.range_min_m, scan.range_max_m, len(scan.ranges_m))
         except PeripheralFormatError as e:  # dropped: the steps brake once the last good scan is too old
-            self._event(ev.Kind.LIDAR_STALE, ev.WARNING, f"Lidar scan {scan.seq} dropped: {e}", once=True)
+            self._event(ev.Kind.LIDAR_INVALID, ev.WARNING, f"Lidar scan {scan.seq} dropped: {e}", once=True)
             return
+        self._clear(ev.Kind.LIDAR_INVALID, "Lidar scans valid again")
         self.last_scan = scan
         self.outbox.append(obstacle_distance(scan, scan.time_usec))
         if self.recorder is not None:
@@ -293,11 +302,15 @@ class Pilot:
         throttle = self.cfg.throttle
         reason = "plan"
         scan = self.last_scan
-        if scan is not None and self.cfg.stop.stop_distance_m > 0 and (t - scan.time_usec) * 1e-6 > self.cfg.stop.max_age_s:
-            # The Lidar was there and went silent: the stop cannot see, so the vehicle does not go on.
-            return brake("lidar_stale", ev.Kind.LIDAR_STALE, f"braking: Lidar scan {(t - scan.time_usec) * 1e-6:.2f} s old")
+        # A scan from the frame's time, give or take max_age_s (one from another clock, a board
+        # that restarted, is neither).
+        fresh = scan is not None and abs(t - scan.time_usec) * 1e-6 <= self.cfg.stop.max_age_s
+        if self.lidar_heard and self.cfg.stop.stop_distance_m > 0 and not fresh:
+            # The Lidar was there and went silent, or sends nothing usable: the stop cannot see.
+            age = "none usable" if scan is None else f"the last usable {(t - scan.time_usec) * 1e-6:.2f} s from the frame"
+            return brake("lidar_stale", ev.Kind.LIDAR_STALE, f"braking: no fresh Lidar scan ({age})")
         self._clear(ev.Kind.LIDAR_STALE, "Lidar scans again")
-        if scan is not None and (t - scan.time_usec) * 1e-6 <= self.cfg.stop.max_age_s:
+        if fresh:
             pts = points_in_vehicle_frame(scan, self.cfg.geometry)  # once for every steering checked
             d = obstacle_ahead(pts, steer, self.cfg.geometry, self.cfg.stop)
             if d is not None:

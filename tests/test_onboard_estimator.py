@@ -108,8 +108,10 @@ def test_a_board_that_restarts_or_moves_its_home_restarts_the_filter(woodless_wo
     est.handle(mavlink.MAVLink_param_value_message(b"MAG_DEC", first.board.params.mag_declination_deg, 9, 1, 0))
     _feed(est, first, 12)
     assert est.status().usable and est.counts["restarts"] == 0
-    _feed(est, board(2), 12)  # the rebooted board: time_usec from 0 again
-    assert est.counts["restarts"] == 1 and any("clock went back" in n for n in est.pop_notices())
+    rebooted = board(2)  # time_usec from 0 again, and its home may be another: GPS waits for it
+    _feed(est, rebooted, 2 / 240)  # its first IMU sample, before its first HOME_POSITION
+    assert est.counts["restarts"] == 1 and est.home is None and any("clock went back" in n for n in est.pop_notices())
+    _feed(est, rebooted, 12)
     assert est.status().usable and est.pose_at(est.now_us) is not None
     home = est.home
     moved = mavlink.MAVLink_home_position_message(int(home.lat_deg * 1e7) + 100, int(home.lon_deg * 1e7), int(home.alt_m * 1e3),
@@ -119,3 +121,42 @@ def test_a_board_that_restarts_or_moves_its_home_restarts_the_filter(woodless_wo
     assert any("home moved by 1.1" in n for n in est.pop_notices())
     est.handle(moved)  # the same home again: nothing restarts
     assert est.counts["restarts"] == 2
+
+
+def _drive_north(ekf, seconds, t_us=0, speed_mps=2.0, mag_heading_deg=None):
+    """Straight north at speed_mps: IMU at 240 Hz (no turn), RTK fixes at 10 Hz, the compass
+    (when given) reading mag_heading_deg. Returns the last time."""
+    import math as m
+
+    for k in range(int(seconds * 240)):
+        t_us += 1_000_000 // 240
+        ekf.propagate(t_us, 1 / 240, (0.0, 0.0, 0.0), (0.0, 0.0, -9.81))
+        if mag_heading_deg is not None and k % 24 == 0:
+            psi = m.radians(mag_heading_deg)
+            ekf.fuse_mag((m.cos(psi), -m.sin(psi), 0.4), 0.0)
+        if k % 24 == 0:
+            ekf.fuse_gps(t_us, t_us, speed_mps * t_us * 1e-6, 0.0, speed_mps, 0.0, 0.01, 0.05)
+    return t_us
+
+
+def test_a_heading_the_compass_got_wrong_is_reset_onto_the_gps_course():
+    """Beside a magnetic anomaly the compass reads 100 degrees off and sets the heading so while
+    the vehicle stands; once it drives, GPS velocity keeps failing the gate (the compass holding
+    the heading where it reads) and the heading is reset onto the GPS course within a second,
+    the dead-reckoned position with it, and the compass is then gated out. Started while moving,
+    the course sets the heading from the first fix."""
+    from onboard.estimator.ekf import EstimatorParams, PoseEkf
+
+    ekf = PoseEkf(EstimatorParams())
+    ekf.fuse_mag((math.cos(math.radians(100)), -math.sin(math.radians(100)), 0.4), 0.0)
+    ekf.fuse_gps(0, 0, 0.0, 0.0, 0.0, 0.0, 0.01, 0.05)  # standing: the compass's heading stays
+    assert ekf.initialized and math.degrees(ekf.x[2, 0]) == pytest.approx(100.0)
+    t = _drive_north(ekf, 1.0, mag_heading_deg=100.0)  # the anomaly stays beside the path
+    events = ekf.pop_events()
+    assert any("heading reset onto the GPS course (-100 deg)" in e for e in events), events
+    t = _drive_north(ekf, 1.0, t, mag_heading_deg=100.0)
+    assert abs(math.degrees(ekf.x[2, 0])) < 1.0 and abs(ekf.x[0, 0] - 2.0 * t * 1e-6) < 0.05 and abs(ekf.x[1, 0]) < 0.05
+    moving = PoseEkf(EstimatorParams())
+    moving.fuse_mag((math.cos(math.radians(100)), -math.sin(math.radians(100)), 0.4), 0.0)
+    moving.fuse_gps(0, 0, 0.0, 0.0, 2.0, 0.0, 0.01, 0.05)
+    assert abs(math.degrees(moving.x[2, 0])) < 1e-9 and moving.heading_ok

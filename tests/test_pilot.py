@@ -335,7 +335,7 @@ def test_a_lidar_that_goes_silent_or_sends_what_cannot_be_a_scan_stops_the_vehic
     for bad in (replace(good, range_max_m=float("nan")), replace(good, range_max_m=1e4), replace(good, angle_increment_rad=0.0),
                 replace(good, ranges_m=good.ranges_m[:1])):
         pilot.on_scan(bad)  # dropped, with one event: no crash, the good scan stays the last
-    assert pilot.last_scan is good and sum(e.kind == ev.Kind.LIDAR_STALE for e in pilot.events) == 1
+    assert pilot.last_scan is good and sum(e.kind == ev.Kind.LIDAR_INVALID for e in pilot.events) == 1
     ro.sim.lidar_enabled = False
     for _ in range(6):
         ro.step()
@@ -345,6 +345,17 @@ def test_a_lidar_that_goes_silent_or_sends_what_cannot_be_a_scan_stops_the_vehic
         ro.step()
     assert reasons[-1] in ("plan", "obstacle_avoid", "obstacle_stop") and any(
         e.kind == ev.Kind.RECOVERED and "Lidar" in e.text for e in pilot.events)
+    # A Lidar whose every scan is refused: the stop is blind from the start, so every step
+    # brakes, with one event of each kind (no flapping between refused scans and steps).
+    ro2, pilot2, reasons2 = _engaged_rollout(ground_model)
+    scans = [replace(good, seq=good.seq + i, time_usec=ro2.sim.time_us, range_max_m=1e4) for i in range(12)]
+    for scan in scans:
+        pilot2.on_scan(scan)
+        ro2.step()
+    assert reasons2[-12:] == ["lidar_stale"] * 12, reasons2[-12:]
+    kinds = [e.kind for e in pilot2.events]
+    since = kinds[kinds.index(ev.Kind.LIDAR_INVALID):]
+    assert since.count(ev.Kind.LIDAR_INVALID) == 1 and since.count(ev.Kind.LIDAR_STALE) == 1 and ev.Kind.RECOVERED not in since
 
 
 def test_a_frame_of_another_size_brakes_and_says_so(ground_model):

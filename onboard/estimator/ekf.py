@@ -7,7 +7,8 @@ predicted from the gyro of each HIGHRES_IMU; corrected by GPS position and veloc
 measurements: the innovation is formed against the state at the fix's epoch), wheel speed
 (WHEEL_DISTANCE) and the tilt-compensated compass. Every correction is gated on its
 innovation; a GPS position that keeps failing the gate for `gps_reset_s` is taken as a real
-shift. Inputs that are not finite are refused and counted.
+shift, and GPS velocity that keeps failing it at speed as a wrong heading (reset onto the GPS
+course). Inputs that are not finite are refused and counted.
 """
 
 from __future__ import annotations
@@ -33,6 +34,11 @@ class EstimatorParams:
     mag_gate_sigma: float = 3.0
     wheel_speed_sigma_mps: float = 0.05
     gps_reset_s: float = 5.0
+    # GPS velocity that keeps failing the gate while the vehicle drives this fast, for this
+    # long, says the heading is wrong (a compass near a magnetic anomaly set it): the heading
+    # is reset onto the GPS course, as the position is onto GPS.
+    course_reset_speed_mps: float = 1.0
+    course_reset_s: float = 0.6
     gps_timeout_s: float = 2.0
     tilt_gain: float = 0.02
 
@@ -58,6 +64,8 @@ class PoseEkf(ExtendedKalmanFilter):
         self.history: deque = deque(maxlen=90)  # (t_us, north, east, yaw, speed)
         self.last_gps_fused_us = -(10**15)
         self.rejecting_since_us: int | None = None
+        self.vel_rejecting_since_us: int | None = None
+        self.position_suspect = False  # the heading was just reset: a position the gate rejects was dead-reckoned on the wrong one
         self.gps_glitching = False
         self.pos_test_ratio = self.vel_test_ratio = self.mag_test_ratio = 0.0
         self.resets = 0
@@ -144,8 +152,13 @@ class PoseEkf(ExtendedKalmanFilter):
             return
         p = self.p
         if not self.initialized:
-            self.x = np.array([[north_m], [east_m], [self.x[2, 0]], [math.hypot(vel_n, vel_e)], [0.0]])
-            self.P = np.diag([4 * h_acc_m**2, 4 * h_acc_m**2, self.P[2, 2], 0.5, 0.01**2])
+            speed = math.hypot(vel_n, vel_e)
+            yaw, yaw_var = self.x[2, 0], self.P[2, 2]  # the compass's
+            if speed >= p.course_reset_speed_mps:  # moving: the course is surer than a compass that may be near an anomaly
+                yaw, yaw_var = math.atan2(vel_e, vel_n), max((max(vel_acc_mps, 0.01) / speed) ** 2, p.mag_sigma_rad**2)
+                self.heading_ok = True
+            self.x = np.array([[north_m], [east_m], [yaw], [speed], [0.0]])
+            self.P = np.diag([4 * h_acc_m**2, 4 * h_acc_m**2, yaw_var, 0.5, 0.01**2])
             self.initialized = True
             self.last_gps_fused_us = now_us
             self.history.clear()
@@ -164,6 +177,7 @@ class PoseEkf(ExtendedKalmanFilter):
         self.vel_test_ratio = self._gated_update(np.array([[vel_n], [vel_e]]), H, hx, R, p.gate_sigma)
         if self.vel_test_ratio <= 1.0 and v > 0.5:
             self.heading_ok = True
+        self._check_course(now_us, vel_n, vel_e, vel_acc_mps, dyaw)
         # Position at the epoch = position now minus the displacement since (from the history).
         off_n, off_e = pn - n_now, pe - e_now
         n_now, e_now = self.x[0, 0], self.x[1, 0]
@@ -180,13 +194,15 @@ class PoseEkf(ExtendedKalmanFilter):
             self.last_gps_fused_us = now_us
             self.rejecting_since_us = None
             self.gps_glitching = False
+            self.position_suspect = False
             return
         dn, de = north_m - hx[0, 0], east_m - hx[1, 0]
         self.gps_glitching = True
-        if self.rejecting_since_us is None:
+        if self.rejecting_since_us is None and not self.position_suspect:
             self.rejecting_since_us = now_us
             self.events.append(f"estimator: GPS position rejected ({math.hypot(dn, de):.1f} m innovation)")
-        elif (now_us - self.rejecting_since_us) * 1e-6 >= p.gps_reset_s:
+        elif self.position_suspect or (now_us - self.rejecting_since_us) * 1e-6 >= p.gps_reset_s:
+            self.position_suspect = False
             self.x[0, 0] += dn
             self.x[1, 0] += de
             self.history = deque(((t, a + dn, b + de, c_, d) for t, a, b, c_, d in self.history), maxlen=self.history.maxlen)
@@ -197,6 +213,31 @@ class PoseEkf(ExtendedKalmanFilter):
             self.gps_glitching = False
             self.last_gps_fused_us = now_us
             self.events.append(f"estimator: position reset onto GPS ({math.hypot(dn, de):.1f} m)")
+
+    def _check_course(self, now_us: int, vel_n: float, vel_e: float, vel_acc_mps: float, dyaw: float) -> None:
+        """Reset the heading onto the GPS course after `course_reset_s` of GPS velocity failing
+        the gate at speed. `dyaw`: the heading at the fix's epoch minus the heading now."""
+        p = self.p
+        speed = math.hypot(vel_n, vel_e)
+        if self.vel_test_ratio <= 1.0 or speed < p.course_reset_speed_mps:
+            self.vel_rejecting_since_us = None
+            return
+        if self.vel_rejecting_since_us is None:
+            self.vel_rejecting_since_us = now_us
+            return
+        if (now_us - self.vel_rejecting_since_us) * 1e-6 < p.course_reset_s:
+            return
+        turn = wrap_pi(math.atan2(vel_e, vel_n) - dyaw - self.x[2, 0])  # the course then, carried to now by the gyro
+        self.x[2, 0] = wrap_pi(self.x[2, 0] + turn)
+        self.x[3, 0] = speed
+        self.history = deque(((t, a, b, wrap_pi(c_ + turn), d) for t, a, b, c_, d in self.history), maxlen=self.history.maxlen)
+        self.P[2, :] = self.P[:, 2] = 0.0  # what the old heading said of the rest no longer holds
+        self.P[2, 2] = max((max(vel_acc_mps, 0.01) / speed) ** 2, p.mag_sigma_rad**2)
+        self.heading_ok = True
+        self.resets += 1
+        self.vel_rejecting_since_us = None
+        self.position_suspect = True
+        self.events.append(f"estimator: heading reset onto the GPS course ({math.degrees(turn):+.0f} deg)")
 
     def fuse_speed(self, speed_mps: float) -> None:
         if not math.isfinite(speed_mps) or speed_mps < 0:

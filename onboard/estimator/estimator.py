@@ -95,7 +95,9 @@ class Estimator:
     def _imu(self, m) -> None:
         t_us = int(m.time_usec)
         if self._last_imu_us is not None and t_us <= self._last_imu_us - BOARD_RESTART_S * 1e6:
+            # The board restarted: its home may be another now, so GPS waits for its HOME_POSITION.
             self._restart(f"the board's clock went back {(self._last_imu_us - t_us) * 1e-6:.1f} s (it restarted)")
+            self.home = None
         if self._last_imu_us is not None and t_us <= self._last_imu_us:
             return  # duplicate or out of order
         dt = 0.0 if self._last_imu_us is None else (t_us - self._last_imu_us) * 1e-6

@@ -315,7 +315,9 @@ class ModelSession:
                 "warmup_ms": self.warmup_ms}
 
 
-PROB_SUM_TOLERANCE = 1e-3  # a softmax in float32 sums to 1 within about 1e-6
+# A softmax in float32 sums to 1 within about 1e-6; in float16 (TensorRT's fp16 engines) within
+# about 2e-3 over 4 classes. 1e-2 still tells any output that is not a probability per class.
+PROB_SUM_TOLERANCE = 1e-2
 
 
 def check_probs(probs: np.ndarray, shape: tuple[int, int, int]) -> None:
