@@ -311,6 +311,12 @@ def test_a_drive_that_fails_relabelling_keeps_none_of_its_old_labels(data, tmp_p
     mark = json.loads((run / "state.json").read_text())["done"]["label"]
     assert [s["drive"] for s in mark["skipped"]] == [str(failing)] and "30.0 Hz" in mark["skipped"][0]["reason"]
     assert not (failing / "labels.npz").exists() and mark["samples"] > 0
+    # A labelling that labels no drive at all writes nothing and takes no drive's labels away.
+    for d in find_drives(work)[1:]:
+        _slow_imu(d)
+    before = {d: (d / "labels.npz").read_bytes() for d in find_drives(work)[1:]}
+    assert label(work / "drives").returncode != 0
+    assert all((d / "labels.npz").read_bytes() == b for d, b in before.items())
 
 
 def test_a_dataset_of_one_drive_is_refused_by_train_with_the_reason(data, tmp_path, capsys):

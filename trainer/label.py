@@ -308,8 +308,8 @@ def label_drives(folders: list[str | Path], cfg: LabelConfig, report_dir: Path |
             samples.append(extract(f, cfg))
             names.append(str(f))
         except (LabelError, DriveLogError, OSError, ValueError) as e:
-            skipped.append({"drive": str(f), "reason": str(e)} | set_aside_labels(f))
-    if not samples:
+            skipped.append({"drive": str(f), "reason": str(e)})
+    if not samples:  # nothing is written: every drive keeps the labels it had
         raise LabelError("no drive could be labelled: " + "; ".join(s["reason"] for s in skipped))
     labels, energy = fit_and_label(samples, cfg)
     written = [truth_labels(s, cfg) for s in samples] if cfg.source == "truth" else labels
@@ -318,6 +318,8 @@ def label_drives(folders: list[str | Path], cfg: LabelConfig, report_dir: Path |
                  speed_mps=s.speed_mps, steer=s.steer, obstacle=s.obstacle, classes=np.array(cfg.classes),
                  **({"truth": s.truth, "truth_flags": s.truth_flags} if s.truth is not None else {}))
         write_json_atomic(Path(s.drive) / "labels.json", {"config": asdict(cfg), "samples": int(len(lab))})
+    # Only now, with the others labelled anew: a skipped drive's old labels are of another clustering.
+    skipped = [entry | set_aside_labels(entry["drive"]) for entry in skipped]
     all_lab = np.concatenate(written)
     rep = LabelReport(len(samples), int(len(all_lab)), skipped,
                       {name: int(np.sum(all_lab == i)) for i, name in enumerate(cfg.classes)} | {"unknown": int(np.sum(all_lab < 0))},
