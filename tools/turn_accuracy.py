@@ -80,7 +80,7 @@ def turn_accuracy(out: Path, bins: list[float], progress: bool = True) -> dict:
     result["current_class_held"] = [round(float(np.nanmean(held[m])), 4) if np.isfinite(held[m]).any() else None for m in ranges]
     # Each range again by what hides the window's path (emulator drives only): where the ground
     # camera sees the path, a lead of fusion's cannot come from the grass it cannot see through.
-    places = {name: [m & (hidden >= 0) & is_place(hidden) for m in ranges] for name, is_place in PLACES.items()}
+    places = {name: [m & in_place for m in ranges] for name, in_place in place_masks(hidden).items()}
     result["places"] = {name: {"windows": [int(m.sum()) for m in masks], "accuracy": {}} for name, masks in places.items()}
     for v in VARIANTS:
         if not (out / "runs" / v).is_dir():
@@ -97,12 +97,15 @@ def turn_accuracy(out: Path, bins: list[float], progress: bool = True) -> dict:
     return result
 
 
-# What hides a window's path (its `hidden` bits): the two overlap where grass grows under a crown.
-PLACES = {
-    "open": lambda h: h == 0,
-    "grass": lambda h: (h & 1) > 0,
-    "canopy": lambda h: (h & 2) > 0,
-}
+def place_masks(hidden: np.ndarray) -> dict[str, np.ndarray]:
+    """Which windows' paths run in each place, from their `hidden` bits (-1 unknown: none); grass
+    and canopy overlap where grass grows under a crown."""
+    from trainer.batch import HIDDEN_CANOPY, HIDDEN_GRASS
+
+    known = hidden >= 0
+    return {"open": hidden == 0, "grass": known & ((hidden & HIDDEN_GRASS) > 0), "canopy": known & ((hidden & HIDDEN_CANOPY) > 0)}
+
+
 PLACE_WORDS = {"open": "in the open", "grass": "through tall grass", "canopy": "under canopy"}
 
 

@@ -155,7 +155,7 @@ class PoseEkf(ExtendedKalmanFilter):
             speed = math.hypot(vel_n, vel_e)
             yaw, yaw_var = self.x[2, 0], self.P[2, 2]  # the compass's
             if speed >= p.course_reset_speed_mps:  # moving: the course is surer than a compass that may be near an anomaly
-                yaw, yaw_var = math.atan2(vel_e, vel_n), max((max(vel_acc_mps, 0.01) / speed) ** 2, p.mag_sigma_rad**2)
+                yaw, yaw_var = math.atan2(vel_e, vel_n), self._course_variance(speed, vel_acc_mps)
                 self.heading_ok = True
             self.x = np.array([[north_m], [east_m], [yaw], [speed], [0.0]])
             self.P = np.diag([4 * h_acc_m**2, 4 * h_acc_m**2, yaw_var, 0.5, 0.01**2])
@@ -205,7 +205,7 @@ class PoseEkf(ExtendedKalmanFilter):
             self.position_suspect = False
             self.x[0, 0] += dn
             self.x[1, 0] += de
-            self.history = deque(((t, a + dn, b + de, c_, d) for t, a, b, c_, d in self.history), maxlen=self.history.maxlen)
+            self._shift_history(dn, de, 0.0)
             self.P[0, 0] = self.P[1, 1] = 4 * max(h_acc_m, 0.01) ** 2
             self.P[0, 1] = self.P[1, 0] = 0.0
             self.resets += 1
@@ -230,14 +230,23 @@ class PoseEkf(ExtendedKalmanFilter):
         turn = wrap_pi(math.atan2(vel_e, vel_n) - dyaw - self.x[2, 0])  # the course then, carried to now by the gyro
         self.x[2, 0] = wrap_pi(self.x[2, 0] + turn)
         self.x[3, 0] = speed
-        self.history = deque(((t, a, b, wrap_pi(c_ + turn), d) for t, a, b, c_, d in self.history), maxlen=self.history.maxlen)
+        self._shift_history(0.0, 0.0, turn)
         self.P[2, :] = self.P[:, 2] = 0.0  # what the old heading said of the rest no longer holds
-        self.P[2, 2] = max((max(vel_acc_mps, 0.01) / speed) ** 2, p.mag_sigma_rad**2)
+        self.P[2, 2] = self._course_variance(speed, vel_acc_mps)
         self.heading_ok = True
         self.resets += 1
         self.vel_rejecting_since_us = None
         self.position_suspect = True
         self.events.append(f"estimator: heading reset onto the GPS course ({math.degrees(turn):+.0f} deg)")
+
+    def _course_variance(self, speed_mps: float, vel_acc_mps: float) -> float:
+        """The variance of a heading taken from the GPS course: the velocity's error across it."""
+        return max((max(vel_acc_mps, 0.01) / speed_mps) ** 2, self.p.mag_sigma_rad**2)
+
+    def _shift_history(self, dn_m: float, de_m: float, dyaw_rad: float) -> None:
+        """Move the prediction history with a reset, so delayed fixes are judged against it."""
+        self.history = deque(((t, n + dn_m, e + de_m, wrap_pi(y + dyaw_rad), v) for t, n, e, y, v in self.history),
+                             maxlen=self.history.maxlen)
 
     def fuse_speed(self, speed_mps: float) -> None:
         if not math.isfinite(speed_mps) or speed_mps < 0:

@@ -325,7 +325,8 @@ def check_probs(probs: np.ndarray, shape: tuple[int, int, int]) -> None:
     would otherwise win or lose the planner's argmax at random and the vehicle drive on it."""
     if probs.shape != shape:
         raise InferenceOutputError(f"the model answered probs of shape {list(probs.shape)}, expected {list(shape)}")
-    if not np.isfinite(probs).all():
+    sums = probs.sum(-1)  # a NaN or infinite value makes its row's sum non-finite: one pass finds both
+    if not np.isfinite(sums).all():
         raise InferenceOutputError(f"the model answered {int((~np.isfinite(probs)).sum())} non-finite probabilities")
-    if probs.min() < 0.0 or np.abs(probs.sum(-1) - 1.0).max() > PROB_SUM_TOLERANCE:
+    if probs.min() < 0.0 or np.abs(sums - 1.0).max() > PROB_SUM_TOLERANCE:
         raise InferenceOutputError("the model's probabilities are negative or do not sum to 1 over the classes")
