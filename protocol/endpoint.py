@@ -139,9 +139,7 @@ class MavEndpoint:
         datagram = self.link.datagram
         for source, data in self.link.recv():
             parser = self._parser(source)
-            frames = parser.feed(data)
-            if datagram:
-                parser.end_datagram()
+            frames = parser.feed(data, datagram=datagram)
             for frame in frames:
                 if not self.gate.check(frame).accepted:
                     continue

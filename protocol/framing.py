@@ -55,7 +55,10 @@ class FrameParser:
         self.stats = stats if stats is not None else FrameStats()
         self._buf = bytearray()
 
-    def feed(self, data: bytes | bytearray) -> list[bytes]:
+    def feed(self, data: bytes | bytearray, datagram: bool = False) -> list[bytes]:
+        """Frames complete in what has come so far. `datagram`: `data` is one whole datagram, so
+        a frame that runs past its end was torn; the search goes on inside it (a whole frame may
+        follow), and nothing is kept for the next call."""
         self.stats.bytes += len(data)
         buf = self._buf
         buf += data
@@ -63,6 +66,17 @@ class FrameParser:
         pos = 0
         n = len(buf)
         stats = self.stats
+        torn = False  # a torn frame since the last whole one: counted once, not per STX inside it
+
+        def incomplete() -> bool:
+            """A frame that runs past what has come: wait for more (a stream), or skip a byte."""
+            nonlocal pos, torn
+            if not datagram:
+                return True
+            torn = True
+            pos += 1
+            return False
+
         while pos < n:
             b = buf[pos]
             if b != STX_V2 and b != STX_V1:
@@ -72,7 +86,9 @@ class FrameParser:
                 continue
             if b == STX_V2:
                 if n - pos < HEADER_V2:
-                    break
+                    if incomplete():
+                        break
+                    continue
                 plen = buf[pos + 1]
                 iflags = buf[pos + 2]
                 msgid = buf[pos + 7] | (buf[pos + 8] << 8) | (buf[pos + 9] << 16)
@@ -84,7 +100,9 @@ class FrameParser:
                 flen = hlen + plen + 2 + (SIGNATURE_LEN if iflags & IFLAG_SIGNED else 0)
             else:
                 if n - pos < HEADER_V1:
-                    break
+                    if incomplete():
+                        break
+                    continue
                 plen = buf[pos + 1]
                 msgid = buf[pos + 5]
                 hlen = HEADER_V1
@@ -92,7 +110,16 @@ class FrameParser:
             extra = _CRC_EXTRA.get(msgid)
             if extra is None:
                 if n - pos < flen:
-                    break
+                    if incomplete():
+                        break
+                    continue
+                if _checked_frame_within(buf, pos + 1, pos + flen):
+                    # There is no CRC to check it by, and a frame that passes its CRC starts
+                    # inside it: this was an STX byte inside something else (a torn frame's
+                    # header), not a frame. Skip the byte only.
+                    stats.dropped[GARBAGE] += 1
+                    pos += 1
+                    continue
                 # A well-formed frame from a dialect we do not know: skip it whole.
                 stats.dropped[UNKNOWN_ID] += 1
                 pos += flen
@@ -103,27 +130,49 @@ class FrameParser:
                 pos += 1
                 continue
             if n - pos < flen:
-                break
+                if incomplete():
+                    break
+                continue
             frame = bytes(buf[pos : pos + flen])
             crc = frame[hlen + plen] | (frame[hlen + plen + 1] << 8)
             if crc != frame_crc(frame, hlen, plen, extra):
                 stats.dropped[BAD_CRC] += 1
                 pos += 1  # resynchronise inside the bad frame: a good one may start there
                 continue
+            if torn:
+                stats.dropped[TRUNCATED] += 1
+                torn = False
             frames.append(frame)
             stats.frames += 1
             pos += flen
+        if torn:
+            stats.dropped[TRUNCATED] += 1
         del buf[:pos]
         return frames
 
-    def end_datagram(self) -> None:
-        """A datagram carries whole frames: whatever is left over was truncated."""
-        if self._buf:
-            self.stats.dropped[TRUNCATED] += 1
-            self._buf.clear()
-
     def pending(self) -> int:
         return len(self._buf)
+
+
+def _checked_frame_within(buf: bytearray, start: int, stop: int) -> bool:
+    """Whether a frame of a known message that passes its CRC starts in buf[start:stop]."""
+    q = _next_stx(buf, start)
+    while q < stop:
+        hlen = HEADER_V2 if buf[q] == STX_V2 else HEADER_V1
+        if len(buf) - q >= hlen:
+            plen = buf[q + 1]
+            if hlen == HEADER_V2:
+                msgid, signed = buf[q + 7] | (buf[q + 8] << 8) | (buf[q + 9] << 16), buf[q + 2] & IFLAG_SIGNED
+            else:
+                msgid, signed = buf[q + 5], 0
+            extra = _CRC_EXTRA.get(msgid)
+            flen = hlen + plen + 2 + (SIGNATURE_LEN if signed else 0)
+            if extra is not None and plen <= _MAX_LEN[msgid] and len(buf) - q >= flen:
+                crc = buf[q + hlen + plen] | (buf[q + hlen + plen + 1] << 8)
+                if crc == frame_crc(buf[q : q + flen], hlen, plen, extra):
+                    return True
+        q = _next_stx(buf, q + 1)
+    return False
 
 
 def _next_stx(buf: bytearray, pos: int) -> int:

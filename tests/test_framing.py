@@ -42,10 +42,25 @@ def test_bad_crc_is_dropped_and_following_frame_kept():
 
 def test_truncated_datagram_counted():
     p = FrameParser()
-    assert p.feed(hb()[:-3]) == []
-    p.end_datagram()
-    assert p.stats.dropped[TRUNCATED] == 1
-    assert len(p.feed(hb())) == 1
+    assert p.feed(hb()[:-3], datagram=True) == []
+    assert p.stats.dropped[TRUNCATED] == 1 and p.pending() == 0
+    assert len(p.feed(hb(), datagram=True)) == 1
+
+
+def test_a_torn_frame_in_a_datagram_hides_none_of_the_whole_frames_after_it():
+    # A frame cut short inside a datagram claims more bytes than it has: the frames after it
+    # would be read as its payload and lost with it.
+    m = mavlink.MAVLink(None, 1, 1)
+    text = mavlink.MAVLink_statustext_message(6, b"x" * 50).pack(m)
+    datagram = hb(1) + text[:12] + hb(3) + hb(4)
+    assert len(text) > 12 + 2 * len(hb()), "the torn frame must claim past the datagram's end"
+    p = FrameParser()
+    frames = p.feed(datagram, datagram=True)
+    assert [f[4] for f in frames] == [1, 3, 4]  # sequence numbers
+    assert p.stats.dropped[TRUNCATED] == 1 and p.pending() == 0
+    # a stream waits for the rest instead: the same bytes are not judged yet
+    s = FrameParser()
+    assert s.feed(text[:12]) == [] and s.pending() == 12
 
 
 def test_unknown_id_and_bad_length():
@@ -67,3 +82,30 @@ def test_garbage_between_frames_skipped():
     frames = p.feed(b"\x00\x01hello" + hb() + b"\x55" * 10 + hb())
     assert len(frames) == 2
     assert p.stats.dropped[GARBAGE] == 17
+
+
+def test_every_whole_frame_of_a_datagram_survives_a_tear_anywhere_in_it():
+    rng = random.Random(7)
+    m = mavlink.MAVLink(None, 1, 1)
+    kinds = [
+        lambda: mavlink.MAVLink_heartbeat_message(10, 0, 0, 0, 3, 3),
+        lambda: mavlink.MAVLink_statustext_message(6, bytes(rng.randrange(32, 127) for _ in range(rng.randint(1, 50)))),
+        lambda: mavlink.MAVLink_highres_imu_message(rng.randrange(1 << 40), *[rng.uniform(-20, 20) for _ in range(13)], 0, 0),
+        lambda: mavlink.MAVLink_gps_raw_int_message(rng.randrange(1 << 40), 6, rng.randrange(1 << 31), rng.randrange(1 << 31),
+                                                     100, 10, 10, 5, 0, 12),
+    ]
+    for _ in range(300):
+        frames = []
+        for i in range(rng.randint(2, 6)):
+            m.seq = i
+            frames.append(rng.choice(kinds)().pack(m))
+        torn = rng.randrange(len(frames))
+        cut = frames[torn][: rng.randint(1, len(frames[torn]) - 1)]
+        head = b"".join(frames[:torn])
+        datagram = head + cut + b"".join(frames[torn + 1 :])
+        if datagram[len(head) : len(head) + len(frames[torn])] == frames[torn]:
+            continue  # the bytes after the cut are the ones it lost (a CRC byte equal to an STX): whole again
+        p = FrameParser()
+        got = p.feed(datagram, datagram=True)
+        assert got == frames[:torn] + frames[torn + 1 :]
+        assert p.stats.dropped[TRUNCATED] <= 1 and p.pending() == 0
