@@ -48,6 +48,8 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--throttle", type=fraction, default=1.0, help="fraction of cruise speed while driving [1.0]")
     ap.add_argument("--no-engage", action="store_true", help="do not arm and engage the board (a person does)")
     ap.add_argument("--reengage-after-failsafe", action="store_true", help="take COMPANION again after a board failsafe")
+    ap.add_argument("--state-file", help="where the pilot's hold is kept across restarts [LOG_DIR/pilot-state.json]; 'none' keeps none")
+    ap.add_argument("--clear-hold", action="store_true", help="forget a hold kept from an earlier run (a person checked the vehicle)")
     ap.add_argument("--signing-key", help="MAVLink 2 signing key file")
     ap.add_argument("--require-signing", action="store_true")
     ap.add_argument("--report", help="write the end-of-run report (JSON) here")
@@ -80,6 +82,7 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     from onboard.aerial import AerialMapError, PatchSpec, load_map
     from onboard.camera.source import CameraError
+    from onboard.holdfile import save_hold
     from onboard.infer import ModelError
     from onboard.recorder.drivelog import DriveLogError, DriveLogWriter
     from protocol.links import LinkError
@@ -116,8 +119,12 @@ def main(argv: list[str] | None = None) -> int:
                                                "aerial_map": str(Path(args.map).resolve()) if args.map else None,
                                                "aerial_patch": patch.to_meta(),
                                                "link": args.link, "camera": args.camera})
+        state_file = args.state_file or (None if args.log_dir == "none" else str(Path(args.log_dir) / "pilot-state.json"))
+        state_file = None if state_file == "none" else state_file
+        if state_file is not None and args.clear_hold:
+            save_hold(state_file, None)
         cfg = DaemonConfig(link=args.link, peripherals=args.peripherals, camera=args.camera, lockstep=args.lockstep,
-                           duration_s=args.duration, signing=signing, status_period_s=args.status_period,
+                           duration_s=args.duration, signing=signing, status_period_s=args.status_period, state_file=state_file,
                            pilot=PilotConfig(throttle=args.throttle, engage=not args.no_engage,
                                              reengage_after_failsafe=args.reengage_after_failsafe,
                                              patch=patch, model_speed_mps=speed))

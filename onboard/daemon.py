@@ -19,6 +19,7 @@ from onboard import events as ev
 from onboard.camera.source import Frame
 from onboard.clock import BoardClock
 from onboard.estimator.estimator import Estimator, EstimatorConfig
+from onboard.holdfile import Hold, HoldFileError, hold_now, load_hold, save_hold
 from onboard.pilot import Engage, Pilot, PilotConfig
 from onboard.recorder.drivelog import DriveLogWriter
 from protocol import ids
@@ -45,6 +46,9 @@ class DaemonConfig:
     lockstep_end_s: float = 0.5  # lockstep: the emulator closed the peripheral stream and sent nothing this long: its run is over
     pilot: PilotConfig = field(default_factory=PilotConfig)
     estimator: EstimatorConfig = field(default_factory=EstimatorConfig)
+    # Where the pilot's hold is kept across restarts (onboard/holdfile.py); None: not kept.
+    # Realtime only: a lockstep emulator starts as a board just powered up.
+    state_file: str | None = None
 
 
 class Daemon:
@@ -76,6 +80,35 @@ class Daemon:
         self.skipped_frames = 0
         self.late_steps = 0
         self.ended = "running"  # why the loop ended, for the report
+        self._state_file = None if config.lockstep else config.state_file
+        self._kept_why: str | None = None  # the hold the state file says
+        self._take_hold_from_before()
+
+    # --- the hold across restarts -----------------------------------------------------
+    def _take_hold_from_before(self) -> None:
+        if self._state_file is None:
+            return
+        try:
+            before = load_hold(self._state_file)
+        except HoldFileError as e:  # what it said is unknown: held, as the safe guess
+            before = Hold("unknown", str(e), 0.0)
+        if before is None:
+            return
+        self._kept_why = before.why
+        self.pilot.hold_from_before(before.why, f"held since the last run ({before.text}): put the board in COMPANION to drive")
+
+    def _keep_hold(self) -> None:
+        """Write the pilot's hold when it changes, so that a restart keeps it."""
+        why = self.pilot.held_why
+        if self._state_file is None or why == self._kept_why or self.pilot.state == Engage.RECORD_ONLY:
+            return  # (a run that never drives leaves a hold as it found it)
+        try:
+            save_hold(self._state_file, None if why is None else hold_now(why, self.pilot.held_text))
+            self._kept_why = why
+        except OSError as e:
+            self._state_file = None  # said once; the hold still holds in this run
+            if self.out is not None:
+                print(f"[onboard] cannot keep the pilot's hold in its state file: {e}", file=self.out, flush=True)
 
     def _open_camera(self):
         if self.cfg.camera == "stream":
@@ -173,6 +206,7 @@ class Daemon:
             if not cfg.lockstep and now - self._last_hb_host >= cfg.heartbeat_period_s:
                 self._heartbeat()
             self._read_board()
+            self._keep_hold()
             self._read_camera()
             frame = self._queue[0] if self._queue else None
             if frame is not None and (not cfg.lockstep or self._cue_ms >= frame.time_usec // 1000):

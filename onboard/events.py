@@ -14,9 +14,11 @@ class Kind(str, Enum):
     STARTED = "started"
     ENGAGED = "engaged"
     DISENGAGED = "disengaged"
+    HANDED_BACK = "handed_back"  # a held pilot given the driving back by the remote's mode switch
     STALE_CAMERA = "stale_camera"  # no new frame in time
     CAMERA_INVALID = "camera_invalid"  # a frame of another size or type than the model takes
     FRAMES_DROPPED = "frames_dropped"
+    STACK_GAP = "stack_gap"  # frames of the stack too far apart in time (a camera that stalled)
     STALE_POSE = "stale_pose"  # the estimator has no pose for the frame's time
     POSE_INVALID = "pose_invalid"  # not initialised, or too uncertain
     AERIAL_OFF_MAP = "aerial_off_map"

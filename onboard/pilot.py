@@ -51,6 +51,10 @@ class PilotConfig:
     engage: bool = True  # arm the board and take COMPANION mode once everything is ready
     reengage_after_failsafe: bool = False  # a person decides after a failsafe, unless told otherwise
     max_frame_age_s: float = 0.3  # a frame this much older than the newest telemetry is stale
+    # Frames of the stack further apart than this describe another motion than the model's
+    # history of consecutive control steps (a camera that stalled and came back): two frames
+    # lost in a row at 6 Hz still pass.
+    max_stack_gap_s: float = 0.5
     retry_period_s: float = 1.0  # between arming / engaging attempts
     record_patches: bool = True
     # The aerial patch's geometry: the model's (its metadata), or the SPEC's for collection.
@@ -96,6 +100,9 @@ class Pilot:
         self.outbox: list = []  # MAVLink messages for the board
         self.events: list[ev.StatusEvent] = []
         self.state = Engage.RECORD_ONLY if planner is None or not config.engage else Engage.WAITING
+        self.held_why: str | None = None  # while HELD: "failsafe", "override" or "unknown" (the daemon keeps it across restarts)
+        self.held_text = ""
+        self._mode_switch_auto: bool | None = None  # the remote's mode switch in AUTO; None: not heard
         self.board_mode: int | None = None
         self.board_armed = False
         self.board_seen = False
@@ -150,22 +157,51 @@ class Pilot:
                         and not self.cfg.reengage_after_failsafe:
                     # The board holds a failsafe from before this start (the daemon before it
                     # died, say): a restart must not drive off by itself.
-                    self.state = Engage.HELD
-                    self._event(ev.Kind.BOARD_FAILSAFE, ev.WARNING, "board is in HOLD (a failsafe): not engaging")
+                    self._hold("failsafe", ev.Kind.BOARD_FAILSAFE, "board is in HOLD (a failsafe): not engaging")
             if self.state == Engage.ENGAGED and self.board_mode != COMPANION:
-                why = "failsafe" if self.board_mode == int(ids.CustomMode.HOLD) else "the remote took over"
-                self.state = Engage.WAITING if self.cfg.reengage_after_failsafe and self.board_mode == int(ids.CustomMode.HOLD) else Engage.HELD
-                self._event(ev.Kind.BOARD_FAILSAFE if "failsafe" in why else ev.Kind.DISENGAGED, ev.WARNING,
-                            f"board left COMPANION mode ({why})")
+                failsafe = self.board_mode == int(ids.CustomMode.HOLD)
+                text = f"board left COMPANION mode ({'failsafe' if failsafe else 'the remote took over'})"
+                if failsafe and self.cfg.reengage_after_failsafe:
+                    self.state = Engage.WAITING
+                    self._event(ev.Kind.BOARD_FAILSAFE, ev.WARNING, text)
+                else:
+                    self._hold("failsafe" if failsafe else "override", ev.Kind.BOARD_FAILSAFE if failsafe else ev.Kind.DISENGAGED, text)
             elif self.state == Engage.ENGAGING and self.board_mode == COMPANION and prev != COMPANION:
                 self.state = Engage.ENGAGED
                 self._event(ev.Kind.ENGAGED, ev.INFO, "engaged: driving")
+        elif t == "RC_CHANNELS":
+            self._on_mode_switch(int(getattr(msg, f"chan{ids.RC_MODE}_raw")))
         elif t == "PARAM_VALUE" and ids.param_name(msg) == CRUISE_SPEED_PARAM and math.isfinite(msg.param_value):
             if self.board_cruise_mps is None:  # "waiting for it" is over: a mismatch says so anew
                 self._clear(ev.Kind.SPEED_MISMATCH, f"board's {CRUISE_SPEED_PARAM} {msg.param_value:.2f} m/s")
             self.board_cruise_mps = float(msg.param_value)  # also when a person sets it: the check follows
         for note in self.est.pop_notices():
             self._event(ev.Kind.ESTIMATOR_DISAGREES if "disagrees" in note else ev.Kind.ESTIMATOR, ev.NOTICE, note)
+
+    def _on_mode_switch(self, pwm_us: int) -> None:
+        """The remote's mode switch (RC channel 5), as the board reports it: moved from MANUAL
+        (low) to AUTO (high), it hands the driving back to a held pilot. Only the move counts,
+        so a switch left in AUTO hands nothing back by itself (after a restart, say)."""
+        if pwm_us == 0 or pwm_us == 0xFFFF:  # no remote / channel unused
+            return
+        auto = True if pwm_us > MODE_SWITCH_AUTO_US else (False if pwm_us < MODE_SWITCH_MANUAL_US else self._mode_switch_auto)
+        if self.state == Engage.HELD and self._mode_switch_auto is False and auto:
+            self.state, self.held_why, self.held_text = Engage.WAITING, None, ""
+            self._next_try_us = 0
+            self._event(ev.Kind.HANDED_BACK, ev.INFO, "the remote's mode switch handed the driving back: engaging")
+        self._mode_switch_auto = auto
+
+    def _hold(self, why: str, kind: ev.Kind, text: str) -> None:
+        """Brake from now on and take COMPANION no more: a person decides, by moving the remote's
+        mode switch from MANUAL to AUTO (or restarting the daemon with --clear-hold)."""
+        self.state, self.held_why, self.held_text = Engage.HELD, why, text
+        self._event(kind, ev.WARNING, text)
+
+    def hold_from_before(self, why: str, text: str) -> None:
+        """The daemon before this one was held (its state file says why): so is this one, even
+        on a board in MANUAL, which a power-up leaves it in too."""
+        if self.state == Engage.WAITING and not (why == "failsafe" and self.cfg.reengage_after_failsafe):
+            self._hold(why, ev.Kind.BOARD_FAILSAFE if why != "override" else ev.Kind.DISENGAGED, text)
 
     def _ask_for_origin(self) -> None:
         """What the estimator needs from the board: the local origin and the declination."""
@@ -264,6 +300,11 @@ class Pilot:
             self._event(ev.Kind.FRAMES_DROPPED, ev.NOTICE, f"frames dropped before {seq}", once=True)
         else:
             self._active_events.discard(ev.Kind.FRAMES_DROPPED)
+        gap_s = stack.max_gap_s
+        if gap_s > self.cfg.max_stack_gap_s:
+            return brake("stack_gap", ev.Kind.STACK_GAP,
+                         f"braking: frames of the stack {gap_s:.2f} s apart (at most {self.cfg.max_stack_gap_s:.2f} s)")
+        self._clear(ev.Kind.STACK_GAP, "frame stack whole again")
         aerial = None
         if self.needs_aerial:
             if patch is None:
@@ -421,6 +462,10 @@ def model_speed_mps(step_m: float | None, control_period_s: float) -> float | No
 def speed_fits(speed_mps: float, model_speed_mps: float, tolerance: float = PilotConfig.speed_tolerance) -> bool:
     return abs(speed_mps - model_speed_mps) <= tolerance * model_speed_mps
 
+
+# The remote's mode switch (RC_MODE), in microseconds: above AUTO the companion may drive.
+MODE_SWITCH_AUTO_US = 1700
+MODE_SWITCH_MANUAL_US = 1300
 
 CRUISE_SPEED_PARAM = "CRUISE_SPEED"  # the board's speed at full throttle, m/s (as ArduPilot Rover's)
 

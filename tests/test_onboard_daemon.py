@@ -40,7 +40,7 @@ def start_onboard(tmp_path, link, periph, model, amap, *extra):
 
 
 def the_drive(tmp_path) -> DriveLog:
-    (folder,) = list((tmp_path / "drives").iterdir())
+    (folder,) = [p for p in (tmp_path / "drives").iterdir() if p.is_dir()]
     return DriveLog(folder)
 
 

@@ -367,3 +367,94 @@ def test_a_frame_of_another_size_brakes_and_says_so(ground_model):
     r = pilot.on_frame(Frame(last.seqs[-1] + 1, last.time_usec + 1, np.zeros((480, 640, 3), np.uint8), 0.0))
     assert r.reason == "camera_invalid" and r.braking and pilot.outbox[-1].z == 0
     assert any(e.kind == ev.Kind.CAMERA_INVALID and "480" in e.text for e in pilot.events)
+
+
+def test_a_camera_that_stalls_and_comes_back_brakes_until_its_stack_is_whole_again(ground_model):
+    """The camera sends nothing for 0.67 s, then goes on with the next sequence number: no frame
+    counts as dropped, yet the stack's frames are not the consecutive control steps the model
+    takes, so every step that holds the gap brakes."""
+    from onboard import events as ev
+
+    ro, pilot, reasons = _engaged_rollout(ground_model)
+    ro.sim.camera_enabled = False
+    for _ in range(4):
+        pilot.brake_command()  # as the daemon's watchdog does while no frame comes
+        ro.step()
+    ro.sim.camera_enabled = True
+    for _ in range(4):
+        ro.step()
+    assert reasons[-4:] == ["stack_gap"] * 3 + ["plan"], reasons[-6:]
+    assert pilot.stacker.stack().consecutive
+    kinds = [e.kind for e in pilot.events]
+    assert kinds.count(ev.Kind.STACK_GAP) == 1 and any(e.kind == ev.Kind.RECOVERED and "stack" in e.text for e in pilot.events)
+
+
+def test_a_hold_is_kept_across_daemon_restarts_and_handed_back_by_the_remotes_mode_switch(ground_model, tmp_path):
+    """The remote takes over and the pilot is held. The daemon restarts (systemd) and finds the
+    board in MANUAL, as after a power-up: its state file keeps it held. Moving the remote's
+    mode switch from MANUAL to AUTO hands the driving back."""
+    import json
+
+    from conftest import free_port
+
+    from firmware_sim.simulation import SimConfig
+    from onboard import events as ev
+    from onboard.daemon import Daemon, DaemonConfig
+    from onboard.infer import InferConfig, ModelSession
+    from onboard.plan import Planner, PlannerConfig
+    from protocol import ids
+    from protocol.dialect import mavlink
+    from trainer.rollout import Rollout
+
+    sess = ModelSession(InferConfig(str(ground_model), warmup_k=16, warmup_runs=0))
+    planner = Planner(sess, PlannerConfig(k=16))
+    state = tmp_path / "pilot-state.json"
+
+    def daemon(**kw) -> Daemon:
+        cfg = DaemonConfig(link=f"udpout:127.0.0.1:{free_port()}", peripherals=f"tcp:127.0.0.1:{free_port(1)}",
+                           state_file=str(state), status_period_s=0, **kw)
+        return Daemon(cfg, planner, None, None, ("ground",), out=None)
+
+    def set_modes(sent):
+        return [m for m in sent if m.get_type() == "COMMAND_LONG" and m.command == mavlink.MAV_CMD_DO_SET_MODE]
+
+    first = daemon()
+    ro = Rollout(SimConfig(world="train", seed=3, lidar=False), first.pilot)
+    for _ in range(120):
+        ro.step()
+    assert first.pilot.state.value == "engaged"
+    ro.sim._idle_remote[ids.RC_STEERING - 1] = ids.RC_NEUTRAL_US + 400  # the person drives
+    for _ in range(3):
+        ro.step()
+    ro.sim._idle_remote[ids.RC_STEERING - 1] = ids.RC_NEUTRAL_US
+    ro.step()
+    first._keep_hold()  # what the daemon's loop does after reading the board
+    assert first.pilot.state.value == "held" and json.loads(state.read_text())["why"] == "override"
+    first.close()
+
+    second = daemon()  # restarted: the board is in MANUAL, as after a power-up
+    assert second.pilot.state.value == "held"
+    assert any(e.kind == ev.Kind.DISENGAGED and "since the last run" in e.text for e in second.pilot.events)
+    ro.pilot = second.pilot
+    sent = _sent(second.pilot)
+    results = [ro.step() for _ in range(30)]
+    assert ro.sim.board.state.mode == ids.CustomMode.MANUAL and not set_modes(sent) and ro.last_result.reason == "held"
+    assert max(r.speed_mps for r in results[-10:]) < 0.05
+    ro.sim._idle_remote[ids.RC_MODE - 1] = ids.RC_MAX_US  # the mode switch to AUTO: driving handed back
+    for _ in range(60):
+        ro.step()
+        second._keep_hold()
+    assert second.pilot.state.value == "engaged" and ro.sim.board.state.mode == ids.CustomMode.COMPANION
+    assert any(e.kind == ev.Kind.HANDED_BACK for e in second.pilot.events)
+    assert json.loads(state.read_text()) == {"held": False}
+    second.close()
+
+    # A lockstep daemon drives an emulator that starts as a board just powered up: no hold kept.
+    state.write_text(json.dumps({"held": True, "why": "override", "text": "x", "at_unix_s": 0}))
+    lock = daemon(lockstep=True)
+    assert lock.pilot.state.value == "waiting"
+    lock.close()
+    state.write_text("{not json")  # a state file that cannot be read: held, the safe guess
+    bad = daemon()
+    assert bad.pilot.state.value == "held" and bad.pilot.held_why == "unknown"
+    bad.close()

@@ -19,6 +19,12 @@ class StackedFrames:
     consecutive: bool  # the sequence numbers follow each other (no frame lost or skipped between)
 
     @property
+    def max_gap_s(self) -> float:
+        """The longest time between two neighbouring frames of the stack."""
+        t = self.times_usec
+        return max((b - a for a, b in zip(t, t[1:])), default=0) * 1e-6
+
+    @property
     def time_usec(self) -> int:
         """Board time of the newest frame, the instant the stack describes."""
         return self.times_usec[-1]

@@ -1,0 +1,64 @@
+"""The pilot's hold, kept across daemon restarts.
+
+After a failsafe or the remote taking over, the pilot brakes and takes COMPANION no more
+(onboard/pilot.py, Engage.HELD). A daemon restarted then (systemd, a crash) finds the board in
+MANUAL, as a power-up leaves it, and could not tell it was held: this file tells it. It is
+written when the pilot is held and when it engages again; the file is small JSON:
+
+    {"held": true, "why": "override", "text": "board left COMPANION mode (...)", "at_unix_s": 1798000000.0}
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+WHYS = ("failsafe", "override", "unknown")
+
+
+class HoldFileError(ValueError):
+    """A state file that cannot be read as one."""
+
+
+@dataclass(frozen=True)
+class Hold:
+    why: str  # one of WHYS
+    text: str
+    at_unix_s: float
+
+
+def load_hold(path: str | Path) -> Hold | None:
+    """The hold the file keeps; None when there is no file or it says not held."""
+    path = Path(path)
+    if not path.exists():
+        return None
+    try:
+        data = json.loads(path.read_text())
+        if not data.get("held"):
+            return None
+        why = str(data["why"])
+        if why not in WHYS:
+            raise ValueError(f"why {why!r} is none of {', '.join(WHYS)}")
+        return Hold(why, str(data.get("text", "")), float(data.get("at_unix_s", 0.0)))
+    except (OSError, ValueError, KeyError, TypeError, AttributeError) as e:
+        raise HoldFileError(f"{path}: not a pilot state file ({type(e).__name__}: {e})") from e
+
+
+def save_hold(path: str | Path, hold: Hold | None) -> None:
+    """Write the hold (None: not held) so that a power cut leaves the old file or the new one."""
+    path = Path(path)
+    data = {"held": False} if hold is None else {"held": True, "why": hold.why, "text": hold.text, "at_unix_s": hold.at_unix_s}
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    with open(tmp, "w") as f:
+        f.write(json.dumps(data) + "\n")
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def hold_now(why: str, text: str) -> Hold:
+    return Hold(why, text, time.time())
