@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import collections
 import errno
+import select
 import socket
 import time
 from collections.abc import Hashable
@@ -19,6 +20,10 @@ from dataclasses import dataclass
 DEFAULT_BAUD = 921600
 UDP_PEER_TIMEOUT_S = 10.0
 TCP_RECONNECT_S = 1.0
+TCP_CONNECT_TIMEOUT_S = 3.0  # a reconnect the server never answers is given up and tried anew
+# Bytes read from one TCP peer per recv() call: a peer that sends faster than the loop reads
+# must not keep it reading (the rest waits in the socket, and TCP slows the sender).
+MAX_TCP_BYTES_PER_RECV = 1 << 20
 _RECV_SIZE = 65536
 
 
@@ -190,28 +195,57 @@ class TcpClientLink(Link):
         self.url = url or f"tcp:{host}:{port}"
         self.addr = (host, port)
         self.sock: socket.socket | None = None
+        self._pending: socket.socket | None = None  # a reconnect under way
+        self._pending_since = 0.0
         self._next_try = 0.0
-        self._connect()
+        self._connect(wait_s=0.2)  # at start a short wait is fine; a reconnect never waits
 
-    def _connect(self) -> None:
+    def _connect(self, wait_s: float = 0.0) -> None:
         now = time.monotonic()
         if now < self._next_try:
             return
         self._next_try = now + TCP_RECONNECT_S
         s = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
         s.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
-        s.settimeout(0.2)
-        try:
-            s.connect(self.addr)
-        except OSError:
-            s.close()
+        if wait_s > 0:
+            s.settimeout(wait_s)
+            try:
+                s.connect(self.addr)
+            except OSError:
+                s.close()
+                return
+            s.setblocking(False)
+            self.sock = s
             return
         s.setblocking(False)
-        self.sock = s
+        err = s.connect_ex(self.addr)
+        if err == 0:
+            self.sock = s
+        elif err in (errno.EINPROGRESS, errno.EWOULDBLOCK, errno.EALREADY):
+            self._pending, self._pending_since = s, now
+        else:
+            s.close()
+
+    def _finish_connect(self) -> None:
+        """A reconnect under way: connected, refused, or given up after TCP_CONNECT_TIMEOUT_S."""
+        s = self._pending
+        _, writable, _ = select.select([], [s], [], 0)
+        if writable:
+            self._pending = None
+            if s.getsockopt(socket.SOL_SOCKET, socket.SO_ERROR) == 0:
+                self.sock = s
+            else:
+                s.close()
+        elif time.monotonic() - self._pending_since > TCP_CONNECT_TIMEOUT_S:
+            self._pending = None
+            s.close()
 
     def connected(self) -> bool:
         if self.sock is None:
-            self._connect()
+            if self._pending is not None:
+                self._finish_connect()
+            else:
+                self._connect()
         return self.sock is not None
 
     def _drop(self) -> None:
@@ -235,8 +269,8 @@ class TcpClientLink(Link):
     def recv(self) -> list[tuple[Hashable, bytes]]:
         if not self.connected():
             return []
-        chunks = []
-        while True:
+        chunks, got = [], 0
+        while got < MAX_TCP_BYTES_PER_RECV:
             try:
                 data = self.sock.recv(_RECV_SIZE)
             except (BlockingIOError, InterruptedError):
@@ -248,6 +282,7 @@ class TcpClientLink(Link):
                 self._drop()
                 break
             self.counters.rx_bytes += len(data)
+            got += len(data)
             chunks.append(data)
         return [(self.addr, b"".join(chunks))] if chunks else []
 
@@ -256,6 +291,9 @@ class TcpClientLink(Link):
 
     def close(self) -> None:
         self._drop()
+        if self._pending is not None:
+            self._pending.close()
+            self._pending = None
 
 
 class TcpServerLink(Link):
@@ -308,8 +346,8 @@ class TcpServerLink(Link):
         self._accept()
         out = []
         for addr, s in list(self.clients.items()):
-            chunks = []
-            while True:
+            chunks, got = [], 0
+            while got < MAX_TCP_BYTES_PER_RECV:
                 try:
                     data = s.recv(_RECV_SIZE)
                 except (BlockingIOError, InterruptedError):
@@ -320,6 +358,7 @@ class TcpServerLink(Link):
                     s.close()
                     del self.clients[addr]
                     break
+                got += len(data)
                 chunks.append(data)
             if chunks:
                 blob = b"".join(chunks)

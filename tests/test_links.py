@@ -97,3 +97,65 @@ def test_bad_connection_strings():
     for url in ("bogus", "udpin:127.0.0.1", "udpout:host:notaport", "/dev/does-not-exist-offroad"):
         with pytest.raises(LinkError):
             open_link(url)
+
+
+def test_a_tcp_reconnect_never_stalls_the_loop_and_a_flood_is_read_in_slices(tcp_port):
+    import socket
+
+    from protocol import links
+
+    client = open_link(f"tcp:127.0.0.1:{tcp_port}")  # nothing listens yet: refused at once
+    assert not client.connected()
+    # A server that answers no new connection: its accept queue is full, so SYNs are dropped
+    # (a server that hangs, a radio link gone quiet). A blocking connect would wait here.
+    srv = socket.socket()
+    srv.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    srv.bind(("127.0.0.1", tcp_port))
+    srv.listen(0)
+    fill = [socket.socket() for _ in range(3)]
+    for s in fill:
+        s.setblocking(False)
+        s.connect_ex(("127.0.0.1", tcp_port))
+    time.sleep(0.05)
+    accepted = []
+    try:
+        worst_s = 0.0
+        for _ in range(5):
+            client._next_try = 0.0  # a reconnect is due at every call
+            t0 = time.monotonic()
+            client.recv()
+            client.send(b"x")
+            worst_s = max(worst_s, time.monotonic() - t0)
+        assert worst_s < 0.1, f"a reconnect held the loop for {worst_s:.3f} s"
+        # The server accepts again: the reconnect under way completes, and a flood of 3 MiB
+        # comes in slices of at most MAX_TCP_BYTES_PER_RECV.
+        peer = None
+        srv.setblocking(False)
+        end = time.monotonic() + 5.0
+        while peer is None and time.monotonic() < end:
+            try:
+                accepted.append(srv.accept()[0])
+            except BlockingIOError:
+                pass
+            if client.connected():
+                peer = next((a for a in accepted if a.getpeername() == client.sock.getsockname()), None)
+            time.sleep(0.01)
+        assert peer is not None, "the reconnect never completed"
+        blob = os.urandom(3 << 20)
+        peer.setblocking(True)
+        sender = __import__("threading").Thread(target=peer.sendall, args=(blob,))
+        sender.start()
+        got, sizes = b"", []
+        end = time.monotonic() + 10.0
+        while len(got) < len(blob) and time.monotonic() < end:
+            for _src, data in client.recv():
+                sizes.append(len(data))
+                got += data
+            time.sleep(0.002)
+        sender.join()
+        assert got == blob and max(sizes) <= links.MAX_TCP_BYTES_PER_RECV + links._RECV_SIZE
+    finally:
+        client.close()
+        for s in fill + accepted:
+            s.close()
+        srv.close()

@@ -1,3 +1,5 @@
+import hashlib
+
 import pytest
 
 from protocol.dialect import mavlink
@@ -79,7 +81,10 @@ def test_key_file_formats(tmp_path):
     (tmp_path / "pass").write_text("correct horse\n")
     assert load_key(tmp_path / "hex") == KEY
     assert load_key(tmp_path / "raw") == KEY
-    assert len(load_key(tmp_path / "pass")) == 32
+    assert load_key(tmp_path / "pass") == hashlib.sha256(b"correct horse").digest()
+    # a passphrase of exactly 32 characters, saved without a newline, is still a passphrase
+    (tmp_path / "pass32").write_bytes(b"thirty-two characters of phrase!")
+    assert load_key(tmp_path / "pass32") == hashlib.sha256(b"thirty-two characters of phrase!").digest()
     (tmp_path / "empty").write_text("")
     with pytest.raises(KeyFileError):
         load_key(tmp_path / "empty")
