@@ -489,3 +489,13 @@ def test_cli(tmp_path):
     r = subprocess.run(offroad_cmd("train", "--data", "synthetic:24", "--run-dir", str(tmp_path), "--resume", "--no-progress",
                                    "--batch-size", "4", "--max-steps", "1"), cwd=REPO, capture_output=True, text=True, timeout=120)
     assert r.returncode == 2 and "no checkpoint" in r.stderr
+
+
+def test_a_capped_validation_takes_windows_spread_over_every_drive_and_shards_them():
+    from trainer.train import val_indices
+
+    assert val_indices(10, 0) == list(range(10)) and val_indices(10, 50) == list(range(10))
+    picked = val_indices(1000, 100)
+    assert len(set(picked)) == 100 and picked[0] == 0 and picked[-1] >= 990  # the last drives too, not the first 100 windows
+    ranks = [val_indices(1000, 100, r, 2) for r in range(2)]
+    assert sorted(ranks[0] + ranks[1]) == picked and not set(ranks[0]) & set(ranks[1])

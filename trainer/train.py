@@ -71,7 +71,7 @@ class TrainConfig:
     eval_every: int = 1000
     checkpoint_every: int = 1000
     keep_checkpoints: int = 3
-    val_max_windows: int = 0  # 0: the whole validation set
+    val_max_windows: int = 0  # 0: the whole validation set; else this many, spread over it (every drive)
     seed: int = 0
     num_workers: int = 0
     torch_threads: int = 0  # 0: torch's default (per process)
@@ -443,6 +443,15 @@ SUBSETS = {
 BLINDED_SUBSETS = ("grass", "canopy", "clear")  # a path hidden from the ground camera, from the aerial image, from neither
 
 
+def val_indices(n_windows: int, max_windows: int, rank: int = 0, world: int = 1) -> list[int]:
+    """The validation windows this process scores: all of them, or `max_windows` spread evenly
+    over the set (the windows are in drive order: the first ones would be the first drives
+    only), dealt out over the processes."""
+    m = n_windows if not max_windows else min(n_windows, max_windows)
+    chosen = [i * n_windows // m for i in range(m)]
+    return chosen[rank::world]
+
+
 @torch.no_grad()
 def evaluate(model: TerrainModel, val_ds, mc: ModelConfig, config: TrainConfig, rank: int, world: int) -> dict:
     """Per-horizon accuracy and loss over the validation set, sharded over the processes; the
@@ -451,8 +460,7 @@ def evaluate(model: TerrainModel, val_ds, mc: ModelConfig, config: TrainConfig, 
     variation between the class distributions for each window's actions and for the same actions
     negated (0 = the model ignores the actions, which makes every plan score alike)."""
     model.eval()
-    n = len(val_ds) if not config.val_max_windows else min(len(val_ds), config.val_max_windows)
-    idx = list(range(rank, n, world))
+    idx = val_indices(len(val_ds), config.val_max_windows, rank, world)
     hz = mc.horizon
     # rows: correct per horizon step over all windows, then over each subset; the TV per step;
     # then (loss sum, 0...), (window count, 0...), (each subset's window count, 0...)
