@@ -4,6 +4,7 @@ Command-line form (repeatable `--fault`), times in seconds of simulated time:
     gps-glitch:at=60,for=3,north=10,east=0     position jump that ends
     gps-offset:at=120,north=3,east=-2          position offset that stays
     gps-loss:at=200,for=20                     no fix at all
+    gps-velocity:at=90,for=2,north=0,east=2    velocity error (m/s) while the positions stay right
     rtcm-loss:at=300,for=30                    base-station corrections stop
 """
 
@@ -12,7 +13,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-KINDS = ("gps-glitch", "gps-offset", "gps-loss", "rtcm-loss")
+KINDS = ("gps-glitch", "gps-offset", "gps-loss", "rtcm-loss", "gps-velocity")
 
 
 class FaultSpecError(ValueError):
@@ -24,7 +25,7 @@ class Fault:
     kind: str
     at_s: float
     for_s: float = float("inf")
-    north_m: float = 0.0
+    north_m: float = 0.0  # m, or m/s for gps-velocity
     east_m: float = 0.0
 
     def active(self, t_s: float) -> bool:
@@ -48,7 +49,7 @@ def parse_fault(text: str) -> Fault:
         raise FaultSpecError(f"fault {text!r}: needs at=SECONDS")
     if not all(math.isfinite(v) for v in vals.values()) or vals["at"] < 0 or vals.get("for", 1.0) <= 0:
         raise FaultSpecError(f"fault {text!r}: at= must be 0 or more, for= more than 0, all finite")
-    if kind == "gps-glitch" and "for" not in vals:
+    if kind in ("gps-glitch", "gps-velocity") and "for" not in vals:
         raise FaultSpecError(f"fault {text!r}: a glitch needs for=SECONDS (use gps-offset for one that stays)")
     return Fault(kind, vals["at"], vals.get("for", float("inf")), vals.get("north", 0.0), vals.get("east", 0.0))
 
@@ -61,6 +62,14 @@ class Faults:
         dn = de = 0.0
         for f in self.faults:
             if f.kind in ("gps-glitch", "gps-offset") and f.active(t_s):
+                dn += f.north_m
+                de += f.east_m
+        return dn, de
+
+    def gps_velocity_error(self, t_s: float) -> tuple[float, float]:
+        dn = de = 0.0
+        for f in self.faults:
+            if f.kind == "gps-velocity" and f.active(t_s):
                 dn += f.north_m
                 de += f.east_m
         return dn, de

@@ -123,10 +123,13 @@ def test_a_board_that_restarts_or_moves_its_home_restarts_the_filter(woodless_wo
     assert est.counts["restarts"] == 2
 
 
-def _drive_north(ekf, seconds, t_us=0, speed_mps=2.0, mag_heading_deg=None):
+def _drive_north(ekf, seconds, t_us=0, speed_mps=2.0, mag_heading_deg=None, gps_vel=None):
     """Straight north at speed_mps: IMU at 240 Hz (no turn), RTK fixes at 10 Hz, the compass
-    (when given) reading mag_heading_deg. Returns the last time."""
+    (when given) reading mag_heading_deg, GPS velocity (north, east) gps_vel if given (a
+    receiver's velocity glitch), else the truth. Returns the last time."""
     import math as m
+
+    vel_n, vel_e = gps_vel if gps_vel is not None else (speed_mps, 0.0)
 
     for k in range(int(seconds * 240)):
         t_us += 1_000_000 // 240
@@ -135,8 +138,28 @@ def _drive_north(ekf, seconds, t_us=0, speed_mps=2.0, mag_heading_deg=None):
             psi = m.radians(mag_heading_deg)
             ekf.fuse_mag((m.cos(psi), -m.sin(psi), 0.4), 0.0)
         if k % 24 == 0:
-            ekf.fuse_gps(t_us, t_us, speed_mps * t_us * 1e-6, 0.0, speed_mps, 0.0, 0.01, 0.05)
+            ekf.fuse_gps(t_us, t_us, speed_mps * t_us * 1e-6, 0.0, vel_n, vel_e, 0.01, 0.05)
     return t_us
+
+
+def test_a_gps_velocity_glitch_does_not_reset_a_right_heading():
+    """The receiver's velocity points east for two seconds while its positions, and the truth,
+    go north: the velocity fails its gate as a wrong heading's would, but the positions' own
+    course disagrees with it, so the heading (right, from a good compass) is kept."""
+    from onboard.estimator.ekf import EstimatorParams, PoseEkf
+
+    ekf = PoseEkf(EstimatorParams())
+    ekf.fuse_mag((1.0, 0.0, 0.4), 0.0)
+    ekf.fuse_gps(0, 0, 0.0, 0.0, 0.0, 0.0, 0.01, 0.05)
+    t = _drive_north(ekf, 2.0, mag_heading_deg=0.0)
+    ekf.pop_events()
+    t = _drive_north(ekf, 2.0, t, mag_heading_deg=0.0, gps_vel=(0.0, 2.0))
+    events = ekf.pop_events()
+    assert not any("heading reset" in e for e in events), events
+    assert any("GPS velocity's course +8" in e and "off the GPS positions'" in e for e in events), events
+    assert abs(math.degrees(ekf.x[2, 0])) < 1.0 and abs(ekf.x[0, 0] - 2.0 * t * 1e-6) < 0.05 and abs(ekf.x[1, 0]) < 0.05
+    t = _drive_north(ekf, 1.0, t, mag_heading_deg=0.0)  # the velocity right again: fused, nothing reset
+    assert ekf.vel_test_ratio <= 1.0 and ekf.resets == 0 and abs(math.degrees(ekf.x[2, 0])) < 1.0
 
 
 def test_a_heading_the_compass_got_wrong_is_reset_onto_the_gps_course():

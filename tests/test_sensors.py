@@ -69,3 +69,11 @@ def test_glitch_and_loss_faults():
     n_glitch = rx.home.lla_to_ned(by_t[6.0].lat_deg, by_t[6.0].lon_deg)[0]
     assert abs(n_glitch - 20.0) < 0.3
     assert by_t[11.0].fix_type == FIX_NONE and by_t[14.0].fix_type != FIX_NONE
+
+
+def test_a_velocity_fault_moves_the_velocity_not_the_position():
+    rx = gps(["gps-velocity:at=5,for=2,north=0,east=2"])
+    fixes = run(rx, 0, 10)
+    by_t = {round(f.time_usec / 1e6, 1): f for f in fixes}
+    assert abs(by_t[6.0].vel_e_mps - 2.0) < 0.1 and abs(by_t[8.0].vel_e_mps) < 0.1
+    assert errors(rx, [by_t[6.0]]).max() < 0.05  # the position is still the truth's

@@ -115,6 +115,8 @@ class GpsReceiver:
         lat, lon, alt = self.home.ned_to_lla(n, e, 0.0)
         alt += 2.0 * white * self.n()
         vs = p.vel_sigma_mps if mode != FIX_3D else p.vel_sigma_single_mps
+        vn_err, ve_err = self.faults.gps_velocity_error(t_s)
+        vel_n, vel_e = vel_n + vn_err, vel_e + ve_err
         sats = 11 if under_canopy else 19
         hdop = 1.6 if under_canopy else 0.7
         return GpsFix(

@@ -39,6 +39,12 @@ class EstimatorParams:
     # is reset onto the GPS course, as the position is onto GPS.
     course_reset_speed_mps: float = 1.0
     course_reset_s: float = 0.6
+    # ... unless the GPS positions' own course says otherwise: over the last `course_check_s`
+    # of fixes, the chord's direction (plus half the gyro's turn) must be within
+    # `course_check_deg` of the velocity's course, else the velocity is what is wrong (a
+    # receiver's velocity glitch) and the heading is kept.
+    course_check_s: float = 3.0
+    course_check_deg: float = 20.0
     gps_timeout_s: float = 2.0
     tilt_gain: float = 0.02
 
@@ -62,6 +68,8 @@ class PoseEkf(ExtendedKalmanFilter):
         self.roll = self.pitch = 0.0
         self.yaw_rate = 0.0
         self.history: deque = deque(maxlen=90)  # (t_us, north, east, yaw, speed)
+        self.fixes: deque = deque(maxlen=64)  # (fix_us, north, east, h_acc, the filter's yaw then): the positions' course
+        self.course_disputed = False  # the velocity's course and the positions' disagree (said once)
         self.last_gps_fused_us = -(10**15)
         self.rejecting_since_us: int | None = None
         self.vel_rejecting_since_us: int | None = None
@@ -163,9 +171,12 @@ class PoseEkf(ExtendedKalmanFilter):
             self.last_gps_fused_us = now_us
             self.history.clear()
             self.history.append((now_us, north_m, east_m, self.x[2, 0], self.x[3, 0]))
+            self.fixes.clear()
+            self.fixes.append((fix_us, north_m, east_m, h_acc_m, self.x[2, 0]))
             self.events.append("estimator: initialised from GPS")
             return
         pn, pe, yaw_then, v_then = self.state_at(fix_us)
+        self.fixes.append((fix_us, north_m, east_m, h_acc_m, yaw_then))
         n_now, e_now, yaw_now, v_now = self.x[:4, 0]
         # Velocity at the epoch: the heading then is the heading now minus what the gyro turned since.
         dyaw = wrap_pi(yaw_then - yaw_now)
@@ -221,12 +232,20 @@ class PoseEkf(ExtendedKalmanFilter):
         speed = math.hypot(vel_n, vel_e)
         if self.vel_test_ratio <= 1.0 or speed < p.course_reset_speed_mps:
             self.vel_rejecting_since_us = None
+            self.course_disputed = False
             return
         if self.vel_rejecting_since_us is None:
             self.vel_rejecting_since_us = now_us
             return
         if (now_us - self.vel_rejecting_since_us) * 1e-6 < p.course_reset_s:
             return
+        off = self._positions_course_offset(math.atan2(vel_e, vel_n))
+        if off is not None and abs(off) > math.radians(p.course_check_deg):
+            if not self.course_disputed:
+                self.course_disputed = True
+                self.events.append(f"estimator: GPS velocity's course {math.degrees(off):+.0f} deg off the GPS positions': heading kept")
+            return
+        self.course_disputed = False
         turn = wrap_pi(math.atan2(vel_e, vel_n) - dyaw - self.x[2, 0])  # the course then, carried to now by the gyro
         self.x[2, 0] = wrap_pi(self.x[2, 0] + turn)
         self.x[3, 0] = speed
@@ -238,6 +257,26 @@ class PoseEkf(ExtendedKalmanFilter):
         self.vel_rejecting_since_us = None
         self.position_suspect = True
         self.events.append(f"estimator: heading reset onto the GPS course ({math.degrees(turn):+.0f} deg)")
+
+    def _positions_course_offset(self, vel_course_rad: float) -> float | None:
+        """The velocity's course minus the course the last fixes' positions drove, less what the
+        positions' noise allows: the chord back to the newest fix far enough for its noise,
+        turned by half the gyro's turn since (as on an arc; a short chord keeps that close).
+        None when no fix within course_check_s is far enough (slow, or positions too noisy for
+        the distance: then the velocity is trusted)."""
+        if len(self.fixes) < 2:
+            return None
+        t1, n1, e1, acc1, yaw1 = self.fixes[-1]
+        for t0, n0, e0, acc0, yaw0 in reversed(self.fixes):
+            if t1 - t0 > self.p.course_check_s * 1e6:
+                return None
+            dist_m = math.hypot(n1 - n0, e1 - e0)
+            noise_m = 2.0 * (acc0 + acc1)
+            if dist_m >= max(0.5, 5.0 * noise_m):
+                chord = math.atan2(e1 - e0, n1 - n0) + 0.5 * wrap_pi(yaw1 - yaw0)
+                off = wrap_pi(vel_course_rad - chord)
+                return math.copysign(max(0.0, abs(off) - math.atan2(noise_m, dist_m)), off)
+        return None
 
     def _course_variance(self, speed_mps: float, vel_acc_mps: float) -> float:
         """The variance of a heading taken from the GPS course: the velocity's error across it."""
