@@ -33,6 +33,7 @@ class Kind(str, Enum):
     GPS_LOST = "gps_lost"
     BOARD_FAILSAFE = "board_failsafe"
     BOARD_LOST = "board_lost"  # no telemetry from the board
+    RECORDER_FAILURE = "recorder_failure"  # the drive log cannot be written (a full disk): braking
     RECOVERED = "recovered"
 
 

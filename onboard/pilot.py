@@ -279,6 +279,9 @@ class Pilot:
 
         if self.planner is None:
             return StepResult(t, seq, 0.0, 0.0, True, "record_only")
+        failed = getattr(self.recorder, "failed", None)
+        if failed:  # a drive that cannot be recorded is not driven (a full disk, a failing card)
+            return brake("recorder_failure", ev.Kind.RECORDER_FAILURE, f"braking: the drive log stopped: {failed}")
         if status.initialized and status.fresh and not status.gps_aiding:
             return brake("gps_lost", ev.Kind.GPS_LOST, "braking: GPS lost")
         self._clear(ev.Kind.GPS_LOST, "GPS back")

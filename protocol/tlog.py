@@ -8,6 +8,7 @@ truncated last record and says so.
 
 from __future__ import annotations
 
+import os
 import struct
 import time
 from collections.abc import Iterator
@@ -38,14 +39,18 @@ class TlogWriter:
         if time.monotonic() - self._last_flush >= self.flush_period_s:
             self.flush()
 
-    def flush(self) -> None:
+    def flush(self, fsync: bool = False) -> None:
         self._f.flush()
         self._last_flush = time.monotonic()
+        if fsync:
+            os.fsync(self._f.fileno())
+
+    def fileno(self) -> int:
+        return self._f.fileno()
 
     def close(self) -> None:
         if not self._f.closed:
-            self._f.flush()
-            self._f.close()
+            self._f.close()  # flushes first; the file is closed even when that flush fails
 
     def __enter__(self) -> TlogWriter:
         return self

@@ -458,3 +458,39 @@ def test_a_hold_is_kept_across_daemon_restarts_and_handed_back_by_the_remotes_mo
     bad = daemon()
     assert bad.pilot.state.value == "held" and bad.pilot.held_why == "unknown"
     bad.close()
+
+
+def test_a_drive_log_that_cannot_be_written_brakes_the_vehicle(ground_model, tmp_path):
+    """The disk fills mid-drive: the recorder stops recording (it never raises into the loop)
+    and every step after brakes, said once."""
+    import errno
+
+    from onboard import events as ev
+    from onboard.recorder.drivelog import DriveLog, DriveLogWriter
+
+    ro, pilot, reasons = _engaged_rollout(ground_model)
+    rec = pilot.recorder = DriveLogWriter(tmp_path / "drive", {"source": "test"}, fsync_period_s=None)
+    for _ in range(3):
+        ro.step()
+    assert reasons[-1] == "plan"
+
+    class FullDisk:  # the store's data file, at the OS edge: the disk is full
+        def __init__(self, f):
+            self.f = f
+
+        def write(self, _data):
+            raise OSError(errno.ENOSPC, "No space left on device")
+
+        def __getattr__(self, name):
+            return getattr(self.f, name)
+
+    rec.store._data = FullDisk(rec.store._data)
+    speeds = [ro.step().speed_mps for _ in range(20)]
+    assert reasons[-19:] == ["recorder_failure"] * 19 and speeds[-1] < 0.05, reasons[-20:]
+    assert "No space left on device" in rec.failed
+    assert sum(e.kind == ev.Kind.RECORDER_FAILURE for e in pilot.events) == 1
+    rec.store._data = rec.store._data.f
+    rec.close()
+    log = DriveLog(tmp_path / "drive")
+    assert [s["reason"] for s in log.steps()][:3] == ["plan"] * 3  # what was written before stays
+    log.close()

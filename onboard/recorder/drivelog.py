@@ -6,7 +6,9 @@
 
 docs/drive-log.md describes the formats. A drive killed at any instant stays readable up to
 its last second: both files are flushed at least every 0.25 s, and readers stop cleanly at a
-torn last record.
+torn last record. Against a power cut a thread fsyncs the files every second (the OS alone may
+hold tens of seconds back). A full disk or a failing card stops the recording, never the
+caller (DriveLogWriter.failed).
 """
 
 from __future__ import annotations
@@ -14,7 +16,10 @@ from __future__ import annotations
 import json
 import os
 import platform
+import threading
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -28,6 +33,8 @@ FORMAT = "offroad-drive-log"
 FORMAT_VERSION = 1
 TLOG = "telemetry.tlog"
 META = "meta.json"
+FLUSH_PERIOD_S = 0.25  # Python's buffers to the OS: what a killed process keeps
+FSYNC_PERIOD_S = 1.0  # the OS's cache to the disk: what a power cut keeps
 
 
 class DriveLogError(ValueError):
@@ -61,63 +68,181 @@ def find_drives(root: str | Path) -> list[Path]:
     return sorted({p.parent for pattern in (f"*/{META}", f"drives/*/{META}") for p in root.glob(pattern)})
 
 
-def write_json_atomic(path: Path, data: dict) -> None:
+def fsync_dir(folder: Path) -> None:
+    """A new or renamed file survives a power cut only once its directory entry is on disk too."""
+    fd = os.open(folder, os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
+def write_json_atomic(path: Path, data: dict, fsync: bool = False) -> None:
+    """Replace `path` whole or not at all (a temporary file renamed over it); with `fsync` the new
+    contents are on the disk when it returns, so a power cut leaves the old file or the new one."""
+    text = json.dumps(data, indent=2, default=str) + "\n"
     tmp = path.with_suffix(path.suffix + ".tmp")
-    tmp.write_text(json.dumps(data, indent=2, default=str) + "\n")
-    os.replace(tmp, path)
+    try:
+        with open(tmp, "w") as f:
+            f.write(text)
+            if fsync:
+                f.flush()
+                os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except OSError:
+        tmp.unlink(missing_ok=True)  # a full disk leaves no half-written temporary behind
+        raise
+    if fsync:
+        fsync_dir(path.parent)
 
 
 class DriveLogWriter:
-    def __init__(self, folder: str | Path, meta: dict):
+    """Writes one drive log from a realtime loop.
+
+    Durability: the caller's writes and flush_if_due() flush the files to the OS at least every
+    0.25 s (a killed process loses nothing older), and a daemon thread fsyncs them every
+    `fsync_period_s` (a power cut loses about the last 1.25 s). fsync can take tens of
+    milliseconds on an SD card: it never runs on the caller's thread. None: fsync only at close.
+
+    Write errors: an OSError from any write, flush or fsync (a full disk, a failing card) never
+    reaches the caller. The first one is kept in `failed`, a one-line reason ("No space left on
+    device writing camera frame"); from then on every record is dropped, counted in
+    `dropped_records`, and what reached the disk before stays readable. The caller checks
+    `failed` (the pilot brakes). close() never raises: it still writes what the disk takes (the
+    buffered records, meta.json with `recorder_failed`). Only the constructor raises.
+    """
+
+    def __init__(self, folder: str | Path, meta: dict, fsync_period_s: float | None = FSYNC_PERIOD_S):
         self.folder = Path(folder)
         if self.folder.exists() and any(self.folder.iterdir()):
             raise DriveLogError(f"{self.folder} exists and is not empty: a drive log is never appended to")
         self.folder.mkdir(parents=True, exist_ok=True)
         self.meta = {"format": FORMAT, "version": FORMAT_VERSION, "started_unix_s": time.time(), "versions": software_versions(), **meta}
-        write_json_atomic(self.folder / META, self.meta)
-        self.tlog = TlogWriter(self.folder / TLOG, flush_period_s=0.25)
-        self.store = StoreWriter(self.folder, flush_period_s=0.25)
+        write_json_atomic(self.folder / META, self.meta, fsync=True)  # without meta.json no drive is readable
+        self.tlog = TlogWriter(self.folder / TLOG, flush_period_s=FLUSH_PERIOD_S)
+        self.store = StoreWriter(self.folder, flush_period_s=FLUSH_PERIOD_S)
+        fsync_dir(self.folder)  # the files' entries
+        fsync_dir(self.folder.parent)  # the drive folder's own
         self.counts = {"telemetry": 0, "camera": 0, "lidar": 0, "aerial": 0, "steps": 0}
+        self.failed: str | None = None
+        self.dropped_records = 0
+        self._fail_lock = threading.Lock()  # the caller's thread and the fsync thread both fail
+        self._closed = False
+        self.fsync_period_s = fsync_period_s
+        self._fds = (*self.store.filenos(), self.tlog.fileno())
+        self._stop = threading.Event()
+        self._syncer: threading.Thread | None = None
+        if fsync_period_s is not None:
+            self._syncer = threading.Thread(target=self._sync_loop, args=(fsync_period_s,), name="drive-log-fsync", daemon=True)
+            self._syncer.start()
 
     def telemetry(self, unix_us: int, frame: bytes) -> None:
-        self.tlog.write(unix_us, frame)
-        self.counts["telemetry"] += 1
+        if self._dropping():
+            return
+        with self._guard("writing telemetry"):
+            self.tlog.write(unix_us, frame)
+            self.counts["telemetry"] += 1
 
     def camera(self, f: CameraFrame, stream: int = 0) -> None:
+        if self._dropping():
+            return
         img = np.ascontiguousarray(f.image, dtype=np.uint8)
-        self.store.append(KIND_CAMERA, stream, f.seq, f.time_usec, CAMERA_META.pack(img.shape[0], img.shape[1], 3, ENCODING_RGB8) + img.tobytes(), f.flags)
-        self.counts["camera"] += 1
+        with self._guard("writing camera frame"):
+            self.store.append(KIND_CAMERA, stream, f.seq, f.time_usec, CAMERA_META.pack(img.shape[0], img.shape[1], 3, ENCODING_RGB8) + img.tobytes(), f.flags)
+            self.counts["camera"] += 1
 
     def lidar(self, s: LidarScan) -> None:
+        if self._dropping():
+            return
         r = np.ascontiguousarray(s.ranges_m, dtype="<f4")
         meta = LIDAR_META.pack(s.angle_min_rad, s.angle_increment_rad, s.range_min_m, s.range_max_m, len(r))
-        self.store.append(KIND_LIDAR, s.sensor, s.seq, s.time_usec, meta + r.tobytes(), s.flags)
-        self.counts["lidar"] += 1
+        with self._guard("writing Lidar scan"):
+            self.store.append(KIND_LIDAR, s.sensor, s.seq, s.time_usec, meta + r.tobytes(), s.flags)
+            self.counts["lidar"] += 1
 
     def aerial(self, seq: int, time_usec: int, image: np.ndarray, flags: int = 0) -> None:
+        if self._dropping():
+            return
         img = np.ascontiguousarray(image, dtype=np.uint8)
-        self.store.append(KIND_AERIAL, 0, seq, time_usec, CAMERA_META.pack(img.shape[0], img.shape[1], 3, ENCODING_RGB8) + img.tobytes(), flags)
-        self.counts["aerial"] += 1
+        with self._guard("writing aerial patch"):
+            self.store.append(KIND_AERIAL, 0, seq, time_usec, CAMERA_META.pack(img.shape[0], img.shape[1], 3, ENCODING_RGB8) + img.tobytes(), flags)
+            self.counts["aerial"] += 1
 
     def step(self, seq: int, time_usec: int, record: dict) -> None:
-        self.store.append(KIND_STEP, 0, seq, time_usec, json.dumps(record, separators=(",", ":"), default=float).encode())
-        self.counts["steps"] += 1
+        if self._dropping():
+            return
+        payload = json.dumps(record, separators=(",", ":"), default=float).encode()
+        with self._guard("writing step record"):
+            self.store.append(KIND_STEP, 0, seq, time_usec, payload)
+            self.counts["steps"] += 1
 
     def flush(self) -> None:
-        self.tlog.flush()
-        self.store.flush()
+        if self.failed is None:
+            with self._guard("flushing the drive log", record=False):
+                self.tlog.flush()
+                self.store.flush()
 
     def flush_if_due(self) -> None:
         """What a long-running writer calls while idle: what was written reaches the OS within
         the flush period even when nothing more comes (a camera that stopped, a quiet link)."""
-        self.tlog.flush_if_due()
-        self.store.flush_if_due()
+        if self.failed is None:
+            with self._guard("flushing the drive log", record=False):
+                self.tlog.flush_if_due()
+                self.store.flush_if_due()
 
     def close(self, summary: dict | None = None) -> None:
-        self.tlog.close()
-        self.store.close()
+        """Stop the fsync thread, flush, fsync and close the files and complete meta.json. Never
+        raises; after a failure it still writes what the disk takes."""
+        if self._closed:
+            return
+        self._closed = True
+        if self._syncer is not None:
+            self._stop.set()
+            self._syncer.join()  # before the files close: no fsync of a closed (or reused) descriptor
+        with self._guard("closing the telemetry log", record=False):
+            try:
+                self.tlog.flush(fsync=True)
+            finally:
+                self.tlog.close()
+        with self._guard("closing the records", record=False):
+            self.store.close()
         self.meta.update({"ended_unix_s": time.time(), "counts": self.counts, **({"summary": summary} if summary else {})})
-        write_json_atomic(self.folder / META, self.meta)
+        if self.failed is not None:
+            self.meta.update({"recorder_failed": self.failed, "dropped_records": self.dropped_records})
+        with self._guard("completing meta.json", record=False):
+            write_json_atomic(self.folder / META, self.meta, fsync=True)
+
+    def _dropping(self) -> bool:
+        """After a failure records are dropped, not written: a full disk takes nothing more."""
+        if self.failed is None:
+            return False
+        self.dropped_records += 1
+        return True
+
+    @contextmanager
+    def _guard(self, doing: str, record: bool = True) -> Iterator[None]:
+        """An OSError inside becomes `failed` instead of reaching the caller; the record being
+        written then counts as dropped (part of it may be on disk: readers skip a torn record)."""
+        try:
+            yield
+        except OSError as e:
+            self._fail(e, doing)
+            if record:
+                self.dropped_records += 1
+
+    def _fail(self, e: OSError, doing: str) -> None:
+        with self._fail_lock:
+            if self.failed is None:  # the first error is the cause; later ones follow from it
+                self.failed = f"{e.strerror or e} {doing}"
+
+    def _sync_loop(self, period_s: float) -> None:
+        # Only the OS's cache is written here: the Python buffers belong to the caller's thread.
+        while not self._stop.wait(period_s) and self.failed is None:
+            try:
+                for fd in self._fds:
+                    os.fsync(fd)
+            except OSError as e:
+                self._fail(e, "syncing the drive log to disk")
 
 
 @dataclass
@@ -127,6 +252,7 @@ class DriveLogScan:
     store_torn_tail_bytes: int
     store_corrupt_records: int
     closed_cleanly: bool
+    recorder_failed: str | None = None  # why the writer stopped recording (a full disk), when it did
 
 
 class DriveLog:
@@ -173,7 +299,8 @@ class DriveLog:
         for _ in self.messages(set()):
             pass
         s = self.store.scan
-        return DriveLogScan(self._tlog_scan, s.rebuilt_index, s.torn_tail_bytes, s.corrupt_records, "ended_unix_s" in self.meta)
+        return DriveLogScan(self._tlog_scan, s.rebuilt_index, s.torn_tail_bytes, s.corrupt_records, "ended_unix_s" in self.meta,
+                            self.meta.get("recorder_failed"))
 
     def close(self) -> None:
         self.store.close()

@@ -95,11 +95,22 @@ class StoreWriter:
             os.fsync(self._data.fileno())
             os.fsync(self._index.fileno())
 
+    def filenos(self) -> tuple[int, int]:
+        """The data and index files' descriptors (for an owner that fsyncs them from another thread)."""
+        return self._data.fileno(), self._index.fileno()
+
     def close(self) -> None:
-        if not self._data.closed:
+        """Flush, fsync and close both files. Both are closed even when the disk refuses their last
+        bytes (the error is raised after), so a failed drive leaves no descriptor behind."""
+        if self._data.closed:
+            return
+        try:
             self.flush(fsync=True)
-            self._data.close()
-            self._index.close()
+        finally:
+            try:
+                self._data.close()
+            finally:
+                self._index.close()
 
 
 @dataclass
