@@ -137,6 +137,10 @@ def test_a_full_disk_stops_the_recording_not_the_caller(tmp_path, monkeypatch, s
     if space_at_close:  # the buffered records went out at close, meta.json says why the drive stopped
         assert len(seqs) >= w.counts["camera"] and len(steps) >= w.counts["steps"]
         assert log.scan().recorder_failed == w.failed and log.meta["dropped_records"] == w.dropped_records
+        from tools.log.summary import read_drive, summarise
+
+        s = summarise(read_drive(tmp_path / "d"))  # `offroad log summary` says the drive stopped early
+        assert s["cut_off"] and any(w.failed in why for why in s["cut_off_reasons"]), s["cut_off_reasons"]
     log.close()
 
 

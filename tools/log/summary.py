@@ -334,6 +334,8 @@ def cut_off_reasons(data: DriveData) -> list[str]:
     why = []
     if "ended_unix_s" not in data.meta:
         why.append(f"no ended_unix_s in {META}")
+    if data.meta.get("recorder_failed"):  # closed, but the recording stopped before the end
+        why.append(f"the recorder stopped: {data.meta['recorder_failed']} ({data.meta.get('dropped_records', 0)} records dropped)")
     if data.tlog_scan.truncated_tail:
         why.append(f"{TLOG} ends in a torn record")
     if not data.tlog_present:
