@@ -46,7 +46,7 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--classes", help="refuse a model whose class list differs (comma-separated)")
     ap.add_argument("--horizon", type=int, help="refuse a model with another horizon")
     ap.add_argument("--throttle", type=fraction, default=1.0, help="fraction of cruise speed while driving [1.0]")
-    ap.add_argument("--no-engage", action="store_true", help="do not arm and engage the board (a person does)")
+    ap.add_argument("--no-engage", action="store_true", help="shadow mode: plan and record every step, never arm, engage or command")
     ap.add_argument("--reengage-after-failsafe", action="store_true", help="take COMPANION again after a board failsafe")
     ap.add_argument("--state-file", help="where the pilot's hold is kept across restarts [LOG_DIR/pilot-state.json]; 'none' keeps none")
     ap.add_argument("--clear-hold", action="store_true", help="forget a hold kept from an earlier run (a person checked the vehicle)")

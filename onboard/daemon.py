@@ -95,7 +95,7 @@ class Daemon:
         if before is None:
             return
         self._kept_why = before.why
-        self.pilot.hold_from_before(before.why, f"held since the last run ({before.text}): put the board in COMPANION to drive")
+        self.pilot.hold_from_before(before.why, f"held since the last run ({before.text}): mode switch to MANUAL, then AUTO, to drive")
 
     def _keep_hold(self) -> None:
         """Write the pilot's hold when it changes, so that a restart keeps it."""
@@ -105,10 +105,9 @@ class Daemon:
         try:
             save_hold(self._state_file, None if why is None else hold_now(why, self.pilot.held_text))
             self._kept_why = why
-        except OSError as e:
-            self._state_file = None  # said once; the hold still holds in this run
-            if self.out is not None:
-                print(f"[onboard] cannot keep the pilot's hold in its state file: {e}", file=self.out, flush=True)
+        except OSError as e:  # said once (a full disk, say); the hold still holds in this run
+            self._state_file = None
+            self.pilot._event(ev.Kind.HOLD_NOT_KEPT, ev.WARNING, f"the hold will not outlive a restart: {e.strerror or e}")
 
     def _open_camera(self):
         if self.cfg.camera == "stream":

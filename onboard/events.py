@@ -15,6 +15,7 @@ class Kind(str, Enum):
     ENGAGED = "engaged"
     DISENGAGED = "disengaged"
     HANDED_BACK = "handed_back"  # a held pilot given the driving back by the remote's mode switch
+    HOLD_NOT_KEPT = "hold_not_kept"  # the state file cannot be written: a restart would not know of the hold
     STALE_CAMERA = "stale_camera"  # no new frame in time
     CAMERA_INVALID = "camera_invalid"  # a frame of another size or type than the model takes
     FRAMES_DROPPED = "frames_dropped"

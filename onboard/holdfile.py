@@ -16,6 +16,8 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from onboard.recorder.drivelog import fsync_dir
+
 WHYS = ("failsafe", "override", "unknown")
 
 
@@ -53,11 +55,16 @@ def save_hold(path: str | Path, hold: Hold | None) -> None:
     data = {"held": False} if hold is None else {"held": True, "why": hold.why, "text": hold.text, "at_unix_s": hold.at_unix_s}
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(path.suffix + ".tmp")
-    with open(tmp, "w") as f:
-        f.write(json.dumps(data) + "\n")
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
+    try:
+        with open(tmp, "w") as f:
+            f.write(json.dumps(data) + "\n")
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except OSError:
+        tmp.unlink(missing_ok=True)
+        raise
+    fsync_dir(path.parent)  # the rename itself, or a power cut may bring the old file back
 
 
 def hold_now(why: str, text: str) -> Hold:

@@ -48,13 +48,15 @@ class PilotConfig:
     image_hw: tuple[int, int] = (72, 128)
     geometry: VehicleGeometry = field(default_factory=VehicleGeometry)
     stop: StopConfig = field(default_factory=StopConfig)
-    engage: bool = True  # arm the board and take COMPANION mode once everything is ready
+    # Arm the board and take COMPANION mode once everything is ready. False with a model: shadow
+    # mode, every step planned and recorded (reason "shadow"), nothing armed, engaged or commanded.
+    engage: bool = True
     reengage_after_failsafe: bool = False  # a person decides after a failsafe, unless told otherwise
     max_frame_age_s: float = 0.3  # a frame this much older than the newest telemetry is stale
     # Frames of the stack further apart than this describe another motion than the model's
     # history of consecutive control steps (a camera that stalled and came back): two frames
-    # lost in a row at 6 Hz still pass.
-    max_stack_gap_s: float = 0.5
+    # lost in a row at 6 Hz (0.5 s) still pass, with room for the timestamps' jitter.
+    max_stack_gap_s: float = 0.58
     retry_period_s: float = 1.0  # between arming / engaging attempts
     record_patches: bool = True
     # The aerial patch's geometry: the model's (its metadata), or the SPEC's for collection.
@@ -102,7 +104,7 @@ class Pilot:
         self.state = Engage.RECORD_ONLY if planner is None or not config.engage else Engage.WAITING
         self.held_why: str | None = None  # while HELD: "failsafe", "override" or "unknown" (the daemon keeps it across restarts)
         self.held_text = ""
-        self._mode_switch_auto: bool | None = None  # the remote's mode switch in AUTO; None: not heard
+        self._manual_since_hold = False  # the remote's mode switch seen in MANUAL since the pilot was held
         self.board_mode: int | None = None
         self.board_armed = False
         self.board_seen = False
@@ -169,7 +171,7 @@ class Pilot:
             elif self.state == Engage.ENGAGING and self.board_mode == COMPANION and prev != COMPANION:
                 self.state = Engage.ENGAGED
                 self._event(ev.Kind.ENGAGED, ev.INFO, "engaged: driving")
-        elif t == "RC_CHANNELS":
+        elif t == "RC_CHANNELS" and msg.chancount >= ids.RC_MODE and msg.rssi != 0:  # a remote heard, with signal
             self._on_mode_switch(int(getattr(msg, f"chan{ids.RC_MODE}_raw")))
         elif t == "PARAM_VALUE" and ids.param_name(msg) == CRUISE_SPEED_PARAM and math.isfinite(msg.param_value):
             if self.board_cruise_mps is None:  # "waiting for it" is over: a mismatch says so anew
@@ -179,22 +181,24 @@ class Pilot:
             self._event(ev.Kind.ESTIMATOR_DISAGREES if "disagrees" in note else ev.Kind.ESTIMATOR, ev.NOTICE, note)
 
     def _on_mode_switch(self, pwm_us: int) -> None:
-        """The remote's mode switch (RC channel 5), as the board reports it: moved from MANUAL
-        (low) to AUTO (high), it hands the driving back to a held pilot. Only the move counts,
-        so a switch left in AUTO hands nothing back by itself (after a restart, say)."""
-        if pwm_us == 0 or pwm_us == 0xFFFF:  # no remote / channel unused
+        """The remote's mode switch (RC channel 5), as the board reports it: put in MANUAL (low)
+        after the pilot was held, then in AUTO (high), it hands the driving back. A switch left
+        in AUTO hands nothing back by itself (after a restart, say). A ground station's override
+        of the channel counts as a person's hand on it."""
+        if pwm_us == 0 or pwm_us == 0xFFFF:  # channel unused
             return
-        auto = True if pwm_us > MODE_SWITCH_AUTO_US else (False if pwm_us < MODE_SWITCH_MANUAL_US else self._mode_switch_auto)
-        if self.state == Engage.HELD and self._mode_switch_auto is False and auto:
+        if pwm_us < MODE_SWITCH_MANUAL_US:
+            self._manual_since_hold = True
+        elif pwm_us > MODE_SWITCH_AUTO_US and self.state == Engage.HELD and self._manual_since_hold:
             self.state, self.held_why, self.held_text = Engage.WAITING, None, ""
             self._next_try_us = 0
             self._event(ev.Kind.HANDED_BACK, ev.INFO, "the remote's mode switch handed the driving back: engaging")
-        self._mode_switch_auto = auto
 
     def _hold(self, why: str, kind: ev.Kind, text: str) -> None:
         """Brake from now on and take COMPANION no more: a person decides, by moving the remote's
-        mode switch from MANUAL to AUTO (or restarting the daemon with --clear-hold)."""
+        mode switch to MANUAL and then AUTO (or restarting the daemon with --clear-hold)."""
         self.state, self.held_why, self.held_text = Engage.HELD, why, text
+        self._manual_since_hold = False  # the switch must be seen in MANUAL from now on to hand back
         self._event(kind, ev.WARNING, text)
 
     def hold_from_before(self, why: str, text: str) -> None:
@@ -277,11 +281,11 @@ class Pilot:
                 self._event(kind, ev.WARNING, text or reason, once=True)
             return StepResult(t, seq, 0.0, 0.0, True, reason)
 
-        if self.planner is None:
-            return StepResult(t, seq, 0.0, 0.0, True, "record_only")
         failed = getattr(self.recorder, "failed", None)
         if failed:  # a drive that cannot be recorded is not driven (a full disk, a failing card)
             return brake("recorder_failure", ev.Kind.RECORDER_FAILURE, f"braking: the drive log stopped: {failed}")
+        if self.planner is None:
+            return StepResult(t, seq, 0.0, 0.0, True, "record_only")
         if status.initialized and status.fresh and not status.gps_aiding:
             return brake("gps_lost", ev.Kind.GPS_LOST, "braking: GPS lost")
         self._clear(ev.Kind.GPS_LOST, "GPS back")
@@ -326,7 +330,7 @@ class Pilot:
             return brake(*mismatch)
         if self.state == Engage.HELD:
             return StepResult(t, seq, 0.0, 0.0, True, "held")  # a person decides after a failsafe or override
-        if self.state != Engage.ENGAGED:
+        if self.state not in (Engage.ENGAGED, Engage.RECORD_ONLY):
             self._engage(t)
             return StepResult(t, seq, 0.0, 0.0, True, f"not_engaged:{self.state.value}")
         try:
@@ -371,6 +375,8 @@ class Pilot:
                     self._clear(ev.Kind.OBSTACLE_STOP, "path clear")
             else:
                 self._clear(ev.Kind.OBSTACLE_STOP, "path clear")
+        if self.state == Engage.RECORD_ONLY:  # engage=False: what it would drive, recorded, never sent
+            return StepResult(t, seq, steer, 0.0, True, "shadow", plan.to_log(), plan.timings_ms)
         return StepResult(t, seq, steer, throttle, throttle <= 0.0, reason, plan.to_log(), plan.timings_ms)
 
     def _speed_mismatch(self, t: int) -> tuple | None:

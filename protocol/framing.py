@@ -67,6 +67,28 @@ class FrameParser:
         n = len(buf)
         stats = self.stats
         torn = False  # a torn frame since the last whole one: counted once, not per STX inside it
+        # Where an unknown message's frame is judged: a frame that passes its CRC found at
+        # `checked_at`, and none starting in [.., clean_to): each byte is searched once, so
+        # hostile bytes cannot make the search quadratic.
+        checked_at, clean_to = -1, 0
+
+        def checked_frame_within(start: int, stop: int) -> bool | None:
+            """Whether a frame that passes its CRC starts in buf[start:stop]; None: one may,
+            but it has not all come yet (a stream: wait for it)."""
+            nonlocal checked_at, clean_to
+            if checked_at >= start:
+                return checked_at < stop
+            q = _next_stx(buf, max(start, clean_to))
+            while q < stop:
+                r = _checked_frame_at(buf, q)
+                if r is None and not datagram:
+                    return None
+                if r:
+                    checked_at = clean_to = q
+                    return True
+                q = _next_stx(buf, q + 1)
+            clean_to = max(clean_to, stop)
+            return False
 
         def incomplete() -> bool:
             """A frame that runs past what has come: wait for more (a stream), or skip a byte."""
@@ -113,7 +135,10 @@ class FrameParser:
                     if incomplete():
                         break
                     continue
-                if _checked_frame_within(buf, pos + 1, pos + flen):
+                inside = checked_frame_within(pos + 1, pos + flen)
+                if inside is None:
+                    break  # a frame inside it is still coming: judge it once it has
+                if inside:
                     # There is no CRC to check it by, and a frame that passes its CRC starts
                     # inside it: this was an STX byte inside something else (a torn frame's
                     # header), not a frame. Skip the byte only.
@@ -154,25 +179,25 @@ class FrameParser:
         return len(self._buf)
 
 
-def _checked_frame_within(buf: bytearray, start: int, stop: int) -> bool:
-    """Whether a frame of a known message that passes its CRC starts in buf[start:stop]."""
-    q = _next_stx(buf, start)
-    while q < stop:
-        hlen = HEADER_V2 if buf[q] == STX_V2 else HEADER_V1
-        if len(buf) - q >= hlen:
-            plen = buf[q + 1]
-            if hlen == HEADER_V2:
-                msgid, signed = buf[q + 7] | (buf[q + 8] << 8) | (buf[q + 9] << 16), buf[q + 2] & IFLAG_SIGNED
-            else:
-                msgid, signed = buf[q + 5], 0
-            extra = _CRC_EXTRA.get(msgid)
-            flen = hlen + plen + 2 + (SIGNATURE_LEN if signed else 0)
-            if extra is not None and plen <= _MAX_LEN[msgid] and len(buf) - q >= flen:
-                crc = buf[q + hlen + plen] | (buf[q + hlen + plen + 1] << 8)
-                if crc == frame_crc(buf[q : q + flen], hlen, plen, extra):
-                    return True
-        q = _next_stx(buf, q + 1)
-    return False
+def _checked_frame_at(buf: bytearray, q: int) -> bool | None:
+    """Whether a frame of a known message that passes its CRC starts at buf[q] (an STX); None
+    when its header or its bytes have not all come."""
+    hlen = HEADER_V2 if buf[q] == STX_V2 else HEADER_V1
+    if len(buf) - q < hlen:
+        return None
+    plen = buf[q + 1]
+    if hlen == HEADER_V2:
+        msgid, signed = buf[q + 7] | (buf[q + 8] << 8) | (buf[q + 9] << 16), buf[q + 2] & IFLAG_SIGNED
+    else:
+        msgid, signed = buf[q + 5], 0
+    extra = _CRC_EXTRA.get(msgid)
+    if extra is None or plen > _MAX_LEN[msgid]:
+        return False
+    flen = hlen + plen + 2 + (SIGNATURE_LEN if signed else 0)
+    if len(buf) - q < flen:
+        return None
+    crc = buf[q + hlen + plen] | (buf[q + hlen + plen + 1] << 8)
+    return crc == frame_crc(buf[q : q + flen], hlen, plen, extra)
 
 
 def _next_stx(buf: bytearray, pos: int) -> int:

@@ -187,13 +187,29 @@ class UdpOutLink(_UdpLink):
         return out
 
 
+def _is_numeric(host: str) -> bool:
+    try:
+        socket.inet_aton(host)
+        return True
+    except OSError:
+        return False
+
+
+def _numeric_address(host: str, port: int) -> tuple[str, int]:
+    """(IPv4 address, port) for a host name, or the name as given when it does not resolve."""
+    try:
+        return socket.getaddrinfo(host, port, socket.AF_INET, socket.SOCK_STREAM)[0][4][:2]
+    except OSError:
+        return host, port
+
+
 class TcpClientLink(Link):
     """Connects to a server, and reconnects every TCP_RECONNECT_S while it is away."""
 
     def __init__(self, host: str, port: int, url: str = ""):
         super().__init__()
         self.url = url or f"tcp:{host}:{port}"
-        self.addr = (host, port)
+        self.addr = _numeric_address(host, port)  # looked up once: a reconnect must not wait on DNS
         self.sock: socket.socket | None = None
         self._pending: socket.socket | None = None  # a reconnect under way
         self._pending_since = 0.0
@@ -218,7 +234,13 @@ class TcpClientLink(Link):
             self.sock = s
             return
         s.setblocking(False)
-        err = s.connect_ex(self.addr)
+        if not _is_numeric(self.addr[0]):  # it did not resolve at start: try again now
+            self.addr = _numeric_address(*self.addr)
+        try:
+            err = s.connect_ex(self.addr)
+        except OSError:  # a name that does not resolve (connect_ex returns only connect's errors)
+            s.close()
+            return
         if err == 0:
             self.sock = s
         elif err in (errno.EINPROGRESS, errno.EWOULDBLOCK, errno.EALREADY):

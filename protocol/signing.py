@@ -31,7 +31,7 @@ class KeyFileError(ValueError):
 def load_key(path: str | Path) -> bytes:
     """Read a 32-byte secret key. The file holds 64 hex digits, or 32 raw bytes, or a passphrase
     (its SHA-256 is the key, as MAVProxy's `signing setup PASSPHRASE` does). 32 bytes that are
-    all printable text are a passphrase: random key bytes almost never are (about 1 in 1e14)."""
+    all printable text (a line end aside) are a passphrase: random key bytes almost never are."""
     p = Path(path)
     try:
         raw = p.read_bytes()
@@ -43,7 +43,7 @@ def load_key(path: str | Path) -> bytes:
             return bytes.fromhex(text.decode("ascii"))
         except (UnicodeDecodeError, ValueError):
             pass
-    if len(raw) == 32 and not (raw.isascii() and all(32 <= b < 127 for b in raw)):
+    if len(raw) == 32 and not all(32 <= b < 127 for b in raw.rstrip(b"\r\n")):
         return raw
     if not text:
         raise KeyFileError(f"signing key file {p} is empty")

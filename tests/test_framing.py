@@ -109,3 +109,34 @@ def test_every_whole_frame_of_a_datagram_survives_a_tear_anywhere_in_it():
         got = p.feed(datagram, datagram=True)
         assert got == frames[:torn] + frames[torn + 1 :]
         assert p.stats.dropped[TRUNCATED] <= 1 and p.pending() == 0
+
+
+def test_an_unknown_frames_bytes_are_judged_alike_however_a_stream_splits_them():
+    # An STX byte with an unknown message id whose claimed length covers whole frames after it:
+    # on a stream, the frames inside must be waited for, not skipped with it, wherever a read
+    # happens to end.
+    fake = bytes([0xFE, 40, 0, 1, 1, 0xEE]) + b"\x00" * 24  # v1 header, id 0xEE unknown, 30 bytes in all
+    data = fake + hb(1) + hb(2)
+    for cut in range(1, len(data)):
+        p = FrameParser()
+        frames = p.feed(data[:cut]) + p.feed(data[cut:])
+        assert [f[4] for f in frames] == [1, 2], cut
+        assert p.stats.dropped[UNKNOWN_ID] == 0
+
+
+def test_hostile_unknown_frames_are_searched_once_per_byte(monkeypatch):
+    # Unknown-id headers one after another, each claiming a frame that covers the next ones:
+    # each STX byte is checked for a frame once, not once per header whose span covers it
+    # (which a flood of such datagrams would make quadratic).
+    import protocol.framing as framing
+
+    calls = []
+    check = framing._checked_frame_at
+    monkeypatch.setattr(framing, "_checked_frame_at", lambda buf, q: (calls.append(q), check(buf, q))[1])
+    unknown = bytes([0xFE, 250, 0, 1, 1, 3])  # a v1 header of message 3, which no dialect here has
+    data = b"".join(unknown * 30 + hb(i % 256) for i in range(50))  # each header's span covers the frame after
+    p = FrameParser()
+    frames = p.feed(data, datagram=True)
+    assert len(frames) == 50  # every whole frame kept
+    stx = sum(1 for b in data if b in (0xFE, 0xFD))
+    assert len(calls) <= stx, (len(calls), stx)

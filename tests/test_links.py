@@ -159,3 +159,15 @@ def test_a_tcp_reconnect_never_stalls_the_loop_and_a_flood_is_read_in_slices(tcp
         for s in fill + accepted:
             s.close()
         srv.close()
+
+
+def test_a_tcp_server_name_that_does_not_resolve_is_a_link_down_not_a_crash():
+    link = open_link("tcp:nonexistent.invalid:5760")
+    try:
+        for _ in range(3):
+            link._next_try = 0.0  # a reconnect is due
+            assert link.recv() == []
+            link.send(b"x")
+        assert link.counters.tx_errors == 3 and not link.connected()
+    finally:
+        link.close()

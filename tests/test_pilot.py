@@ -458,6 +458,15 @@ def test_a_hold_is_kept_across_daemon_restarts_and_handed_back_by_the_remotes_mo
     bad = daemon()
     assert bad.pilot.state.value == "held" and bad.pilot.held_why == "unknown"
     bad.close()
+    # A state file that cannot be written (here beneath a plain file; a full disk alike): said,
+    # and this run stays held.
+    (tmp_path / "plain").write_text("")
+    state = tmp_path / "plain" / "pilot-state.json"
+    unkept = daemon()
+    unkept.pilot._hold("override", ev.Kind.DISENGAGED, "test")
+    unkept._keep_hold()
+    assert unkept.pilot.state.value == "held" and any(e.kind == ev.Kind.HOLD_NOT_KEPT for e in unkept.pilot.events)
+    unkept.close()
 
 
 def test_a_drive_log_that_cannot_be_written_brakes_the_vehicle(ground_model, tmp_path):
@@ -494,3 +503,30 @@ def test_a_drive_log_that_cannot_be_written_brakes_the_vehicle(ground_model, tmp
     log = DriveLog(tmp_path / "drive")
     assert [s["reason"] for s in log.steps()][:3] == ["plan"] * 3  # what was written before stays
     log.close()
+
+
+def test_no_engage_with_a_model_is_shadow_mode_it_plans_and_records_but_never_commands(ground_model):
+    from firmware_sim.simulation import SimConfig
+    from onboard.estimator.estimator import Estimator
+    from onboard.infer import InferConfig, ModelSession
+    from onboard.pilot import Pilot, PilotConfig
+    from onboard.plan import Planner, PlannerConfig
+    from protocol import ids
+    from trainer.rollout import Rollout
+
+    sess = ModelSession(InferConfig(str(ground_model), warmup_k=16, warmup_runs=0))
+    pilot = Pilot(PilotConfig(engage=False), Estimator(), Planner(sess, PlannerConfig(k=16)), None, None, ("ground",))
+    ro = Rollout(SimConfig(world="train", seed=3, lidar=False), pilot)
+    sent = _sent(pilot)
+    results = []
+    for _ in range(60):
+        ro.step()
+        results.append(ro.last_result)
+    from protocol.dialect import mavlink
+
+    commands = [m for m in sent if m.get_type() == "MANUAL_CONTROL" or (
+        m.get_type() == "COMMAND_LONG" and m.command in (mavlink.MAV_CMD_COMPONENT_ARM_DISARM, mavlink.MAV_CMD_DO_SET_MODE))]
+    assert not commands and not ro.sim.board.state.armed and ro.sim.board.state.mode == ids.CustomMode.MANUAL
+    shadow = [r for r in results if r is not None and r.reason == "shadow"]
+    assert len(shadow) > 30 and all(r.plan is not None and r.braking for r in shadow)
+    assert pilot.state.value == "record_only"

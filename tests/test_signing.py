@@ -85,6 +85,8 @@ def test_key_file_formats(tmp_path):
     # a passphrase of exactly 32 characters, saved without a newline, is still a passphrase
     (tmp_path / "pass32").write_bytes(b"thirty-two characters of phrase!")
     assert load_key(tmp_path / "pass32") == hashlib.sha256(b"thirty-two characters of phrase!").digest()
+    (tmp_path / "pass31").write_text("thirty-one characters of phrase\n")  # 32 bytes with the newline
+    assert load_key(tmp_path / "pass31") == hashlib.sha256(b"thirty-one characters of phrase").digest()
     (tmp_path / "empty").write_text("")
     with pytest.raises(KeyFileError):
         load_key(tmp_path / "empty")

@@ -169,7 +169,8 @@ def _worker(cfg: CollectConfig, worker: int, quota: int, map_dir: str, progress)
         folder = out / f"w{worker}-e{episode:04d}"
         rec = DriveLogWriter(folder, {"source": "sim", "world": cfg.world, "seed": seed, "worker": worker, "episode": episode,
                                       "aerial_map": str(Path(map_dir).resolve()), "aerial_patch": patch.to_meta(),
-                                      "policy": "explore"})
+                                      "policy": "explore"},
+                             fsync_period_s=None)  # an emulated drive fears no power cut: no fsync thread
         pilot = Pilot(PilotConfig(engage=False, patch=patch), Estimator(), planner=None, aerial_map=amap, recorder=rec)
         if rollout is None:
             rollout = Rollout(sim_cfg, pilot, rec, world=world)

@@ -223,7 +223,8 @@ def run_episode(cfg: EvalConfig, episode: int, driver: Driver, amap, world) -> d
     if cfg.logs_dir:
         rec = DriveLogWriter(Path(cfg.logs_dir) / f"ep{episode:04d}", {"source": "sim", "world": cfg.world, "seed": seed, "episode": episode,
                                                                          "policy": cfg.policy, "model": driver.meta, "aerial_map": cfg.map_dir,
-                                                                         "aerial_patch": driver.patch.to_meta()})
+                                                                         "aerial_patch": driver.patch.to_meta()},
+                            fsync_period_s=None)  # an emulated drive fears no power cut: no fsync thread
     stop = StopConfig() if cfg.proximity_stop else StopConfig(stop_distance_m=-1.0)
     pilot = Pilot(PilotConfig(stop=stop, patch=driver.patch, model_speed_mps=driver.speed_mps), Estimator(), driver.planner, amap, rec,
                   driver.inputs)

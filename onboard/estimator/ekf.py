@@ -286,6 +286,8 @@ class PoseEkf(ExtendedKalmanFilter):
         """Move the prediction history with a reset, so delayed fixes are judged against it."""
         self.history = deque(((t, n + dn_m, e + de_m, wrap_pi(y + dyaw_rad), v) for t, n, e, y, v in self.history),
                              maxlen=self.history.maxlen)
+        if dyaw_rad:  # the fixes' positions are the receiver's; the headings beside them were the filter's
+            self.fixes = deque(((t, n, e, acc, wrap_pi(y + dyaw_rad)) for t, n, e, acc, y in self.fixes), maxlen=self.fixes.maxlen)
 
     def fuse_speed(self, speed_mps: float) -> None:
         if not math.isfinite(speed_mps) or speed_mps < 0:

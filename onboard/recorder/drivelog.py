@@ -13,6 +13,7 @@ caller (DriveLogWriter.failed).
 
 from __future__ import annotations
 
+import errno
 import json
 import os
 import platform
@@ -73,6 +74,9 @@ def fsync_dir(folder: Path) -> None:
     fd = os.open(folder, os.O_RDONLY)
     try:
         os.fsync(fd)
+    except OSError as e:
+        if e.errno != errno.EINVAL:  # a file system that cannot sync a directory (some FUSE, 9p) syncs it by itself
+            raise
     finally:
         os.close(fd)
 
