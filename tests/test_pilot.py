@@ -422,6 +422,10 @@ def test_a_hold_is_kept_across_daemon_restarts_and_handed_back_by_the_remotes_mo
     ro = Rollout(SimConfig(world="train", seed=3, lidar=False), first.pilot)
     for _ in range(120):
         ro.step()
+        if first.pilot.state.value == "engaged":
+            break
+    for _ in range(5):  # driving
+        ro.step()
     assert first.pilot.state.value == "engaged"
     ro.sim._idle_remote[ids.RC_STEERING - 1] = ids.RC_NEUTRAL_US + 400  # the person drives
     for _ in range(3):
@@ -444,6 +448,8 @@ def test_a_hold_is_kept_across_daemon_restarts_and_handed_back_by_the_remotes_mo
     for _ in range(60):
         ro.step()
         second._keep_hold()
+        if second.pilot.state.value == "engaged":
+            break
     assert second.pilot.state.value == "engaged" and ro.sim.board.state.mode == ids.CustomMode.COMPANION
     assert any(e.kind == ev.Kind.HANDED_BACK for e in second.pilot.events)
     assert json.loads(state.read_text()) == {"held": False}
