@@ -136,7 +136,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"offroad onboard: {e}", file=sys.stderr)
         return 2
     install_signal_handlers(daemon)
-    print(f"offroad onboard: {'record only' if planner is None else model_meta['variant'] + ' model'}, link {args.link}, "
+    mode = "record only" if planner is None else model_meta["variant"] + " model" + (", shadow mode (never commands)" if args.no_engage else "")
+    print(f"offroad onboard: {mode}, link {args.link}, "
           f"camera {args.camera}{', lockstep' if args.lockstep else ''}"
           + (f", drive log {recorder.folder}" if recorder else ""), flush=True)
     report = {}

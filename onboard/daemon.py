@@ -82,6 +82,7 @@ class Daemon:
         self.ended = "running"  # why the loop ended, for the report
         self._state_file = None if config.lockstep else config.state_file
         self._kept_why: str | None = None  # the hold the state file says
+        self._hold_retry_at = 0.0  # after a failed write of the state file
         self._take_hold_from_before()
 
     # --- the hold across restarts -----------------------------------------------------
@@ -102,12 +103,18 @@ class Daemon:
         why = self.pilot.held_why
         if self._state_file is None or why == self._kept_why or self.pilot.state == Engage.RECORD_ONLY:
             return  # (a run that never drives leaves a hold as it found it)
+        now = time.monotonic()
+        if now < self._hold_retry_at:
+            return
         try:
             save_hold(self._state_file, None if why is None else hold_now(why, self.pilot.held_text))
             self._kept_why = why
-        except OSError as e:  # said once (a full disk, say); the hold still holds in this run
-            self._state_file = None
-            self.pilot._event(ev.Kind.HOLD_NOT_KEPT, ev.WARNING, f"the hold will not outlive a restart: {e.strerror or e}")
+            self.pilot._clear(ev.Kind.HOLD_NOT_KEPT, "the state file is written again")
+        except OSError as e:  # a full disk, say: said once, tried again every second
+            self._hold_retry_at = now + 1.0
+            text = ("the hold will not outlive a restart" if why is not None
+                    else "a restart would still be held (the state file still says so)")
+            self.pilot._event(ev.Kind.HOLD_NOT_KEPT, ev.WARNING, f"{text}: {e.strerror or e}", once=True)
 
     def _open_camera(self):
         if self.cfg.camera == "stream":

@@ -49,7 +49,8 @@ class PilotConfig:
     geometry: VehicleGeometry = field(default_factory=VehicleGeometry)
     stop: StopConfig = field(default_factory=StopConfig)
     # Arm the board and take COMPANION mode once everything is ready. False with a model: shadow
-    # mode, every step planned and recorded (reason "shadow"), nothing armed, engaged or commanded.
+    # mode, every step planned and recorded (reason "shadow:" and what it would have done:
+    # "plan", "obstacle_avoid", "obstacle_stop"), nothing armed, engaged or commanded.
     engage: bool = True
     reengage_after_failsafe: bool = False  # a person decides after a failsafe, unless told otherwise
     max_frame_age_s: float = 0.3  # a frame this much older than the newest telemetry is stale
@@ -171,7 +172,7 @@ class Pilot:
             elif self.state == Engage.ENGAGING and self.board_mode == COMPANION and prev != COMPANION:
                 self.state = Engage.ENGAGED
                 self._event(ev.Kind.ENGAGED, ev.INFO, "engaged: driving")
-        elif t == "RC_CHANNELS" and msg.chancount >= ids.RC_MODE and msg.rssi != 0:  # a remote heard, with signal
+        elif t == "RC_CHANNELS" and msg.chancount >= ids.RC_MODE:  # a remote heard (none: 0 channels)
             self._on_mode_switch(int(getattr(msg, f"chan{ids.RC_MODE}_raw")))
         elif t == "PARAM_VALUE" and ids.param_name(msg) == CRUISE_SPEED_PARAM and math.isfinite(msg.param_value):
             if self.board_cruise_mps is None:  # "waiting for it" is over: a mismatch says so anew
@@ -283,7 +284,8 @@ class Pilot:
 
         failed = getattr(self.recorder, "failed", None)
         if failed:  # a drive that cannot be recorded is not driven (a full disk, a failing card)
-            return brake("recorder_failure", ev.Kind.RECORDER_FAILURE, f"braking: the drive log stopped: {failed}")
+            doing = "braking: " if self.state != Engage.RECORD_ONLY else ""
+            return brake("recorder_failure", ev.Kind.RECORDER_FAILURE, f"{doing}the drive log stopped: {failed}")
         if self.planner is None:
             return StepResult(t, seq, 0.0, 0.0, True, "record_only")
         if status.initialized and status.fresh and not status.gps_aiding:
@@ -376,7 +378,7 @@ class Pilot:
             else:
                 self._clear(ev.Kind.OBSTACLE_STOP, "path clear")
         if self.state == Engage.RECORD_ONLY:  # engage=False: what it would drive, recorded, never sent
-            return StepResult(t, seq, steer, 0.0, True, "shadow", plan.to_log(), plan.timings_ms)
+            return StepResult(t, seq, steer, 0.0, True, f"shadow:{reason}", plan.to_log(), plan.timings_ms)
         return StepResult(t, seq, steer, throttle, throttle <= 0.0, reason, plan.to_log(), plan.timings_ms)
 
     def _speed_mismatch(self, t: int) -> tuple | None:

@@ -187,7 +187,10 @@ def _checked_frame_at(buf: bytearray, q: int) -> bool | None:
         return None
     plen = buf[q + 1]
     if hlen == HEADER_V2:
-        msgid, signed = buf[q + 7] | (buf[q + 8] << 8) | (buf[q + 9] << 16), buf[q + 2] & IFLAG_SIGNED
+        iflags = buf[q + 2]
+        if iflags & ~IFLAG_SIGNED or plen == 0:  # what the framer drops unread (bad flags, bad length)
+            return False
+        msgid, signed = buf[q + 7] | (buf[q + 8] << 8) | (buf[q + 9] << 16), iflags & IFLAG_SIGNED
     else:
         msgid, signed = buf[q + 5], 0
     extra = _CRC_EXTRA.get(msgid)

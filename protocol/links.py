@@ -209,7 +209,9 @@ class TcpClientLink(Link):
     def __init__(self, host: str, port: int, url: str = ""):
         super().__init__()
         self.url = url or f"tcp:{host}:{port}"
-        self.addr = _numeric_address(host, port)  # looked up once: a reconnect must not wait on DNS
+        # Looked up once, so reconnects do not wait on DNS (a name that did not resolve is
+        # looked up again at each reconnect: give the vehicle an IP address).
+        self.addr = _numeric_address(host, port)
         self.sock: socket.socket | None = None
         self._pending: socket.socket | None = None  # a reconnect under way
         self._pending_since = 0.0

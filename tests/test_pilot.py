@@ -533,6 +533,6 @@ def test_no_engage_with_a_model_is_shadow_mode_it_plans_and_records_but_never_co
     commands = [m for m in sent if m.get_type() == "MANUAL_CONTROL" or (
         m.get_type() == "COMMAND_LONG" and m.command in (mavlink.MAV_CMD_COMPONENT_ARM_DISARM, mavlink.MAV_CMD_DO_SET_MODE))]
     assert not commands and not ro.sim.board.state.armed and ro.sim.board.state.mode == ids.CustomMode.MANUAL
-    shadow = [r for r in results if r is not None and r.reason == "shadow"]
+    shadow = [r for r in results if r is not None and r.reason.startswith("shadow:")]
     assert len(shadow) > 30 and all(r.plan is not None and r.braking for r in shadow)
     assert pilot.state.value == "record_only"

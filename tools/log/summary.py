@@ -437,8 +437,9 @@ def _step_stats(data: DriveData) -> dict:
     reasons = Counter(str(s.get("reason")) for s in steps)
     states = Counter(str(s.get("state")) for s in steps)
     braking = sum(1 for s in steps if s.get("braking"))
-    # A record-only step commands nothing (the remote drives): its "braking" is not a brake sent.
-    brakes = sum(1 for s in steps if s.get("braking") and s.get("reason") != "record_only")
+    # A record-only or shadow step commands nothing (the remote drives): its "braking" is not a
+    # brake sent.
+    brakes = sum(1 for s in steps if s.get("braking") and s.get("reason") != "record_only" and s.get("state") != "record_only")
     out: dict = {"count": len(steps), "reasons": dict(reasons.most_common()), "states": dict(states.most_common()),
                  "brake_steps": brakes, "braking_flag_steps": braking, "record_only_steps": reasons.get("record_only", 0)}
     seqs = np.array([int(s.get("seq", -1)) for s in steps])
