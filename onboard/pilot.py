@@ -128,6 +128,8 @@ class Pilot:
             if kind in self._active_events:
                 return
             self._active_events.add(kind)
+        if self.state == Engage.RECORD_ONLY and self.planner is not None:
+            text = "shadow: " + text  # what it would have done: nothing here is sent to the board
         e = ev.StatusEvent(self.est.now_us, kind, severity, text, data)
         self.events.append(e)
         self.outbox.extend(statustext_messages(severity, "OBC: " + text, self._text_ids))

@@ -536,3 +536,11 @@ def test_no_engage_with_a_model_is_shadow_mode_it_plans_and_records_but_never_co
     shadow = [r for r in results if r is not None and r.reason.startswith("shadow:")]
     assert len(shadow) > 30 and all(r.plan is not None and r.braking for r in shadow)
     assert pilot.state.value == "record_only"
+    # What it says is marked as a shadow's, so that no one watching takes it for a real brake.
+    from dataclasses import replace
+
+    pilot.cfg = replace(pilot.cfg, plan_deadline_s=1e-6)
+    ro.step()
+    late = [e for e in pilot.events if e.kind.value == "plan_late"]
+    assert ro.last_result.reason == "plan_late" and len(late) == 1 and late[0].text.startswith("shadow: braking:")
+    assert any(m.get_type() == "STATUSTEXT" and m.text.startswith("OBC: shadow: braking:") for m in sent)
