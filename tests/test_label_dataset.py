@@ -334,3 +334,19 @@ def test_a_dataset_of_one_drive_is_refused_by_train_with_the_reason(data, tmp_pa
     assert last.startswith("offroad train: the dataset has no validation windows"), err
     assert "1 drive(s)" in last and "collect more drives" in last
     assert not (tmp_path / "run" / "checkpoints").exists()
+
+
+def test_a_paths_end_bearing_is_half_its_turn_on_an_arc():
+    import math
+    from pathlib import Path
+
+    from trainer.dataset import DriveWindows, path_end_bearing_deg
+
+    def drive(yaw):
+        z = np.zeros(len(yaw))
+        return DriveWindows(Path("."), "d", True, z, z, z, z, np.asarray(yaw, float), np.array([0]), z)
+
+    assert path_end_bearing_deg(drive([0.3] * 13), 0, 12) == 0.0
+    assert path_end_bearing_deg(drive(np.linspace(0, math.pi / 2, 13)), 0, 12) == pytest.approx(45.0)
+    assert path_end_bearing_deg(drive(np.linspace(3.0, 3.0 + math.pi, 13)), 0, 12) == pytest.approx(90.0)  # across +-180
+    assert math.isnan(path_end_bearing_deg(drive([0.0] * 5 + [float("nan")] + [0.0] * 7), 0, 12))

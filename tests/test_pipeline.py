@@ -173,6 +173,13 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
         if ev["turn_windows"]:
             assert turns["accuracy"][v][1] == pytest.approx(np.mean(ev["turn_horizon_accuracy"]), abs=1e-4), v
     assert (out / "turns.png").read_bytes()[:4] == b"\x89PNG"
+    # ... with the share of each range whose path ends outside the ground camera's 90 degree view
+    ends = val.path_end_bearings()
+    assert np.nanmax(ends) <= 180.0
+    change = np.array([heading_change_deg(val.drives[d], int(j), h) for d, j in val.index])
+    for k, in_range in enumerate((change < 45.0, change >= 45.0)):
+        if in_range.any():
+            assert turns["path_ends_outside_ground_view"][k] == pytest.approx(float((ends[in_range] > 45.0).mean()), abs=1e-4)
     # ... and by what hides each window's path: the items' own `hidden` bits
     items = [val[i] for i in range(len(val))]
     assert val.path_hidden().tolist() == [it["hidden"] for it in items]

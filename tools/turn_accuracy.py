@@ -65,6 +65,7 @@ def window_accuracy(run_dir: Path, val, progress: bool) -> tuple[np.ndarray, int
 
 
 def turn_accuracy(out: Path, bins: list[float], progress: bool = True) -> dict:
+    from firmware_sim.sensors.camera import CameraParams
     from trainer.dataset import open_dataset
 
     if not any((out / "runs" / v).is_dir() for v in VARIANTS):
@@ -78,6 +79,12 @@ def turn_accuracy(out: Path, bins: list[float], progress: bool = True) -> dict:
     # horizon (windows whose own label is known). Near it, the terrain ahead is the terrain of now.
     held = np.where(now >= 0, (labels == now[:, None]).mean(1), np.nan)
     result["current_class_held"] = [round(float(np.nanmean(held[m])), 4) if np.isfinite(held[m]).any() else None for m in ranges]
+    # The geometry: the share of each range whose path ends outside the ground camera's field
+    # of view (seen from where the window starts): there only the aerial image saw it.
+    half_fov = CameraParams().hfov_deg / 2
+    ends = val.path_end_bearings()
+    result["ground_camera_half_fov_deg"] = half_fov
+    result["path_ends_outside_ground_view"] = [round(float((ends[m] > half_fov).mean()), 4) if m.any() else None for m in ranges]
     # Each range again by what hides the window's path (emulator drives only): where the ground
     # camera sees the path, a lead of fusion's cannot come from the grass it cannot see through.
     places = {name: [m & in_place for m in ranges] for name, in_place in place_masks(hidden).items()}
@@ -175,6 +182,8 @@ def main(argv: list[str] | None = None) -> int:
         row = "  ".join(f"{v} {100 * ys[k]:.1f}%" for v, ys in result["accuracy"].items() if ys[k] is not None)
         if result["current_class_held"][k] is not None:
             row += f"  (current class held {100 * result['current_class_held'][k]:.1f}%)"
+        if result["path_ends_outside_ground_view"][k] is not None:
+            row += f"  (path ends outside the ground camera's view: {100 * result['path_ends_outside_ground_view'][k]:.0f}%)"
         print(f"{lo:g}-{hi:g} deg, {result['windows'][k]:,} windows: {row}")
         for name, part in result["places"].items():
             if part["windows"][k]:

@@ -225,6 +225,11 @@ class WindowSet:
         turn = np.array([heading_change_deg(self.drives[d], int(j), h) for d, j in self.index], dtype=float)
         return labels, now, turn
 
+    def path_end_bearings(self) -> np.ndarray:
+        """Per window, in index order and without reading an image: path_end_bearing_deg."""
+        h = self.cfg.horizon
+        return np.array([path_end_bearing_deg(self.drives[d], int(j), h) for d, j in self.index], dtype=float)
+
     def path_hidden(self) -> np.ndarray:
         """Per window, in index order and without reading an image: what hides its path, the
         items' `hidden` (bit 0 tall grass, bit 1 canopy, -1 unknown)."""
@@ -263,6 +268,19 @@ def heading_change_deg(dw: DriveWindows, j: int, horizon: int) -> float:
     if not (np.isfinite(y0) and np.isfinite(y1)):
         return float("nan")
     return abs(math.degrees(math.remainder(float(y1 - y0), 2 * math.pi)))
+
+
+def path_end_bearing_deg(dw: DriveWindows, j: int, horizon: int) -> float:
+    """How far off the window's starting heading (degrees, 0-180) the end of its path lies, seen
+    from where it starts: the path dead-reckoned from the on-board headings at equal steps (the
+    speed is constant). Beyond the ground camera's half field of view, the camera did not see
+    where the path ends. NaN where a heading was not known."""
+    y = dw.yaw[j : j + horizon + 1].astype(float)
+    if len(y) < horizon + 1 or not np.isfinite(y).all():
+        return float("nan")
+    rel = np.unwrap(y) - y[0]
+    mid = 0.5 * (rel[1:] + rel[:-1])  # each step along its mean heading
+    return abs(math.degrees(math.atan2(float(np.sin(mid).sum()), float(np.cos(mid).sum()))))
 
 
 def _labels_digest(folders: list[Path]) -> str:
