@@ -11,12 +11,11 @@ written when the pilot is held and when it engages again; the file is small JSON
 from __future__ import annotations
 
 import json
-import os
 import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from onboard.recorder.drivelog import fsync_dir
+from onboard.recorder.drivelog import write_json_atomic
 
 WHYS = ("failsafe", "override", "unknown")
 
@@ -54,17 +53,7 @@ def save_hold(path: str | Path, hold: Hold | None) -> None:
     path = Path(path)
     data = {"held": False} if hold is None else {"held": True, "why": hold.why, "text": hold.text, "at_unix_s": hold.at_unix_s}
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    try:
-        with open(tmp, "w") as f:
-            f.write(json.dumps(data) + "\n")
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except OSError:
-        tmp.unlink(missing_ok=True)
-        raise
-    fsync_dir(path.parent)  # the rename itself, or a power cut may bring the old file back
+    write_json_atomic(path, data, fsync=True)  # the contents and the rename on disk
 
 
 def hold_now(why: str, text: str) -> Hold:

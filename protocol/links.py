@@ -187,20 +187,12 @@ class UdpOutLink(_UdpLink):
         return out
 
 
-def _is_numeric(host: str) -> bool:
+def _numeric_address(host: str, port: int) -> tuple[tuple[str, int], bool]:
+    """((IPv4 address, port), True) for a host name; ((the name, port), False) when it does not resolve."""
     try:
-        socket.inet_aton(host)
-        return True
+        return socket.getaddrinfo(host, port, socket.AF_INET, socket.SOCK_STREAM)[0][4][:2], True
     except OSError:
-        return False
-
-
-def _numeric_address(host: str, port: int) -> tuple[str, int]:
-    """(IPv4 address, port) for a host name, or the name as given when it does not resolve."""
-    try:
-        return socket.getaddrinfo(host, port, socket.AF_INET, socket.SOCK_STREAM)[0][4][:2]
-    except OSError:
-        return host, port
+        return (host, port), False
 
 
 class TcpClientLink(Link):
@@ -211,7 +203,7 @@ class TcpClientLink(Link):
         self.url = url or f"tcp:{host}:{port}"
         # Looked up once, so reconnects do not wait on DNS (a name that did not resolve is
         # looked up again at each reconnect: give the vehicle an IP address).
-        self.addr = _numeric_address(host, port)
+        self.addr, self._resolved = _numeric_address(host, port)
         self.sock: socket.socket | None = None
         self._pending: socket.socket | None = None  # a reconnect under way
         self._pending_since = 0.0
@@ -236,8 +228,8 @@ class TcpClientLink(Link):
             self.sock = s
             return
         s.setblocking(False)
-        if not _is_numeric(self.addr[0]):  # it did not resolve at start: try again now
-            self.addr = _numeric_address(*self.addr)
+        if not self._resolved:  # it did not resolve at start: try again now
+            self.addr, self._resolved = _numeric_address(*self.addr)
         try:
             err = s.connect_ex(self.addr)
         except OSError:  # a name that does not resolve (connect_ex returns only connect's errors)

@@ -1,4 +1,5 @@
 import os
+import threading
 import time
 
 import pytest
@@ -143,7 +144,7 @@ def test_a_tcp_reconnect_never_stalls_the_loop_and_a_flood_is_read_in_slices(tcp
         assert peer is not None, "the reconnect never completed"
         blob = os.urandom(3 << 20)
         peer.setblocking(True)
-        sender = __import__("threading").Thread(target=peer.sendall, args=(blob,))
+        sender = threading.Thread(target=peer.sendall, args=(blob,))
         sender.start()
         got, sizes = b"", []
         end = time.monotonic() + 10.0
