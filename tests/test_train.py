@@ -249,14 +249,14 @@ def test_resume_with_other_settings_that_decide_the_weights_is_refused(tmp_path)
     train(small(run, max_steps=5, checkpoint_every=5, dropout=0.3), tr, va, info)
     before = (run / "config.json").read_text()
     changed = dict(lr=2e-3, batch_size=8, seed=3, mirror=0.5, l2=1e-5, class_weights="1,1,1,4", view_dropout=0.3,
-                   val_max_windows=8, dropout=0.1)
+                   val_max_windows=8, dropout=0.1, ema_decay=0.9)
     with pytest.raises(ValueError) as refused:
         train(small(run, max_steps=12, checkpoint_every=5, **changed), tr, va, info)
     said = str(refused.value)
     for words in ("--lr 0.001 (this run's 0.002)", "--batch-size 4 (this run's 8)", "--seed 0 (this run's 3)",
                   "--mirror 0.0 (this run's 0.5)", "--l2 1e-06 (this run's 1e-05)", "--class-weights none (this run's 1,1,1,4)",
                   "--view-dropout 0.0 (this run's 0.3)", "--val-max-windows 16 (this run's 8)", "--dropout 0.3 (this run's 0.1)",
-                  "another --run-dir", "--no-auto-resume"):
+                  "--ema-decay 0.0 (this run's 0.9)", "another --run-dir", "--no-auto-resume"):
         assert words in said, (words, said)
     assert "\n" not in said and (run / "config.json").read_text() == before  # nothing of the run touched
     assert [p.name for p in checkpoint_paths(run)] == ["step_00000005.pt"]
@@ -273,6 +273,37 @@ def test_resume_with_other_settings_that_decide_the_weights_is_refused(tmp_path)
     resumed = train(small(run, max_steps=8, checkpoint_every=4, eval_every=4, keep_checkpoints=2, tensorboard=False,
                           torch_threads=torch.get_num_threads(), dropout=0.3, resume=str(tmp_path / "run-5.pt")), tr, va, info)
     assert same_weights(full.state_dict(), resumed.state_dict())
+
+
+def test_ema_validates_and_exports_the_average_of_the_weights_and_resumes_it(tmp_path):
+    """The average leaves training alone (the same weights step by step as without it); after
+    two steps it is decay x the first step's weights + (1 - decay) x the second's; validation,
+    best.pt and load_run (export) take it; a resumed run continues it."""
+    tr, va, info = open_synthetic(48)
+    d = 0.75
+    plain = tmp_path / "plain"
+    train(small(plain, max_steps=2, eval_every=2, checkpoint_every=1), tr, va, info)
+    w1, w2 = (load_checkpoint(p)["model"] for p in checkpoint_paths(plain))
+    ema = tmp_path / "ema"
+    train(small(ema, max_steps=2, eval_every=2, checkpoint_every=1, ema_decay=d), tr, va, info)
+    ck = load_checkpoint(checkpoint_paths(ema)[-1])
+    assert same_weights(ck["model"], w2) and ck["ema_n_averaged"] == 2
+    assert max_diff(ck["ema_model"], {k: d * w1[k].float() + (1 - d) * w2[k].float() for k in w1}) < 1e-6
+    assert max_diff(ck["ema_model"], w2) > 1e-4  # the average is not the last weights
+    assert same_weights(load_run(ema, "best").model.state_dict(), ck["ema_model"])
+    assert same_weights(load_run(plain, "best").model.state_dict(), w2)
+    val = lambda run: json.loads((run / "val_accuracy.json").read_text())["evaluations"][-1]["val_loss"]  # noqa: E731
+    assert val(ema) != val(plain)
+    # resumed at step 3 of 6, the average is that of the uninterrupted run
+    full = tmp_path / "full"
+    train(small(full, max_steps=6, ema_decay=d), tr, va, info)
+    part = tmp_path / "part"
+    train(small(part, max_steps=3, ema_decay=d), tr, va, info)
+    train(small(part, max_steps=6, ema_decay=d), tr, va, info)
+    a, b = (load_checkpoint(checkpoint_paths(r)[-1]) for r in (full, part))
+    assert same_weights(a["ema_model"], b["ema_model"]) and same_weights(a["model"], b["model"])
+    with pytest.raises(ValueError, match="--ema-decay must be in"):
+        small(tmp_path / "bad", ema_decay=1.0)
 
 
 def test_an_empty_split_is_refused_before_training(tmp_path):

@@ -32,6 +32,7 @@ import torch
 import torch.distributed as dist
 import torch.nn.functional as F
 from torch.nn.parallel import DistributedDataParallel
+from torch.optim.swa_utils import AveragedModel, get_ema_multi_avg_fn
 from torch.utils.data import DataLoader, DistributedSampler
 
 from onboard.aerial.patch import PatchSpec
@@ -67,6 +68,11 @@ class TrainConfig:
     batch_size: int = 32  # per process; the global batch is batch_size x processes
     lr: float = 1e-4
     l2: float = 1e-6  # lambda of the L2 weight penalty (added to the loss)
+    # 0: validation, best.pt and export take the weights as trained. Else an exponential moving
+    # average of them, updated after every step with this decay (0.999: about the last 1,000
+    # steps): at a constant learning rate the weights of one step wander, and the validation
+    # accuracy with them, by a point or more between evaluations 2,000 steps apart.
+    ema_decay: float = 0.0
     max_steps: int = 28000  # optimiser steps (the paper: "over 28,000 timesteps")
     eval_every: int = 1000
     checkpoint_every: int = 1000
@@ -95,6 +101,8 @@ class TrainConfig:
             raise ValueError(f"--dropout must be in [0, 1), not {self.dropout}")
         check_view_dropout(self.view_dropout)
         check_mirror(self.mirror)
+        if not 0 <= self.ema_decay < 1:
+            raise ValueError(f"--ema-decay must be in [0, 1) (0: no average), not {self.ema_decay}")
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
@@ -193,7 +201,7 @@ def _set_rng_state(s: dict, device: torch.device = torch.device("cpu")) -> None:
 # and how the run resumes) may change on resume. val_max_windows decides which checkpoint best.pt holds: the losses it
 # compares must be over the same windows.
 RESUME_FIXED = ("variant", "hidden_size", "state_fc_size", "dropout", "view_dropout", "lr", "batch_size", "l2", "seed",
-                "mirror", "class_weights", "val_max_windows")
+                "mirror", "class_weights", "val_max_windows", "ema_decay")
 
 
 def _setting(name: str, value: Any) -> Any:
@@ -263,7 +271,7 @@ def load_run(run_dir: str | Path, checkpoint: str | Path | None = None) -> RunIn
     tc_fields = {f.name for f in dataclasses.fields(TrainConfig)}
     tc = TrainConfig(**{k: v for k, v in ck["train_config"].items() if k in tc_fields})
     model = TerrainModel(mc)
-    model.load_state_dict(ck["model"])
+    model.load_state_dict(ck.get("ema_model", ck["model"]))  # the averaged weights where the run kept them: what it validated
     return RunInfo(model.eval(), mc, tc, ck["dataset_hash"], path, int(ck["step"]))
 
 
@@ -617,6 +625,8 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     random.seed(config.seed)
     model = TerrainModel(mc).to(device)
     optimizer = torch.optim.Adam(model.parameters(), lr=config.lr)
+    # the same on every rank: DDP leaves every rank the same weights after each step
+    ema = AveragedModel(model, multi_avg_fn=get_ema_multi_avg_fn(config.ema_decay)) if config.ema_decay else None
     step, epoch, batch_in_epoch = 0, 0, 0
     val_history: list[dict] = []
 
@@ -647,6 +657,9 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
                              "(move the run's folder away to train on this dataset anew)")
         model.load_state_dict(ck["model"])  # load_checkpoint maps to the CPU; the copy lands on the model's device
         optimizer.load_state_dict(ck["optimizer"])
+        if ema is not None:
+            ema.module.load_state_dict(ck["ema_model"])
+            ema.n_averaged.fill_(int(ck["ema_n_averaged"]))
         step, epoch, batch_in_epoch = ck["step"], ck["epoch"], ck["batch_in_epoch"]
         val_history = ck.get("val_history", [])
         states = ck["rng"]
@@ -683,6 +696,8 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
                   "model": model.state_dict(), "optimizer": optimizer.state_dict(), "rng": states,
                   "model_config": mc.to_dict(), "train_config": config.to_dict(), "dataset_hash": info.dataset_hash,
                   "class_names": list(mc.class_names), "val_history": val_history, "best": best, "world_size": world}
+            if ema is not None:
+                ck |= {"ema_model": ema.module.state_dict(), "ema_n_averaged": int(ema.n_averaged)}
             buf = io.BytesIO()
             torch.save(ck, buf)  # once, for one or both files
             if as_best:
@@ -723,6 +738,8 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
             optimizer.zero_grad(set_to_none=True)
             loss.backward()
             optimizer.step()
+            if ema is not None:
+                ema.update_parameters(model)
             compute_s = time.perf_counter() - t_fetch - data_wait_s
             step += 1
             batch_in_epoch += 1
@@ -740,7 +757,7 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
             evaluated = new_best = False
             if step % config.eval_every == 0 or step == config.max_steps:
                 evaluated = True
-                ev = evaluate(model, val_ds, mc, config, rank, world)  # the same numbers on every rank (all_reduce)
+                ev = evaluate(model if ema is None else ema.module, val_ds, mc, config, rank, world)  # the same numbers on every rank (all_reduce)
                 ev |= {"step": step, "variant": mc.variant}
                 val_history.append(ev)
                 # Keep the model as of its lowest validation loss: a long run over-fits (9,000
