@@ -258,9 +258,10 @@ class Daemon:
         return [sock] if sock is not None and hasattr(sock, "filenos") else []
 
     def _watchdog(self, now: float, period: float) -> None:
-        """No new command for a step: repeat the last once; for two: brake."""
+        """No new command for a step: repeat the last once; for two: brake. In shadow mode
+        nothing is sent, but the events say what would have braked (a stalled camera, a late plan)."""
         p = self.pilot
-        if p.state == Engage.RECORD_ONLY or self._last_cmd_host is None:
+        if (p.state == Engage.RECORD_ONLY and p.planner is None) or self._last_cmd_host is None:
             return
         idle = now - self._last_cmd_host
         if idle > 2 * period:

@@ -544,3 +544,21 @@ def test_no_engage_with_a_model_is_shadow_mode_it_plans_and_records_but_never_co
     late = [e for e in pilot.events if e.kind.value == "plan_late"]
     assert ro.last_result.reason == "plan_late" and len(late) == 1 and late[0].text.startswith("shadow: braking:")
     assert any(m.get_type() == "STATUSTEXT" and m.text.startswith("OBC: shadow: braking:") for m in sent)
+    # The daemon's watchdog runs in shadow mode too: a camera that stops is said, nothing is sent.
+    import time
+
+    from conftest import free_port
+
+    from onboard.daemon import Daemon, DaemonConfig
+
+    d = Daemon(DaemonConfig(link=f"udpout:127.0.0.1:{free_port()}", peripherals=f"tcp:127.0.0.1:{free_port(1)}",
+                            status_period_s=0, pilot=PilotConfig(engage=False)), Planner(sess, PlannerConfig(k=16)),
+               None, None, ("ground",), out=None)
+    sent = _sent(d.pilot)
+    d.camera.stale_after_s = 0.0  # no frame since it opened: stale
+    d._last_cmd_host = time.monotonic() - 1.0
+    d._watchdog(time.monotonic(), 1 / 6)
+    said = [e.text for e in d.pilot.events if e.kind.value == "stale_camera"]
+    assert said == ["shadow: braking: the camera stopped"] and d.late_steps == 1
+    assert not [m for m in sent if m.get_type() == "MANUAL_CONTROL"]
+    d.close()
