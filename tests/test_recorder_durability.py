@@ -12,7 +12,7 @@ import pytest
 
 import onboard.recorder.store as store_module
 import protocol.tlog as tlog_module
-from onboard.recorder.drivelog import DriveLog, DriveLogWriter
+from onboard.recorder.drivelog import DriveLog, DriveLogError, DriveLogWriter
 from protocol.peripheral import CameraFrame
 from protocol.tlog import read_tlog
 
@@ -159,6 +159,8 @@ def test_a_failing_fsync_stops_the_recording(tmp_path, monkeypatch):
     assert w.dropped_records == 1 and w.counts["steps"] == 1
     w.close()  # its own fsyncs and meta.json's fail as well: caught
     assert w.failed == "Input/output error syncing the drive log to disk"  # the first cause is kept
+    with pytest.raises(DriveLogError, match="the drive log failed: Input/output error syncing"):
+        w.raise_if_failed()  # what collection and evaluation do after each episode
     assert not (tmp_path / "d" / "meta.json.tmp").exists()
     log = DriveLog(tmp_path / "d")
     assert log.steps() == [{"i": 0}] and not log.scan().closed_cleanly

@@ -38,7 +38,7 @@ from onboard.aerial import AerialMap, AerialMapError, load_map
 from onboard.aerial.patch import PATCHES, PatchSpec, patch_spec
 from onboard.estimator.estimator import Estimator
 from onboard.pilot import Pilot, PilotConfig
-from onboard.recorder.drivelog import DriveLogError, DriveLogWriter
+from onboard.recorder.drivelog import DriveLogWriter
 from protocol.argtypes import non_negative_float, positive_float
 from trainer import children
 from trainer.rollout import Rollout
@@ -203,8 +203,7 @@ def _worker(cfg: CollectConfig, worker: int, quota: int, map_dir: str, progress)
         progress.put(n % 30)
         recorded += n
         rec.close({"end": end, "steps": n})
-        if rec.failed:  # the episodes after would be driven unrecorded: stop with the reason
-            raise DriveLogError(f"{rec.folder}: the drive log failed: {rec.failed}")
+        rec.raise_if_failed()
         stats["episodes"] += 1
         stats[{"collision": "collisions", "stuck": "stuck", "timeout": "timeouts"}[end]] += 1
         episode += 1

@@ -39,7 +39,7 @@ from onboard.obstacles import StopConfig
 from onboard.pilot import Engage, Pilot, PilotConfig, model_speed_mps, speed_fits
 from onboard.plan import PlanResult
 from onboard.plan.config import SAMPLERS
-from onboard.recorder.drivelog import DriveLogError, DriveLogWriter
+from onboard.recorder.drivelog import DriveLogWriter
 from protocol.argtypes import positive_float, positive_int
 from trainer import children
 from trainer.cores import usable_cores
@@ -267,8 +267,7 @@ def run_episode(cfg: EvalConfig, episode: int, driver: Driver, amap, world) -> d
     obstacle_p = round(max(planned), 4) if collided and planned else None
     if rec is not None:
         rec.close({"return": int(ret), "steps": steps, "collided": collided})
-        if rec.failed:  # the episodes after would be driven unrecorded: stop with the reason
-            raise DriveLogError(f"{rec.folder}: the drive log failed: {rec.failed}")
+        rec.raise_if_failed()
     shares = counts / max(1, steps)
     return {
         "episode": episode, "seed": seed, "start": [round(v, 3) for v in start], "engaged": steps > 0,

@@ -216,6 +216,12 @@ class DriveLogWriter:
         with self._guard("completing meta.json", record=False):
             write_json_atomic(self.folder / META, self.meta, fsync=True)
 
+    def raise_if_failed(self) -> None:
+        """For the offline drivers (collection, evaluation): the episodes after a failure would be
+        driven unrecorded, so they stop with the reason."""
+        if self.failed is not None:
+            raise DriveLogError(f"{self.folder}: the drive log failed: {self.failed}")
+
     def _dropping(self) -> bool:
         """After a failure records are dropped, not written: a full disk takes nothing more."""
         if self.failed is None:
