@@ -104,7 +104,7 @@ def test_failures_and_run_time_in_words():
 
 def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd, monkeypatch):
     out = tmp_path / "smoke"
-    weighted = ("--class-weights", "1,1,1,2", "--mirror", "0.5")
+    weighted = ("--class-weights", "1,1,1,2", "--mirror", "0.5", "--ema-decay", "0.9")
     r = run("reproduce", "--out", str(out), "--profile", "smoke", *weighted)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     if default_train_jobs() > 1:  # the three models trained at once, each in a process of its own
@@ -136,7 +136,10 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
         assert cfg["model"]["view_dropout"] == (0.3 if v == "fusion" else 0.0)  # the profile's, fusion only
         assert cfg["model"]["state_fc_size"] == (512 if v == "fusion" else 256)  # likewise
         assert cfg["train"]["class_weights"] == "1,1,1,2" and cfg["train"]["mirror"] == 0.5  # all three
+        assert cfg["train"]["ema_decay"] == 0.9 and "ema_model" in torch.load(out / "runs" / v / "checkpoints" / "best.pt",
+                                                                                 weights_only=False)
     assert ("fusion trained with view dropout 0.3; fusion's state layer 512 wide (ground's and air's 256); all three trained with a share 0.5 of their samples mirrored left-right; "
+            "all three validated and exported as the moving average of their weights (decay 0.9 per step); "
             "all three trained with class weights 1,1,1,2") in report
     # The profile's aerial patch (the paper's simulated aerial camera): cut at collection, named
     # by the dataset, carried by the models that see it, and what their evaluations cut.
@@ -207,7 +210,7 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     finished = torch.load(ground / "step_00000020.pt", weights_only=False)["model"]
     (ground / "step_00000020.pt").unlink()
     shutil.copy(sorted((out / "runs" / "air" / "checkpoints").glob("step_*.pt"))[-1], ground / "step_99999999.pt")
-    same = dict(class_weights="1,1,1,2", mirror=0.5, torch_threads=threads)
+    same = dict(class_weights="1,1,1,2", mirror=0.5, ema_decay=0.9, torch_threads=threads)
     capfd.readouterr()
     with pytest.raises(RuntimeError, match=r"training ground \(exit 2\) failed; rerun to resume it"):
         reproduce(out, "smoke", train_jobs=2, **same)
@@ -240,7 +243,8 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
                             (dict(class_weights="1,1,1,2"), "trained with --mirror 0.5: pass it"),
                             (dict(class_weights="1,1,1,2", mirror=0.5, view_dropout=0.0), "trains with --view-dropout 0.3: pass it"),
                             (dict(class_weights="1,1,1,2", mirror=0.5, fusion_state_fc=256), "has --fusion-state-fc 512: pass it"),
-                            (dict(class_weights="1,1,1,2", mirror=0.5, collect_proximity_stop=False),
+                            (dict(class_weights="1,1,1,2", mirror=0.5), "trained with --ema-decay 0.9: pass it"),
+                            (dict(class_weights="1,1,1,2", mirror=0.5, ema_decay=0.9, collect_proximity_stop=False),
                              "collected with the proximity stop on: pass --proximity-stop on")):
         with pytest.raises(ValueError, match=message):
             reproduce(out, "smoke", **kwargs)
@@ -252,6 +256,8 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
         reproduce(tmp_path / "new", "smoke", view_dropout=1.0)
     with pytest.raises(ValueError, match="the width of a layer, at least 1"):
         reproduce(tmp_path / "new", "smoke", fusion_state_fc=0)
+    with pytest.raises(ValueError, match="--ema-decay must be in"):
+        reproduce(tmp_path / "new", "smoke", ema_decay=1.0)
     monkeypatch.setattr(torch.cuda, "is_available", lambda: False)
     with pytest.raises(ValueError, match="this torch has no CUDA"):
         reproduce(tmp_path / "new", "smoke", device="cuda")
@@ -269,12 +275,12 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     (second / "state.json").write_text(json.dumps({"done": {k: v for k, v in done.items() if k not in ("maps", "collect", "label", "dataset", "report")}}))
     for name in ("runs", "models", "eval"):
         (second / name).symlink_to(out / name, target_is_directory=True)
-    reproduce(second, "smoke", class_weights="1,1,1,2", mirror=0.5, data_from=out)
+    reproduce(second, "smoke", class_weights="1,1,1,2", mirror=0.5, ema_decay=0.9, data_from=out)
     assert (second / "data").resolve() == (out / "data").resolve() and (second / "maps").is_symlink()
     state = json.loads((second / "state.json").read_text())["done"]
     assert state["collect"]["from"] == str(out.resolve()) and state["label"]["agreement"] == done["label"]["agreement"]
     assert f"taken from {out.resolve()} (`--data-from`)" in (second / "report.md").read_text()
-    reproduce(second, "smoke", class_weights="1,1,1,2", mirror=0.5, data_from=out)  # continuing it takes nothing again
+    reproduce(second, "smoke", class_weights="1,1,1,2", mirror=0.5, ema_decay=0.9, data_from=out)  # continuing it takes nothing again
     for kwargs, message in ((dict(seed=2), r"seed 1 \(this run's 2\)"),
                             (dict(collect_proximity_stop=False), r"collect_proximity_stop True \(this run's False\)"),
                             (dict(label_source="truth"), r"label_source imu \(this run's truth\)")):
@@ -284,9 +290,9 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
         reproduce(tmp_path / "third", "smoke", data_from=tmp_path / "nothing")
     assert not (tmp_path / "third").exists()
     with pytest.raises(ValueError, match="the run's own folder"):
-        reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, data_from=out)
+        reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, ema_decay=0.9, data_from=out)
     with pytest.raises(ValueError, match="has data of its own"):
-        reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, data_from=second)
+        reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, ema_decay=0.9, data_from=second)
     # A run made of another version of a world (an edited world file, a changed generator) is
     # refused, continued or taken; one from before the maps recorded their worlds is continued
     # with a warning, and not taken.
@@ -296,7 +302,7 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     tampered["done"]["maps"]["worlds"]["test"] = "another"
     (out / "state.json").write_text(json.dumps(tampered))
     with pytest.raises(ValueError, match="other versions of the worlds test than today's: use another --out"):
-        reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5)
+        reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, ema_decay=0.9)
     with pytest.raises(ValueError, match="other versions of the worlds test than today's: collect this run's data anew"):
         reproduce(tmp_path / "fourth", "smoke", data_from=out)
     del tampered["done"]["maps"]["worlds"]
@@ -304,17 +310,17 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     with pytest.raises(ValueError, match="do not record which worlds"):
         reproduce(tmp_path / "fourth", "smoke", data_from=out)
     capfd.readouterr()
-    reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5)
+    reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, ema_decay=0.9)
     assert "continuing without that check" in capfd.readouterr().out
     (out / "state.json").write_text(state_file)
     # another planner sampler for the evaluations: refused on evaluations planned with another
     # (the profile left as it was), done with --redo-eval; a run continued without it keeps its own
     with pytest.raises(ValueError, match="planned with --sampler uniform: pass it"):
-        reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, sampler="held")
+        reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, ema_decay=0.9, sampler="held")
     assert json.loads((out / "profile.json").read_text())["sampler"] == "uniform"
     # --redo-eval evaluates every model again, the evaluations before kept beside
     capfd.readouterr()
-    reproduce(out, "smoke", redo_eval=True, class_weights="1,1,1,2", mirror=0.5, sampler="held")
+    reproduce(out, "smoke", redo_eval=True, class_weights="1,1,1,2", mirror=0.5, ema_decay=0.9, sampler="held")
     said = capfd.readouterr().out
     assert "[reproduce] train-fusion: done already" in said and all(f"[reproduce] eval-{p}-{w} ..." in said
                                                                     for p in ("fusion", "random") for w in ("train", "test"))
@@ -325,15 +331,15 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     assert planned == "held" and "drawn by the 'held' sampler" in (out / "report.md").read_text()
     marks = json.loads((out / "state.json").read_text())["done"]
     assert marks["eval-ground-train"]["sampler"] == "held" and "sampler" not in marks["eval-random-train"]  # random plans nothing
-    reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5)
+    reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, ema_decay=0.9)
     assert json.loads((out / "profile.json").read_text())["sampler"] == "held"
     with pytest.raises(ValueError, match="planned with --sampler held: pass it"):
-        reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, sampler="uniform")
+        reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, ema_decay=0.9, sampler="uniform")
     with pytest.raises(ValueError, match="--sampler must be one of uniform, held"):
         reproduce(tmp_path / "new", "smoke", sampler="zigzag")
     # the aerial patch is the collection's: a continued run keeps its own, another is refused
     with pytest.raises(ValueError, match="collected with --aerial-patch sim: pass it"):
-        reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, aerial_patch="field")
+        reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, ema_decay=0.9, aerial_patch="field")
     with pytest.raises(ValueError, match="unknown aerial patch"):
         reproduce(tmp_path / "new", "smoke", aerial_patch="wide")
     assert not (tmp_path / "new").exists()

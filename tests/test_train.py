@@ -442,12 +442,17 @@ def test_a_resume_under_another_process_count_is_refused(tmp_path):
 
 
 def test_ddp_two_processes_match_one_at_double_batch(tmp_path):
-    r0, r1, single, init = _ddp_pair(tmp_path, steps=4, extra=["--checkpoint-every", "1"])
+    r0, r1, single, init = _ddp_pair(tmp_path, steps=4, extra=["--checkpoint-every", "1", "--ema-decay", "0.5"])
     assert same_weights(r0, r1)  # identical on both ranks, bit for bit
     d = max_diff(r0, single)
     print(f"DDP vs one process: max |dw| = {d:.3g} (tolerance {ddp_tolerance(4):.3g})")
     assert d <= ddp_tolerance(4), d
     assert max_diff(single, init) > 10 * ddp_tolerance(4)  # the weights moved (since step 1): the comparison means something
+    # the weights' average too (what validation and export take)
+    ema = [load_checkpoint(checkpoint_paths(tmp_path / run)[-1]) for run in ("ddp", "one")]
+    assert ema[0]["ema_n_averaged"] == ema[1]["ema_n_averaged"] == 4
+    assert max_diff(ema[0]["ema_model"], ema[1]["ema_model"]) <= ddp_tolerance(4)
+    assert max_diff(ema[1]["ema_model"], single) > 10 * ddp_tolerance(4)
 
 
 def relative_distance(a: dict, b: dict, since: dict) -> float:

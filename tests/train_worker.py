@@ -34,12 +34,13 @@ def main() -> int:
     ap.add_argument("--hidden-size", type=int, default=32)
     ap.add_argument("--lr", type=float, default=1e-3)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--ema-decay", type=float, default=0.0)
     args = ap.parse_args()
     train_ds, val_ds, info = open_synthetic(args.count, seed=args.seed)
     config = TrainConfig(run_dir=args.run_dir, max_steps=args.steps, batch_size=args.batch_size,
                          checkpoint_every=args.checkpoint_every, eval_every=args.eval_every, dropout=args.dropout,
                          hidden_size=args.hidden_size, lr=args.lr, seed=args.seed, torch_threads=1, progress=False,
-                         val_max_windows=16)
+                         val_max_windows=16, ema_decay=args.ema_decay)
     model = train(config, train_ds, val_ds, info)
     rank = int(os.environ.get("RANK", "0"))
     torch.save(model.state_dict(), Path(args.run_dir) / f"final_rank{rank}.pt")

@@ -63,6 +63,7 @@ class Profile:
     label_source: str = "imu"  # trainer.label.LabelConfig.source: the IMU's self-supervised labels, or the emulator's truth
     class_weights: str | None = None  # trainer.train.TrainConfig.class_weights, for all three models ("1,1,1,4")
     mirror: float = 0.0  # trainer.train.TrainConfig.mirror, for all three models: a share of samples mirrored left-right
+    ema_decay: float = 0.0  # trainer.train.TrainConfig.ema_decay, for all three models: 0, the weights as trained
     collect_proximity_stop: bool = True  # trainer.collect.CollectConfig.proximity_stop: off, exploration drives end in collisions
     sampler: str = "uniform"  # the evaluations' planner (onboard.plan.PlannerConfig.sampler): uniform per step, the paper's
     # The aerial patch cut at collection (onboard.aerial.PATCHES): the SPEC's `field` (also what a
@@ -293,7 +294,8 @@ def train_args(out: Path, v: str, prof: Profile, seed: int, device: str = "cpu",
             + (["--view-dropout", str(prof.view_dropout)] if v == "fusion" and prof.view_dropout else [])
             + (["--state-fc-size", str(prof.fusion_state_fc)] if v == "fusion" else [])
             + (["--class-weights", prof.class_weights] if prof.class_weights else [])
-            + (["--mirror", str(prof.mirror)] if prof.mirror else []))
+            + (["--mirror", str(prof.mirror)] if prof.mirror else [])
+            + (["--ema-decay", str(prof.ema_decay)] if prof.ema_decay else []))
 
 
 def _train_task(row: int, argv: list[str]) -> int:
@@ -350,11 +352,11 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
               collect_proximity_stop: bool | None = None, mirror: float | None = None, view_dropout: float | None = None,
               data_from: Path | None = None, train_jobs: int | None = None, device: str = "cpu",
               torch_threads: int | None = None, redo_eval: bool = False, sampler: str | None = None,
-              aerial_patch: str | None = None, fusion_state_fc: int | None = None) -> Path:
+              aerial_patch: str | None = None, fusion_state_fc: int | None = None, ema_decay: float | None = None) -> Path:
     from trainer.collect import CollectConfig, collect, ensure_map
     from trainer.dataset import open_dataset
     from trainer.model import check_view_dropout
-    from trainer.train import check_mirror, parse_class_weights, pick_device
+    from trainer.train import TrainConfig, check_mirror, parse_class_weights, pick_device
 
     prof = PROFILES[profile_name]
     if label_source is not None:
@@ -370,6 +372,9 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     if view_dropout is not None:
         check_view_dropout(view_dropout)  # refused here, not after the collection
         prof = replace(prof, view_dropout=view_dropout)
+    if ema_decay is not None:
+        TrainConfig(ema_decay=ema_decay)  # refused here, not after the collection
+        prof = replace(prof, ema_decay=ema_decay)
     if fusion_state_fc is not None:
         if fusion_state_fc < 1:
             raise ValueError(f"--fusion-state-fc {fusion_state_fc}: the width of a layer, at least 1")
@@ -400,7 +405,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
             raise ValueError(f"{out} holds a run trained with class weights {before['class_weights'] or 'none'}: use another --out "
                              f"for --class-weights {prof.class_weights or 'none'}")
         for field, what in (("mirror", "a run trained with"), ("view_dropout", "a run whose fusion model trains with"),
-                            ("fusion_state_fc", "a run whose fusion model has")):
+                            ("fusion_state_fc", "a run whose fusion model has"), ("ema_decay", "a run trained with")):
             was, now = before[field], getattr(prof, field)
             if was != now:
                 flag = "--" + field.replace("_", "-")
@@ -696,6 +701,8 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
               + (f"; fusion trained with view dropout {prof.view_dropout:g}" if prof.view_dropout else "")
               + (f"; fusion's state layer {prof.fusion_state_fc} wide (ground's and air's 256)" if prof.fusion_state_fc != 256 else "")
               + (f"; all three trained with a share {prof.mirror:g} of their samples mirrored left-right" if prof.mirror else "")
+              + (f"; all three validated and exported as the moving average of their weights (decay {prof.ema_decay:g} per step)"
+                 if prof.ema_decay else "")
               + (f"; all three trained with class weights {prof.class_weights} ({', '.join(CLASS_NAMES)})" if prof.class_weights else "")
               + ("; collected without the board's proximity stop (exploration drives end in collisions)"
                  if not prof.collect_proximity_stop else "")
@@ -827,6 +834,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--fusion-state-fc", type=int, default=None, metavar="N",
                     help="the width of the fusion model's state layer, between both views' features and the LSTM's initial "
                          "state (offroad train --state-fc-size) [the profile's]")
+    ap.add_argument("--ema-decay", type=float, default=None, metavar="D",
+                    help="validate and export each model as the moving average of its weights, this decay per step "
+                         "(offroad train --ema-decay) [the profile's: 0, the weights as trained]")
     ap.add_argument("--proximity-stop", choices=("on", "off"), default=None,
                     help="the board's obstacle stop while collecting (offroad collect --proximity-stop) [the profile's: on]")
     ap.add_argument("--data-from", default=None, metavar="DIR",
@@ -862,7 +872,7 @@ def main(argv: list[str] | None = None) -> int:
         stop = None if args.proximity_stop is None else args.proximity_stop == "on"
         report = reproduce(out, args.profile, args.seed, args.labels, args.class_weights, stop, args.mirror, args.view_dropout,
                            args.data_from and Path(args.data_from), args.train_jobs, args.device, args.torch_threads,
-                           args.redo_eval, args.sampler, args.aerial_patch, args.fusion_state_fc)
+                           args.redo_eval, args.sampler, args.aerial_patch, args.fusion_state_fc, args.ema_decay)
     except (ValueError, RuntimeError, OSError) as e:  # OSError: a full disk, say; rerun to continue once mended
         print(f"offroad reproduce: {e}", file=sys.stderr)
         return 2

@@ -583,7 +583,8 @@ def check_splits(train_ds, val_ds) -> None:
 
 
 def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
-    """Train (or resume) in config.run_dir. Runs under torchrun when WORLD_SIZE > 1. Returns the model."""
+    """Train (or resume) in config.run_dir. Runs under torchrun when WORLD_SIZE > 1. Returns the model
+    as trained (with --ema-decay, load_run gives the average that was validated and is exported)."""
     # --- processes: torchrun sets WORLD_SIZE / RANK; gloo runs DDP on CPU
     world = int(os.environ.get("WORLD_SIZE", "1"))
     rank = int(os.environ.get("RANK", "0"))
