@@ -226,3 +226,30 @@ def test_a_model_of_nan_fails_the_parity_check(tmp_path):
     with pytest.raises(RuntimeError, match="export parity nan exceeds"):
         export_onnx(nan, cfg, tmp_path / "nan.onnx", parity_windows=random_windows(cfg, 2), parity_ks=(1, 8))
     assert not (tmp_path / "nan.onnx").exists()
+
+
+@pytest.mark.parametrize("variant", ["fusion", "air"])
+def test_path_readout_exports_with_parity_on_both_graphs(tmp_path, variant):
+    """The readout's dead reckoning and sampling in standard ops (CumSum, Tan, Cos, Sin,
+    GridSample), in the contract graph (one map for every row) and the naive one (a map per row),
+    chunked with padding (K = 23 in chunks of 5)."""
+    import onnxruntime as ort
+
+    cfg = ModelConfig(variant=variant, path_readout=4)
+    model, path, report = export(tmp_path, cfg, parity_ks=(1, 23), rollout_chunk=5)
+    assert report.parity.max_abs_diff <= PARITY_TARGET
+    body = next(a.g for n in onnx.load(str(path)).graph.node if n.op_type == "Loop" for a in n.attribute if a.name == "body")
+    assert {"GridSample", "CumSum", "Tan"} <= {n.op_type for n in body.node}
+    g, a = images_np(cfg)
+    feeds = {"aerial": a} | ({"ground": g} if g is not None else {})
+    actions = np.random.default_rng(1).uniform(-1, 1, (9, 12)).astype(np.float32)
+    naive = ort.InferenceSession(to_onnx(model, cfg, git_rev="x", naive_encoder=True, rollout_chunk=4).SerializeToString(),
+                                 providers=["CPUExecutionProvider"])
+    p_naive = naive.run(None, {k: np.repeat(v, 9, 0) for k, v in feeds.items()} | {"actions": actions})[0]
+    p_torch = model.plan_probs(*(None if x is None else torch.from_numpy(x) for x in (g, a)), torch.from_numpy(actions)).numpy()
+    assert np.abs(p_naive - p_torch).max() <= PARITY_TARGET
+    # the readout counts: without it the same weights predict otherwise
+    with torch.no_grad():
+        model.readout.weight.zero_(), model.readout.bias.zero_()
+    p_blind = model.plan_probs(*(None if x is None else torch.from_numpy(x) for x in (g, a)), torch.from_numpy(actions)).numpy()
+    assert np.abs(p_blind - p_torch).max() > 1e-3

@@ -37,8 +37,8 @@ def test_shapes_per_variant(variant):
     actions = torch.rand(B, cfg.horizon) * 2 - 1
     logits = m(g, a, actions)
     assert logits.shape == (B, cfg.horizon, cfg.num_classes)
-    h0, c0 = m.encode(g, a)
-    assert h0.shape == c0.shape == (B, cfg.hidden_size)
+    h0, c0, read_map = m.encode(g, a)
+    assert read_map is None and h0.shape == c0.shape == (B, cfg.hidden_size)
     # the state layer sees both branches' features in fusion, one in the others
     branches = (variant == "fusion") + 1
     assert m.state_fc.in_features == branches * 64 * 5 * 8
@@ -121,9 +121,10 @@ def test_view_dropout_zeroes_one_whole_view_on_its_share_of_training_samples():
     m = TerrainModel(cfg)
     b = 4000
     ground, aerial = torch.ones(b, 7), torch.full((b, 5), 2.0)
-    g, a = m._drop_views([ground, aerial])
+    (g, a), kept = m._drop_views([ground, aerial])
     g_off, a_off = (g == 0).all(1), (a == 0).all(1)
     assert not (g_off & a_off).any()  # never both views
+    assert torch.equal(kept[0], ~g_off) and torch.equal(kept[1], ~a_off)  # what the path readout is dropped by
     assert ((g == 0).any(1) == g_off).all() and ((a == 0).any(1) == a_off).all()  # a view goes whole or not at all
     assert torch.equal(g[~g_off], ground[~g_off]) and torch.equal(a[~a_off], aerial[~a_off])  # the rest untouched
     assert 0.35 < (g_off | a_off).float().mean() < 0.45
@@ -175,7 +176,7 @@ def test_initial_state_is_bounded_and_old_configs_keep_theirs():
     m = TerrainModel(ModelConfig(variant="ground"))
     with torch.no_grad():
         m.state_out.weight.mul_(100.0)  # features as large as training grows them
-        h0, c0 = m.encode(images(m.config)[0], None)
+        h0, c0, _ = m.encode(images(m.config)[0], None)
     assert h0.abs().max() < 1 and c0.abs().max() < 1
     old = ModelConfig().to_dict()
     del old["bounded_state"]  # a run configured before the bound existed
@@ -213,3 +214,46 @@ def test_the_steering_changes_the_prediction_after_a_short_training():
         own = (m(g, None, b["actions"]).argmax(-1) == b["labels"]).float().mean().item()
         other = (m(g, None, b["actions"].flip(0)).argmax(-1) == b["labels"]).float().mean().item()
     assert own >= other + 0.07, (own, other)
+
+
+def test_path_readout_reads_the_aerial_view_where_each_step_leads():
+    cfg = ModelConfig(variant="air", path_readout=2)
+    m = TerrainModel(cfg).eval()
+    spec = cfg.patch_spec
+    ds = m.path_ds_m.item()
+    # straight on: along the patch's centre line, forward (up, -1) by ds per step from ahead_m
+    straight = m.path_grid(torch.zeros(1, cfg.horizon))[0].detach()
+    assert torch.allclose(straight[:, 0], torch.zeros(cfg.horizon))
+    ys = (spec.ahead_m - ds * torch.arange(1, cfg.horizon + 1)) / (spec.length_m / 2)
+    assert torch.allclose(straight[:, 1], ys, atol=1e-6)
+    # steering right goes right (columns left to right); the mirror image of a path is its mirror
+    acts = torch.rand(5, cfg.horizon) * 2 - 1
+    grid, mirrored = m.path_grid(acts).detach(), m.path_grid(-acts).detach()
+    assert torch.allclose(mirrored[..., 0], -grid[..., 0], atol=1e-6) and torch.allclose(mirrored[..., 1], grid[..., 1], atol=1e-6)
+    assert (m.path_grid(torch.ones(1, cfg.horizon))[0, :4, 0] > 0).all()
+    # a map that is 1 on the right half and 0 on the left: a right turn reads 1s, a left one 0s;
+    # one sampling for every sequence (one image) is the same as a map per sequence
+    read_map = torch.zeros(1, 2, 9, 16)
+    read_map[..., 8:] = 1.0
+    turns = torch.stack((torch.ones(cfg.horizon), -torch.ones(cfg.horizon)))
+    f = m.path_features(read_map, turns)
+    assert f.shape == (2, cfg.horizon, 2)
+    assert (f[0, 3:] > 0.9).all() and (f[1, 3:] < 0.1).all()
+    assert torch.allclose(f, m.path_features(read_map.expand(2, -1, -1, -1), turns))
+    # beyond the patch (a path longer than it) nothing is read
+    m.path_ds_m.data.fill_(2.0)  # 24 m straight on: off the 9 m patch after a few steps
+    beyond = m.path_features(torch.ones(1, 2, 9, 16), torch.zeros(1, cfg.horizon))
+    assert (beyond[0, -4:] == 0).all() and (beyond[0, 0] > 0).all()
+
+
+def test_path_readout_is_dropped_with_the_aerial_view_and_refused_without_one():
+    cfg = ModelConfig(variant="fusion", path_readout=3, view_dropout=0.99)
+    m = TerrainModel(cfg).train()
+    g, a = images(cfg, b=64)
+    torch.manual_seed(0)
+    st = m.encode(g, a)
+    dropped = st.read_map.flatten(1).abs().sum(1) == 0
+    assert 10 < int(dropped.sum()) < 54  # about half the samples lose the aerial view, and its readout with it
+    assert m.lstm.input_size == 4
+    with pytest.raises(ValueError, match="path_readout"):
+        ModelConfig(variant="ground", path_readout=2)

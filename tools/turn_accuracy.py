@@ -57,8 +57,7 @@ def window_accuracy(run_dir: Path, val, progress: bool) -> tuple[np.ndarray, int
     with torch.no_grad():
         for batch in tqdm(loader, desc=f"scoring {run_dir.name}", unit="batch", disable=not progress):
             g, a = _images(batch, run.model_config)
-            h0, c0 = run.model.encode(g, a)
-            pred = run.model.rollout(h0, c0, batch["actions"]).argmax(-1)
+            pred = run.model.rollout(run.model.encode(g, a), batch["actions"]).argmax(-1)
             acc[i : i + len(pred)] = (pred == batch["labels"]).double().mean(1).numpy()
             i += len(pred)
     return acc, run.step

@@ -39,7 +39,7 @@ import torch
 from onnx import TensorProto, helper, numpy_helper
 
 from protocol.argtypes import check_output_file, non_negative_int, positive_int
-from trainer.model import ModelConfig, TerrainModel, frames_to_input
+from trainer.model import READOUT_LAYER, ModelConfig, TerrainModel, frames_to_input
 
 FORMAT_VERSION = 1
 OPSET = 17  # the newest opset JetPack's TensorRT 8.5 parses
@@ -89,7 +89,9 @@ class _Graph:
         return outs[0] if n_out == 1 else outs
 
 
-def _branch(g: _Graph, x: str, branch, tag: str) -> str:
+def _branch(g: _Graph, x: str, branch, tag: str, keep: int | None = None) -> tuple[str, str | None]:
+    """The branch's flattened features, and the activation after layer `keep` if asked."""
+    kept = None
     for i, (conv, (left, right, top, bottom)) in enumerate(zip(branch.convs, branch.pads)):
         w = g.const(f"{tag}_conv{i}_w", _f32(conv.weight))
         b = g.const(f"{tag}_conv{i}_b", _f32(conv.bias))
@@ -97,7 +99,35 @@ def _branch(g: _Graph, x: str, branch, tag: str) -> str:
         x = g.op("Conv", [x, w, b], f"{tag}_conv{i}", kernel_shape=list(k), strides=list(conv.stride),
                  pads=[top, left, bottom, right])
         x = g.op("Relu", [x], f"{tag}_relu{i}")
-    return g.op("Flatten", [x], f"{tag}_features", axis=1)  # (C, H, W) order, as torch's flatten
+        if i == keep:
+            kept = x
+    return g.op("Flatten", [x], f"{tag}_features", axis=1), kept  # (C, H, W) order, as torch's flatten
+
+
+def _path_features(b: _Graph, a: str, read_map: str, model: TerrainModel, config: ModelConfig, shared: bool) -> str:
+    """TerrainModel.path_grid and path_features in ONNX: the chunk's actions [kc, H] -> the
+    readout map sampled where each step leads, [H, kc, R] (the LSTM's sequence-first layout)."""
+    spec, r, hz = config.patch_spec, config.path_readout, config.horizon
+    f32 = lambda v: b.const("c", np.array(v, np.float32))  # noqa: E731
+    ax1 = b.const("ax1i", np.array(1, np.int64))
+    turn = b.op("Mul", [b.op("Tan", [b.op("Mul", [a, f32(config.steer_max_rad)])]), f32(model.path_turn.item())])
+    heading = b.op("CumSum", [turn, ax1], "heading")
+    ds = f32(model.path_ds_m.item())
+    forward = b.op("Mul", [b.op("CumSum", [b.op("Cos", [heading]), ax1]), ds], "forward")
+    right = b.op("Mul", [b.op("CumSum", [b.op("Sin", [heading]), ax1]), ds], "right")
+    gx = b.op("Mul", [right, f32(2.0 / spec.width_m)], "grid_x")
+    gy = b.op("Mul", [b.op("Sub", [f32(spec.ahead_m), forward]), f32(2.0 / spec.length_m)], "grid_y")
+    ax2 = b.const("ax2", np.array([2], np.int64))
+    grid = b.op("Concat", [b.op("Unsqueeze", [gx, ax2]), b.op("Unsqueeze", [gy, ax2])], "grid", axis=2)  # [kc, H, 2]
+    if shared:  # one map, every row's path in one sampling: [1, kc*H, 1, 2] -> [1, R, kc*H, 1]
+        grid = b.op("Reshape", [grid, b.const("grid_1", np.array([1, -1, 1, 2], np.int64))])
+        out = b.op("GridSample", [read_map, grid], "path_sampled", mode="bilinear", padding_mode="zeros", align_corners=0)
+        out = b.op("Reshape", [out, b.const("rkh", np.array([r, -1, hz], np.int64))])  # [R, kc, H]
+        return b.op("Transpose", [out], "path_x", perm=[2, 1, 0])
+    grid = b.op("Unsqueeze", [grid, ax2])  # [kc, H, 1, 2]: each row its own map
+    out = b.op("GridSample", [read_map, grid], "path_sampled", mode="bilinear", padding_mode="zeros", align_corners=0)
+    out = b.op("Squeeze", [out, b.const("ax3", np.array([3], np.int64))])  # [kc, R, H]
+    return b.op("Transpose", [out], "path_x", perm=[2, 0, 1])
 
 
 def build_graph(model: TerrainModel, config: ModelConfig, rollout_chunk: int = DEFAULT_ROLLOUT_CHUNK,
@@ -113,12 +143,17 @@ def build_graph(model: TerrainModel, config: ModelConfig, rollout_chunk: int = D
     img_shape = [enc_batch, config.channels, *config.image_hw]
     inputs = []
     feats = []
+    read_map = None
     if config.uses_ground:
         inputs.append(helper.make_tensor_value_info("ground", TensorProto.FLOAT, img_shape))
-        feats.append(_branch(g, "ground", model.ground, "ground"))
+        feats.append(_branch(g, "ground", model.ground, "ground")[0])
     if config.uses_aerial:
         inputs.append(helper.make_tensor_value_info("aerial", TensorProto.FLOAT, img_shape))
-        feats.append(_branch(g, "aerial", model.aerial, "aerial"))
+        f, kept = _branch(g, "aerial", model.aerial, "aerial", READOUT_LAYER if config.path_readout else None)
+        feats.append(f)
+        if kept is not None:
+            read_map = g.op("Conv", [kept, g.const("readout_w", _f32(model.readout.weight)), g.const("readout_b", _f32(model.readout.bias))],
+                            "read_map", kernel_shape=[1, 1])  # [B, R, h, w]
     inputs.append(helper.make_tensor_value_info("actions", TensorProto.FLOAT, ["K", hz]))
 
     z = g.op("Concat", feats, "features", axis=1) if len(feats) > 1 else feats[0]
@@ -149,12 +184,16 @@ def build_graph(model: TerrainModel, config: ModelConfig, rollout_chunk: int = D
         st_pads = g.op("Concat", [zero, zero, pad_rows, zero], axis=0)
         h0 = g.op("Reshape", [g.op("Pad", [h0, st_pads]), st_shape], "h0_chunks")
         c0 = g.op("Reshape", [g.op("Pad", [c0, st_pads]), st_shape], "c0_chunks")
+        if read_map is not None:  # [K, R, h, w] -> [n_chunks, kc, R, h, w]
+            map_shape = g.op("Concat", [n_chunks, kc, g.op("Shape", [read_map], start=1)], axis=0)
+            map_pads = g.op("Concat", [zero, zero, zero, zero, pad_rows, zero, zero, zero], axis=0)
+            read_map = g.op("Reshape", [g.op("Pad", [read_map, map_pads]), map_shape], "read_map_chunks")
     else:
         h0 = g.op("Unsqueeze", [h0, zero], "h0_1")  # [1, 1, N]
         c0 = g.op("Unsqueeze", [c0, zero], "c0_1")
 
     # LSTM weights in ONNX layout, head transposed for MatMul
-    w_ih = _lstm_reorder(_f32(model.lstm.weight_ih_l0), n)[None]  # [1, 4N, 1]
+    w_ih = _lstm_reorder(_f32(model.lstm.weight_ih_l0), n)[None]  # [1, 4N, 1 + R]: the steering, then the path's readout
     w_hh = _lstm_reorder(_f32(model.lstm.weight_hh_l0), n)[None]  # [1, 4N, N]
     bias = np.concatenate([_lstm_reorder(_f32(model.lstm.bias_ih_l0), n),
                            _lstm_reorder(_f32(model.lstm.bias_hh_l0), n)])[None]  # [1, 8N]
@@ -166,6 +205,9 @@ def build_graph(model: TerrainModel, config: ModelConfig, rollout_chunk: int = D
     b = _Graph(prefix="chunk/")
     a = b.op("Gather", [acts, "it"], "a", axis=0)  # [kc, H]
     x = b.op("Unsqueeze", [b.op("Transpose", [a], perm=[1, 0]), b.const("ax2", np.array([2], np.int64))], "x")  # [H, kc, 1]
+    if read_map is not None:
+        chunk_map = b.op("Gather", [read_map, "it"], "chunk_map", axis=0) if naive_encoder else read_map
+        x = b.op("Concat", [x, _path_features(b, a, chunk_map, model, config, shared=not naive_encoder)], "x_path", axis=2)
     if naive_encoder:
         ax0 = b.const("ax0", np.array([0], np.int64))
         ih = b.op("Unsqueeze", [b.op("Gather", [h0, "it"], axis=0), ax0], "init_h")  # [1, kc, N]

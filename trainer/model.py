@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import math
 from dataclasses import asdict, dataclass, field
+from typing import NamedTuple
 
 import torch
 import torch.nn.functional as F
@@ -71,6 +72,11 @@ class ModelConfig:
     # and learns the aerial one only as far as it helps beside it, so where tall grass or
     # canopy hides the path from one view it predicts worse than the other view's model alone.
     view_dropout: float = 0.0
+    # fusion and air: channels of the aerial view read where each step of the steering sequence
+    # leads (dead-reckoned on the patch) and given to the LSTM beside that step's steering. 0: the
+    # paper's model, where the LSTM must find the way from its initial state alone, and a model
+    # trained so learns the aerial view where the vehicle stands rather than where it turns to.
+    path_readout: int = 0
     # (h0, c0) through tanh, in the range an LSTM's own state keeps. Unbounded, the image
     # features grow the initial state to |h0| ~ 5, |c0| ~ 8 within a few thousand steps: the
     # gates saturate, the recurrent term drowns the steering input ~100:1 and the prediction
@@ -101,6 +107,8 @@ class ModelConfig:
         check_view_dropout(self.view_dropout)
         if self.view_dropout > 0.0 and self.variant != "fusion":
             raise ValueError(f"view_dropout needs both views: the {self.variant!r} variant has one")
+        if self.path_readout < 0 or (self.path_readout and not self.uses_aerial):
+            raise ValueError(f"path_readout ({self.path_readout}) reads the aerial view: a count of channels, for fusion or air")
         if self.sampling not in SAMPLINGS:
             raise ValueError(f"sampling must be one of {SAMPLINGS}, not {self.sampling!r}")
         if not self.control_period_s > 0 or (self.step_m is not None and not self.step_m > 0):
@@ -205,14 +213,33 @@ class ConvBranch(nn.Module):
         self.out_features = c * h * w
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return self.features(x)[0]
+
+    def features(self, x: torch.Tensor, keep: int | None = None) -> tuple[torch.Tensor, torch.Tensor | None]:
+        """The flattened features, and the activation map after layer `keep` (0-based) if asked."""
         x = x.contiguous(memory_format=self.memory_format)
-        for conv, (left, right, top, bottom) in zip(self.convs, self.pads):
+        kept = None
+        for i, (conv, (left, right, top, bottom)) in enumerate(zip(self.convs, self.pads)):
             if left == right and top == bottom:  # no padded copy of the input
                 x = F.conv2d(x, conv.weight, conv.bias, conv.stride, (top, left))
             else:
                 x = conv(F.pad(x, (left, right, top, bottom)))
             x = F.relu(x)
-        return x.flatten(1)
+            if i == keep:
+                kept = x
+        return x.flatten(1), kept
+
+
+class State(NamedTuple):
+    """What the images give the rollout: the LSTM's initial state, and the aerial map it reads
+    along each path (path_readout; None without it)."""
+
+    h0: torch.Tensor
+    c0: torch.Tensor
+    read_map: torch.Tensor | None = None
+
+
+READOUT_LAYER = 1  # the convolution whose activation map path_readout reads (0-based)
 
 
 class TerrainModel(nn.Module):
@@ -229,7 +256,17 @@ class TerrainModel(nn.Module):
         self.dropout = nn.Dropout(config.dropout)
         self.state_fc = nn.Linear(features, config.state_fc_size)
         self.state_out = nn.Linear(config.state_fc_size, 2 * n)  # -> (h0, c0)
-        self.lstm = nn.LSTM(input_size=1, hidden_size=n, batch_first=True)
+        self.lstm = nn.LSTM(input_size=1 + config.path_readout, hidden_size=n, batch_first=True)
+        if config.path_readout:
+            # read from the second layer's map (9 x 16 cells of 0.75 m x 1 m on the SPEC's patch):
+            # the last one's 5 x 8 cells are as wide as the tightest turn (1 m radius)
+            self.readout = nn.Conv2d(CONV_LAYERS[READOUT_LAYER][0], config.path_readout, 1)
+            # the path dead-reckoned from the steering: per step ds metres on, the heading turning
+            # by turn * tan(action * steer_max); started at the emulated vehicle's 2 m/s at 6 Hz
+            # and 0.6 m wheelbase, and learnt (the servo's lag, the speed the data drove)
+            ds = config.step_m or 2.0 * config.control_period_s
+            self.path_ds_m = nn.Parameter(torch.tensor(ds))
+            self.path_turn = nn.Parameter(torch.tensor(ds / 0.6))
         # torch draws every LSTM weight from U(+-1/sqrt(N)), a scale meant for N inputs; the
         # steering is one input, so its weights start at its own fan-in scale, U(+-1). At the
         # smaller scale the action path is learnt so slowly at lr 1e-4 that a model trained for
@@ -237,51 +274,83 @@ class TerrainModel(nn.Module):
         nn.init.uniform_(self.lstm.weight_ih_l0, -1.0, 1.0)
         self.head = nn.Linear(n, config.num_classes)
 
-    def encode(self, ground: torch.Tensor | None, aerial: torch.Tensor | None) -> tuple[torch.Tensor, torch.Tensor]:
-        """Images -> the LSTM's initial state (h0, c0), each [B, N]."""
-        parts = []
+    def encode(self, ground: torch.Tensor | None, aerial: torch.Tensor | None) -> State:
+        """Images -> the LSTM's initial state (h0, c0), each [B, N], and with path_readout the
+        aerial map the rollout reads its path from [B, R, h, w]."""
+        parts, read_map = [], None
         for name, branch, x in (("ground", self.ground, ground), ("aerial", self.aerial, aerial)):
             if branch is None:
                 continue
             if x is None:
                 raise ValueError(f"variant {self.config.variant!r} needs the {name} images")
-            parts.append(branch(x))
+            keep = READOUT_LAYER if name == "aerial" and self.config.path_readout else None
+            flat, kept = branch.features(x, keep)
+            parts.append(flat)
+            if kept is not None:
+                read_map = self.readout(kept)
         if self.training and self.config.view_dropout > 0.0:
-            parts = self._drop_views(parts)
+            parts, kept_views = self._drop_views(parts)
+            if read_map is not None:  # a dropped aerial view is read from nowhere either
+                read_map = read_map * kept_views[-1].to(read_map.dtype).view(-1, 1, 1, 1)
         z = self.dropout(torch.cat(parts, dim=1) if len(parts) > 1 else parts[0])
         z = self.dropout(F.relu(self.state_fc(z)))
         h0, c0 = self.state_out(z).chunk(2, dim=1)
         if self.config.bounded_state:
             h0, c0 = torch.tanh(h0), torch.tanh(c0)
-        return h0, c0
+        return State(h0, c0, read_map)
 
-    def _drop_views(self, parts: list[torch.Tensor]) -> list[torch.Tensor]:
-        """Zero one view's features, chosen at random, on a view_dropout share of the batch."""
+    def _drop_views(self, parts: list[torch.Tensor]) -> tuple[list[torch.Tensor], list[torch.Tensor]]:
+        """Zero one view's features, chosen at random, on a view_dropout share of the batch; and
+        per view the samples that keep it."""
         b = parts[0].shape[0]
         dropped = torch.rand(b, device=parts[0].device) < self.config.view_dropout
         which = torch.randint(0, len(parts), (b,), device=parts[0].device)
-        return [p * (~(dropped & (which == i))).to(p.dtype).unsqueeze(1) for i, p in enumerate(parts)]
+        kept = [~(dropped & (which == i)) for i in range(len(parts))]
+        return [p * k.to(p.dtype).unsqueeze(1) for p, k in zip(parts, kept)], kept
 
-    def rollout(self, h0: torch.Tensor, c0: torch.Tensor, actions: torch.Tensor) -> torch.Tensor:
-        """(h0, c0) [B, N] (or [1, N], shared by every sequence) and actions [B, H] -> logits [B, H, C]."""
+    def path_grid(self, actions: torch.Tensor) -> torch.Tensor:
+        """actions [B, H] -> where each step ends on the aerial patch, in grid_sample's [-1, 1]
+        coordinates [B, H, 2] (x across the patch, left to right; y along it, forward at the top)."""
+        spec = self.config.patch_spec
+        heading = torch.cumsum(torch.tan(actions * self.config.steer_max_rad) * self.path_turn, dim=1)  # + right
+        forward = torch.cumsum(torch.cos(heading), dim=1) * self.path_ds_m
+        right = torch.cumsum(torch.sin(heading), dim=1) * self.path_ds_m
+        return torch.stack((right / (spec.width_m / 2), (spec.ahead_m - forward) / (spec.length_m / 2)), dim=-1)
+
+    def path_features(self, read_map: torch.Tensor, actions: torch.Tensor) -> torch.Tensor:
+        """The readout map [1 or B, R, h, w] sampled along each sequence's path -> [B, H, R];
+        zero beyond the patch."""
+        b, hz = actions.shape
+        grid = self.path_grid(actions)
+        if read_map.shape[0] == 1:  # one image, every sequence: all paths in one sampling
+            grid = grid.reshape(1, b * hz, 1, 2)
+        else:
+            grid = grid.unsqueeze(2)
+        out = F.grid_sample(read_map, grid, mode="bilinear", padding_mode="zeros", align_corners=False)  # [1|B, R, B*H|H, 1]
+        return out.squeeze(-1).reshape(read_map.shape[1], b, hz).permute(1, 2, 0) if read_map.shape[0] == 1 \
+            else out.squeeze(-1).permute(0, 2, 1)
+
+    def rollout(self, state: State, actions: torch.Tensor) -> torch.Tensor:
+        """The state (h0, c0 [B, N], or [1, N] shared by every sequence) and actions [B, H] -> logits [B, H, C]."""
         if actions.dim() != 2 or actions.shape[1] != self.config.horizon:
             raise ValueError(f"actions must be [B, {self.config.horizon}], got {tuple(actions.shape)}")
         b = actions.shape[0]
-        h0 = h0.expand(b, -1).unsqueeze(0).contiguous()
-        c0 = c0.expand(b, -1).unsqueeze(0).contiguous()
-        y, _ = self.lstm(actions.unsqueeze(-1), (h0, c0))
+        h0 = state.h0.expand(b, -1).unsqueeze(0).contiguous()
+        c0 = state.c0.expand(b, -1).unsqueeze(0).contiguous()
+        x = actions.unsqueeze(-1)
+        if state.read_map is not None:
+            x = torch.cat((x, self.path_features(state.read_map, actions)), dim=-1)
+        y, _ = self.lstm(x, (h0, c0))
         return self.head(y)
 
     def forward(self, ground: torch.Tensor | None, aerial: torch.Tensor | None, actions: torch.Tensor) -> torch.Tensor:
-        h0, c0 = self.encode(ground, aerial)
-        return self.rollout(h0, c0, actions)
+        return self.rollout(self.encode(ground, aerial), actions)
 
     @torch.no_grad()
     def plan_probs(self, ground: torch.Tensor | None, aerial: torch.Tensor | None, actions: torch.Tensor) -> torch.Tensor:
         """The contract's computation in torch: images [1, 3M, H, W] encoded once, K sequences
         [K, H] -> probs [K, H, C]. The reference the ONNX export is checked against."""
-        h0, c0 = self.encode(ground, aerial)
-        return torch.softmax(self.rollout(h0, c0, actions), dim=-1)
+        return torch.softmax(self.rollout(self.encode(ground, aerial), actions), dim=-1)
 
 
 def l2_penalty(model: nn.Module) -> torch.Tensor:
@@ -328,10 +397,14 @@ def count_flops(config: ModelConfig, k: int, encoder_batch: int = 1) -> FlopCoun
     conv *= branches * encoder_batch
     features = branches * cin * h * w
     state_fc = 2 * encoder_batch * (features * config.state_fc_size + config.state_fc_size * 2 * n)
-    lstm_input = 2 * k * hz * 4 * n  # input size 1
+    lstm_input = 2 * k * hz * 4 * n * (1 + config.path_readout)  # the steering, and the path's readout channels
     lstm_recurrent = 2 * k * hz * n * 4 * n
     head = 2 * k * hz * n * c
     # per unit and step: 2 bias adds x 4 gates, 3 sigmoid + 2 tanh, 3 for the cell, 1 for h
     elementwise = k * hz * n * (8 + 5 + 3 + 1) + k * hz * c * 3  # softmax: exp, sum, divide
+    if config.path_readout:  # dead reckoning (tan, cos, sin, 3 sums, 5 scalings) and bilinear sampling (4 corners)
+        elementwise += k * hz * (11 + 8 * config.path_readout)
+        rh, rw = -(-config.image_hw[0] // 8), -(-config.image_hw[1] // 8)  # the readout layer's map: strides 4 x 2
+        conv += 2 * encoder_batch * rh * rw * CONV_LAYERS[READOUT_LAYER][0] * config.path_readout
     return FlopCount(conv, state_fc, lstm_input, lstm_recurrent, head, elementwise,
                      details={"k": k, "encoder_batch": encoder_batch, "hidden_size": n, "horizon": hz})

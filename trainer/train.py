@@ -59,6 +59,7 @@ class TrainConfig:
     state_fc_size: int = 256  # the layer between the image features and the LSTM's initial state
     dropout: float = 0.0
     view_dropout: float = 0.0  # fusion: share of samples with one view's features zeroed
+    path_readout: int = 0  # fusion, air: aerial channels read along each step's path (ModelConfig.path_readout)
     # share of training samples mirrored left-right (trainer.train.mirror): what the exploration met
     # on its right it is also shown on its left. 0: the paper's training, no augmentation.
     mirror: float = 0.0
@@ -91,7 +92,7 @@ class TrainConfig:
 
     def __post_init__(self) -> None:
         counts = {"batch_size": 1, "max_steps": 1, "eval_every": 1, "checkpoint_every": 1, "keep_checkpoints": 1,
-                  "hidden_size": 1, "state_fc_size": 1, "val_max_windows": 0, "num_workers": 0, "torch_threads": 0}
+                  "hidden_size": 1, "state_fc_size": 1, "path_readout": 0, "val_max_windows": 0, "num_workers": 0, "torch_threads": 0}
         for name, least in counts.items():
             if getattr(self, name) < least:
                 raise ValueError(f"--{name.replace('_', '-')} must be {least} or more, not {getattr(self, name)}")
@@ -200,7 +201,7 @@ def _set_rng_state(s: dict, device: torch.device = torch.device("cpu")) -> None:
 # keep_checkpoints, progress, tensorboard, torch_threads, device, num_workers, data, run_dir
 # and how the run resumes) may change on resume. val_max_windows decides which checkpoint best.pt holds: the losses it
 # compares must be over the same windows.
-RESUME_FIXED = ("variant", "hidden_size", "state_fc_size", "dropout", "view_dropout", "lr", "batch_size", "l2", "seed",
+RESUME_FIXED = ("variant", "hidden_size", "state_fc_size", "dropout", "view_dropout", "path_readout", "lr", "batch_size", "l2", "seed",
                 "mirror", "class_weights", "val_max_windows", "ema_decay")
 
 
@@ -482,10 +483,10 @@ def evaluate(model: TerrainModel, val_ds, mc: ModelConfig, config: TrainConfig, 
         dev = next(model.parameters()).device
         for batch in loader:
             g, a = _images(batch, mc, dev)
-            h0, c0 = model.encode(g, a)  # the images once, the two action sets from the same state
+            state = model.encode(g, a)  # the images once, the two action sets from the same state
             actions = batch["actions"].to(dev)
-            logits = model.rollout(h0, c0, actions)
-            flipped = model.rollout(h0, c0, -actions)
+            logits = model.rollout(state, actions)
+            flipped = model.rollout(state, -actions)
             sums[k_tv] += (0.5 * (logits.softmax(-1) - flipped.softmax(-1)).abs().sum(-1)).sum(0).double().cpu()
             y = batch["labels"].to(dev)
             ce = F.cross_entropy(logits.reshape(-1, mc.num_classes), y.reshape(-1), reduction="none").view(y.shape)
@@ -605,7 +606,8 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     history = info.history or int(np.asarray(first.get("ground", first.get("aerial"))).shape[0])
     mc = ModelConfig(variant=config.variant, class_names=info.class_names, horizon=horizon, history=history,
                      image_hw=info.image_hw, hidden_size=config.hidden_size, state_fc_size=config.state_fc_size,
-                     dropout=config.dropout, view_dropout=config.view_dropout, aerial_patch_m=_patch_m(info.aerial_patch, config.variant),
+                     dropout=config.dropout, view_dropout=config.view_dropout, path_readout=config.path_readout,
+                     aerial_patch_m=_patch_m(info.aerial_patch, config.variant),
                      **_steps(info.sampling))
     weights = parse_class_weights(config.class_weights, mc.class_names)
     if weights is not None:
