@@ -4,6 +4,7 @@ minimal sizes. The full-size runs are the ones the closing numbers come from."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import shutil
 import subprocess
@@ -395,3 +396,26 @@ def test_reproduce_reports_an_os_error_and_stops(tmp_path, monkeypatch, capsys):
     monkeypatch.setattr(rp, "reproduce", full)
     assert rp.main(["--out", str(tmp_path / "run"), "--profile", "smoke"]) == 2
     assert "offroad reproduce: [Errno 28] No space left on device" in capsys.readouterr().err
+
+
+def test_path_readout_goes_to_the_models_that_see_the_aerial_view_and_binds_the_run(tmp_path):
+    """--path-readout R: fusion and air train with it, ground-only (no aerial view) without; a
+    run made with it is continued only with it, checked before any work."""
+    from dataclasses import replace
+
+    from trainer.reproduce import PROFILES, train_args
+
+    prof = replace(PROFILES["smoke"], path_readout=8)
+    for v in ("fusion", "ground", "air"):
+        args = train_args(tmp_path, v, prof, seed=1)
+        assert (args[args.index("--path-readout") + 1] == "8") if v != "ground" else "--path-readout" not in args, (v, args)
+    assert "--path-readout" not in train_args(tmp_path, "fusion", PROFILES["smoke"], seed=1)
+    with pytest.raises(ValueError, match="a count of channels"):
+        reproduce(tmp_path / "new", "smoke", path_readout=-1)
+    run_dir = tmp_path / "run"
+    run_dir.mkdir()
+    (run_dir / "profile.json").write_text(json.dumps({"name": "smoke", "seed": 1, **{
+        k: v for k, v in dataclasses.asdict(prof).items()}}))
+    with pytest.raises(ValueError, match="fusion and air models have --path-readout 8: pass it"):
+        reproduce(run_dir, "smoke")
+    assert sorted(p.name for p in run_dir.iterdir()) == ["profile.json"]

@@ -60,6 +60,7 @@ class Profile:
     # between both views' concatenated features and the LSTM's initial state; the single-view
     # models keep the default 256, the width a view's features had before both were joined.
     fusion_state_fc: int = 256
+    path_readout: int = 0  # fusion's and air's (trainer.model.ModelConfig.path_readout): 0, the paper's model
     label_source: str = "imu"  # trainer.label.LabelConfig.source: the IMU's self-supervised labels, or the emulator's truth
     class_weights: str | None = None  # trainer.train.TrainConfig.class_weights, for all three models ("1,1,1,4")
     mirror: float = 0.0  # trainer.train.TrainConfig.mirror, for all three models: a share of samples mirrored left-right
@@ -293,6 +294,7 @@ def train_args(out: Path, v: str, prof: Profile, seed: int, device: str = "cpu",
              "--torch-threads", str(threads)]
             + (["--view-dropout", str(prof.view_dropout)] if v == "fusion" and prof.view_dropout else [])
             + (["--state-fc-size", str(prof.fusion_state_fc)] if v == "fusion" else [])
+            + (["--path-readout", str(prof.path_readout)] if v != "ground" and prof.path_readout else [])
             + (["--class-weights", prof.class_weights] if prof.class_weights else [])
             + (["--mirror", str(prof.mirror)] if prof.mirror else [])
             + (["--ema-decay", str(prof.ema_decay)] if prof.ema_decay else []))
@@ -352,7 +354,8 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
               collect_proximity_stop: bool | None = None, mirror: float | None = None, view_dropout: float | None = None,
               data_from: Path | None = None, train_jobs: int | None = None, device: str = "cpu",
               torch_threads: int | None = None, redo_eval: bool = False, sampler: str | None = None,
-              aerial_patch: str | None = None, fusion_state_fc: int | None = None, ema_decay: float | None = None) -> Path:
+              aerial_patch: str | None = None, fusion_state_fc: int | None = None, ema_decay: float | None = None,
+              path_readout: int | None = None) -> Path:
     from trainer.collect import CollectConfig, collect, ensure_map
     from trainer.dataset import open_dataset
     from trainer.model import check_view_dropout
@@ -375,6 +378,10 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     if ema_decay is not None:
         TrainConfig(ema_decay=ema_decay)  # refused here, not after the collection
         prof = replace(prof, ema_decay=ema_decay)
+    if path_readout is not None:
+        if path_readout < 0:
+            raise ValueError(f"--path-readout {path_readout}: a count of channels, 0 or more")
+        prof = replace(prof, path_readout=path_readout)
     if fusion_state_fc is not None:
         if fusion_state_fc < 1:
             raise ValueError(f"--fusion-state-fc {fusion_state_fc}: the width of a layer, at least 1")
@@ -405,7 +412,8 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
             raise ValueError(f"{out} holds a run trained with class weights {before['class_weights'] or 'none'}: use another --out "
                              f"for --class-weights {prof.class_weights or 'none'}")
         for field, what in (("mirror", "a run trained with"), ("view_dropout", "a run whose fusion model trains with"),
-                            ("fusion_state_fc", "a run whose fusion model has"), ("ema_decay", "a run trained with")):
+                            ("fusion_state_fc", "a run whose fusion model has"), ("ema_decay", "a run trained with"),
+                            ("path_readout", "a run whose fusion and air models have")):
             was, now = before[field], getattr(prof, field)
             if was != now:
                 flag = "--" + field.replace("_", "-")
@@ -700,6 +708,8 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
               + (f" drawn by the '{prof.sampler}' sampler (the paper's: uniform per step)" if prof.sampler != "uniform" else "")
               + (f"; fusion trained with view dropout {prof.view_dropout:g}" if prof.view_dropout else "")
               + (f"; fusion's state layer {prof.fusion_state_fc} wide (ground's and air's 256)" if prof.fusion_state_fc != 256 else "")
+              + (f"; fusion and air reading {prof.path_readout} channels of the aerial view along each sequence's path"
+                 if prof.path_readout else "")
               + (f"; all three trained with a share {prof.mirror:g} of their samples mirrored left-right" if prof.mirror else "")
               + (f"; all three validated and exported as the moving average of their weights (decay {prof.ema_decay:g} per step)"
                  if prof.ema_decay else "")
@@ -834,6 +844,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--fusion-state-fc", type=int, default=None, metavar="N",
                     help="the width of the fusion model's state layer, between both views' features and the LSTM's initial "
                          "state (offroad train --state-fc-size) [the profile's]")
+    ap.add_argument("--path-readout", type=int, default=None, metavar="R",
+                    help="channels of the aerial view the fusion and air models read along each steering sequence's path "
+                         "(offroad train --path-readout) [the profile's: 0, the paper's model]")
     ap.add_argument("--ema-decay", type=float, default=None, metavar="D",
                     help="validate and export each model as the moving average of its weights, this decay per step "
                          "(offroad train --ema-decay) [the profile's: 0, the weights as trained]")
@@ -872,7 +885,8 @@ def main(argv: list[str] | None = None) -> int:
         stop = None if args.proximity_stop is None else args.proximity_stop == "on"
         report = reproduce(out, args.profile, args.seed, args.labels, args.class_weights, stop, args.mirror, args.view_dropout,
                            args.data_from and Path(args.data_from), args.train_jobs, args.device, args.torch_threads,
-                           args.redo_eval, args.sampler, args.aerial_patch, args.fusion_state_fc, args.ema_decay)
+                           args.redo_eval, args.sampler, args.aerial_patch, args.fusion_state_fc, args.ema_decay,
+                           args.path_readout)
     except (ValueError, RuntimeError, OSError) as e:  # OSError: a full disk, say; rerun to continue once mended
         print(f"offroad reproduce: {e}", file=sys.stderr)
         return 2
