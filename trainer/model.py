@@ -404,7 +404,9 @@ def count_flops(config: ModelConfig, k: int, encoder_batch: int = 1) -> FlopCoun
     elementwise = k * hz * n * (8 + 5 + 3 + 1) + k * hz * c * 3  # softmax: exp, sum, divide
     if config.path_readout:  # dead reckoning (tan, cos, sin, 3 sums, 5 scalings) and bilinear sampling (4 corners)
         elementwise += k * hz * (11 + 8 * config.path_readout)
-        rh, rw = -(-config.image_hw[0] // 8), -(-config.image_hw[1] // 8)  # the readout layer's map: strides 4 x 2
+        rh, rw = config.image_hw
+        for _, _, stride in CONV_LAYERS[:READOUT_LAYER + 1]:  # the readout layer's map
+            rh, rw = -(-rh // stride), -(-rw // stride)
         conv += 2 * encoder_batch * rh * rw * CONV_LAYERS[READOUT_LAYER][0] * config.path_readout
     return FlopCount(conv, state_fc, lstm_input, lstm_recurrent, head, elementwise,
                      details={"k": k, "encoder_batch": encoder_batch, "hidden_size": n, "horizon": hz})
