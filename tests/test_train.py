@@ -430,17 +430,6 @@ def ddp_tolerance(steps: int, lr: float = 1e-3) -> float:
     return 0.02 * lr * steps
 
 
-def test_a_resume_under_another_process_count_is_refused(tmp_path):
-    """The global batch and each process's share of the data follow from the process count: a
-    run checkpointed by one process does not go on under torchrun with two."""
-    _run_worker([sys.executable], tmp_path / "run", 4, _worker_args(4, ["--checkpoint-every", "4"]))
-    r = subprocess.run([str(TORCHRUN), "--standalone", "--nproc_per_node", "2", str(WORKER), "--run-dir", str(tmp_path / "run"),
-                        "--batch-size", "4", *_worker_args(8)], cwd=REPO, capture_output=True, text=True, timeout=600,
-                       env={**os.environ, "OMP_NUM_THREADS": "1"})
-    assert r.returncode != 0 and "1 process(es) (this run's 2)" in r.stderr, r.stderr[-3000:]
-    assert [p.name for p in checkpoint_paths(tmp_path / "run")] == ["step_00000004.pt"]
-
-
 def test_ddp_two_processes_match_one_at_double_batch(tmp_path):
     r0, r1, single, init = _ddp_pair(tmp_path, steps=4, extra=["--checkpoint-every", "1", "--ema-decay", "0.5"])
     assert same_weights(r0, r1)  # identical on both ranks, bit for bit
@@ -453,6 +442,15 @@ def test_ddp_two_processes_match_one_at_double_batch(tmp_path):
     assert ema[0]["ema_n_averaged"] == ema[1]["ema_n_averaged"] == 4
     assert max_diff(ema[0]["ema_model"], ema[1]["ema_model"]) <= ddp_tolerance(4)
     assert max_diff(ema[1]["ema_model"], single) > 10 * ddp_tolerance(4)
+    # The global batch and each process's share of the data follow from the process count: the
+    # two processes' run does not go on in one (train() itself, as a resume would call it)
+    tr, va, info = open_synthetic(96, seed=0)
+    config = TrainConfig(run_dir=str(tmp_path / "ddp"), max_steps=8, batch_size=4, checkpoint_every=1, hidden_size=32, lr=1e-3,
+                         torch_threads=1, progress=False, val_max_windows=16, ema_decay=0.5)
+    with pytest.raises(ValueError, match=r"2 process\(es\) \(this run's 1\)") as refused:
+        train(config, tr, va, info)
+    assert "--" not in str(refused.value).split("trained with other settings than this run's:")[1].split(". They")[0]
+    assert [p.name for p in checkpoint_paths(tmp_path / "ddp")][-1] == "step_00000004.pt"
 
 
 def relative_distance(a: dict, b: dict, since: dict) -> float:
