@@ -74,8 +74,8 @@ class ModelConfig:
     view_dropout: float = 0.0
     # fusion and air: channels of the aerial view read where each step of the steering sequence
     # leads (dead-reckoned on the patch) and given to the LSTM beside that step's steering. 0: the
-    # paper's model, where the LSTM must find the way from its initial state alone, and a model
-    # trained so learns the aerial view where the vehicle stands rather than where it turns to.
+    # paper's model, where the LSTM must find the way from its initial state alone. On the paper
+    # profile's data it learnt faster but ended no more accurate (docs/training.md), so it is off.
     path_readout: int = 0
     # (h0, c0) through tanh, in the range an LSTM's own state keeps. Unbounded, the image
     # features grow the initial state to |h0| ~ 5, |c0| ~ 8 within a few thousand steps: the
