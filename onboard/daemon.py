@@ -261,7 +261,7 @@ class Daemon:
         """No new command for a step: repeat the last once; for two: brake. In shadow mode
         nothing is sent, but the events say what would have braked (a stalled camera, a late plan)."""
         p = self.pilot
-        if (p.state == Engage.RECORD_ONLY and p.planner is None) or self._last_cmd_host is None:
+        if (p.state == Engage.RECORD_ONLY and not p.shadow) or self._last_cmd_host is None:
             return
         idle = now - self._last_cmd_host
         if idle > 2 * period:

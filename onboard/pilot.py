@@ -128,7 +128,7 @@ class Pilot:
             if kind in self._active_events:
                 return
             self._active_events.add(kind)
-        if self.state == Engage.RECORD_ONLY and self.planner is not None:
+        if self.shadow:
             text = "shadow: " + text  # what it would have done: nothing here is sent to the board
         e = ev.StatusEvent(self.est.now_us, kind, severity, text, data)
         self.events.append(e)
@@ -428,6 +428,11 @@ class Pilot:
             self.brakes += 1
         self.last_command = (r.steer, r.throttle)
         self.outbox.append(manual_control(r.steer, r.throttle))
+
+    @property
+    def shadow(self) -> bool:
+        """Shadow mode (engage=False with a model): every step planned and recorded, nothing sent."""
+        return self.state == Engage.RECORD_ONLY and self.planner is not None
 
     def brake_command(self) -> None:
         """Send a brake command now (the daemon's deadline and staleness watchdogs)."""

@@ -414,8 +414,7 @@ def test_path_readout_goes_to_the_models_that_see_the_aerial_view_and_binds_the_
         reproduce(tmp_path / "new", "smoke", path_readout=-1)
     run_dir = tmp_path / "run"
     run_dir.mkdir()
-    (run_dir / "profile.json").write_text(json.dumps({"name": "smoke", "seed": 1, **{
-        k: v for k, v in dataclasses.asdict(prof).items()}}))
+    (run_dir / "profile.json").write_text(json.dumps({"name": "smoke", "seed": 1, **dataclasses.asdict(prof)}))
     with pytest.raises(ValueError, match="fusion and air models have --path-readout 8: pass it"):
         reproduce(run_dir, "smoke")
     assert sorted(p.name for p in run_dir.iterdir()) == ["profile.json"]

@@ -322,13 +322,10 @@ class TerrainModel(nn.Module):
         zero beyond the patch."""
         b, hz = actions.shape
         grid = self.path_grid(actions)
-        if read_map.shape[0] == 1:  # one image, every sequence: all paths in one sampling
-            grid = grid.reshape(1, b * hz, 1, 2)
-        else:
-            grid = grid.unsqueeze(2)
-        out = F.grid_sample(read_map, grid, mode="bilinear", padding_mode="zeros", align_corners=False)  # [1|B, R, B*H|H, 1]
-        return out.squeeze(-1).reshape(read_map.shape[1], b, hz).permute(1, 2, 0) if read_map.shape[0] == 1 \
-            else out.squeeze(-1).permute(0, 2, 1)
+        shared = read_map.shape[0] == 1  # one image, every sequence: all paths in one sampling
+        grid = grid.reshape(1, b * hz, 1, 2) if shared else grid.unsqueeze(2)
+        out = F.grid_sample(read_map, grid, mode="bilinear", padding_mode="zeros", align_corners=False).squeeze(-1)
+        return out.reshape(-1, b, hz).permute(1, 2, 0) if shared else out.permute(0, 2, 1)  # [1, R, B*H] | [B, R, H] -> [B, H, R]
 
     def rollout(self, state: State, actions: torch.Tensor) -> torch.Tensor:
         """The state (h0, c0 [B, N], or [1, N] shared by every sequence) and actions [B, H] -> logits [B, H, C]."""

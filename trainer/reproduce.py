@@ -359,7 +359,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     from trainer.collect import CollectConfig, collect, ensure_map
     from trainer.dataset import open_dataset
     from trainer.model import check_view_dropout
-    from trainer.train import TrainConfig, check_mirror, parse_class_weights, pick_device
+    from trainer.train import check_ema_decay, check_mirror, parse_class_weights, pick_device
 
     prof = PROFILES[profile_name]
     if label_source is not None:
@@ -376,7 +376,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
         check_view_dropout(view_dropout)  # refused here, not after the collection
         prof = replace(prof, view_dropout=view_dropout)
     if ema_decay is not None:
-        TrainConfig(ema_decay=ema_decay)  # refused here, not after the collection
+        check_ema_decay(ema_decay)  # refused here, not after the collection
         prof = replace(prof, ema_decay=ema_decay)
     if path_readout is not None:
         if path_readout < 0:

@@ -102,8 +102,7 @@ class TrainConfig:
             raise ValueError(f"--dropout must be in [0, 1), not {self.dropout}")
         check_view_dropout(self.view_dropout)
         check_mirror(self.mirror)
-        if not 0 <= self.ema_decay < 1:
-            raise ValueError(f"--ema-decay must be in [0, 1) (0: no average), not {self.ema_decay}")
+        check_ema_decay(self.ema_decay)
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
@@ -402,6 +401,11 @@ def _images(batch: dict, mc: ModelConfig, device: torch.device = torch.device("c
         return frames_to_input(frames.to(device, non_blocking=True), ConvBranch.memory_format)
 
     return (one(batch["ground"]) if mc.uses_ground else None), (one(batch["aerial"]) if mc.uses_aerial else None)
+
+
+def check_ema_decay(decay: float) -> None:
+    if not 0 <= decay < 1:
+        raise ValueError(f"--ema-decay must be in [0, 1) (0: no average), not {decay}")
 
 
 def check_mirror(share: float) -> None:
