@@ -31,6 +31,12 @@ from protocol.tlog import TlogWriter
 ONBOARD_CONTROLLER = 18  # MAV_TYPE_ONBOARD_CONTROLLER
 # Lockstep runs stamp their tlog from this origin (2026-01-01T00:00:00Z) plus simulated time.
 LOCKSTEP_EPOCH_UNIX_US = 1767225600 * 1_000_000
+# Datagrams parsed at a time in realtime. Parsing costs ~20 us a datagram (pymavlink, one
+# core), so a flood read 256 at a time held each 4.2 ms tick past its deadline until simulated
+# time slipped and every stream (the heartbeat too) came late. Read a slice, then see the
+# clock: a tick is never held more than a slice (~0.3 ms); what the loop cannot take
+# overflows the socket's buffer and is counted there, as on a saturated radio.
+REALTIME_READ_SLICE = 16
 
 
 @dataclass
@@ -168,11 +174,11 @@ class SimRunner:
         self.sim.lidar_enabled = self.sim.config.lidar and listening
         self.sim.camera_enabled = self.sim.camera is not None and listening
 
-    def _read_links(self) -> None:
+    def _read_links(self, limit: int | None = None) -> None:
         board = self.sim.board
         ts = self.utc_us()
         for idx, ep in enumerate(self.endpoints):
-            for r in ep.receive():
+            for r in ep.receive(limit):
                 if self.tlog is not None:
                     self.tlog.write(ts, r.frame)
                 t = r.msg.get_type()
@@ -274,7 +280,7 @@ class SimRunner:
                 if at_step:
                     self._lockstep_barrier()
             else:
-                self._read_links()
+                self._read_links(REALTIME_READ_SLICE)
             if k % TICK_HZ == 0:
                 self._update_link_health()
             sim.tick()
@@ -289,11 +295,12 @@ class SimRunner:
                 # Pace against the wall clock; sleep in select() so input wakes us early.
                 due = self._wall0 + (sim.tick_count - t0_tick) / (TICK_HZ * cfg.speedup)
                 left = due - time.monotonic()
-                while left > 0:  # input wakes the wait early: handle it, then wait on
+                while left > 0:  # input wakes the wait early: handle a slice of it, then wait on
                     wait_readable(links, left)
                     left = due - time.monotonic()
                     if left > 0:
-                        self._read_links()
+                        self._read_links(REALTIME_READ_SLICE)
+                        left = due - time.monotonic()
                 if left < -0.1:
                     # The CPU fell behind: let simulated time slip rather than race to catch up,
                     # which would burst every stream at many times its rate.

@@ -134,10 +134,11 @@ class MavEndpoint:
             p = self._parsers[source] = FrameParser(self.frame_stats)
         return p
 
-    def receive(self) -> list[Received]:
+    def receive(self, limit: int | None = None) -> list[Received]:
+        """The messages of what the link has now: of at most `limit` datagrams on a datagram link."""
         out: list[Received] = []
         datagram = self.link.datagram
-        for source, data in self.link.recv():
+        for source, data in self.link.recv(limit):
             parser = self._parser(source)
             frames = parser.feed(data, datagram=datagram)
             for frame in frames:

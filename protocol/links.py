@@ -49,8 +49,9 @@ class Link:
     def send(self, data: bytes) -> None:
         raise NotImplementedError
 
-    def recv(self) -> list[tuple[Hashable, bytes]]:
-        """Everything readable now, as (source, bytes); never blocks."""
+    def recv(self, limit: int | None = None) -> list[tuple[Hashable, bytes]]:
+        """What is readable now, as (source, bytes); never blocks. A datagram link reads at most
+        `limit` datagrams (MAX_DATAGRAMS_PER_RECV if None); a byte stream, one read."""
         raise NotImplementedError
 
     def filenos(self) -> list[int]:
@@ -131,9 +132,9 @@ class UdpInLink(_UdpLink):
             except OSError:
                 self.counters.tx_errors += 1
 
-    def recv(self) -> list[tuple[Hashable, bytes]]:
+    def recv(self, limit: int | None = None) -> list[tuple[Hashable, bytes]]:
         out = []
-        for _ in range(MAX_DATAGRAMS_PER_RECV):
+        for _ in range(MAX_DATAGRAMS_PER_RECV if limit is None else limit):
             try:
                 if self._ovfl:
                     data, anc, _flags, addr = self.sock.recvmsg(_RECV_SIZE, 64)
@@ -173,9 +174,9 @@ class UdpOutLink(_UdpLink):
         except OSError:
             self.counters.tx_errors += 1
 
-    def recv(self) -> list[tuple[Hashable, bytes]]:
+    def recv(self, limit: int | None = None) -> list[tuple[Hashable, bytes]]:
         out = []
-        for _ in range(MAX_DATAGRAMS_PER_RECV):
+        for _ in range(MAX_DATAGRAMS_PER_RECV if limit is None else limit):
             try:
                 data, addr = self.sock.recvfrom(_RECV_SIZE)
             except (BlockingIOError, InterruptedError):
@@ -282,7 +283,7 @@ class TcpClientLink(Link):
             self.counters.tx_errors += 1
             self._drop()
 
-    def recv(self) -> list[tuple[Hashable, bytes]]:
+    def recv(self, limit: int | None = None) -> list[tuple[Hashable, bytes]]:
         if not self.connected():
             return []
         chunks, got = [], 0
@@ -358,7 +359,7 @@ class TcpServerLink(Link):
                 s.close()
                 del self.clients[addr]
 
-    def recv(self) -> list[tuple[Hashable, bytes]]:
+    def recv(self, limit: int | None = None) -> list[tuple[Hashable, bytes]]:
         self._accept()
         out = []
         for addr, s in list(self.clients.items()):
@@ -414,7 +415,7 @@ class SerialLink(Link):
         except (self._serial.SerialTimeoutException, self._serial.SerialException, OSError):
             self.counters.tx_errors += 1
 
-    def recv(self) -> list[tuple[Hashable, bytes]]:
+    def recv(self, limit: int | None = None) -> list[tuple[Hashable, bytes]]:
         try:
             waiting = self.port.in_waiting
             data = self.port.read(waiting) if waiting else b""
@@ -458,10 +459,10 @@ class MemoryLink(Link):
             self.peer.inbox.append(data if type(data) is bytes else bytes(data))  # immutable: no copy needed
             self.counters.tx_bytes += len(data)
 
-    def recv(self) -> list[tuple[Hashable, bytes]]:
+    def recv(self, limit: int | None = None) -> list[tuple[Hashable, bytes]]:
         out = []
         inbox = self.inbox
-        while inbox:
+        while inbox and (limit is None or len(out) < limit):
             data = inbox.popleft()
             self.counters.rx_bytes += len(data)
             out.append((self.url, data))

@@ -94,6 +94,34 @@ def test_memory_pair_and_endpoint_counts_drops():
     assert rx.dropped()["truncated"] == 1
 
 
+def test_a_datagram_link_reads_at_most_its_limit_and_keeps_the_rest(udp_port):
+    """The emulator reads a flood a slice at a time in realtime: what is not read stays queued."""
+    a, b = MemoryLink.pair()
+    tx, rx = MavEndpoint(a, 1, 1), MavEndpoint(b, 2, 1)
+    for mode in range(5):
+        tx.send(mavlink.MAVLink_heartbeat_message(10, 0, 0, mode, 3, 3))
+    assert [r.msg.custom_mode for r in rx.receive(limit=2)] == [0, 1]
+    assert [r.msg.custom_mode for r in rx.receive()] == [2, 3, 4]
+    rx_link, tx_link = open_link(f"udpin:127.0.0.1:{udp_port}"), None
+    try:
+        tx_link = open_link(f"udpout:127.0.0.1:{udp_port}")
+        for i in range(5):
+            tx_link.send(bytes([i]))
+        end = time.monotonic() + 2
+        got = rx_link.recv(limit=3)
+        while len(got) < 3 and time.monotonic() < end:
+            got += rx_link.recv(limit=3 - len(got))
+        assert [d for _, d in got] == [b"\x00", b"\x01", b"\x02"]
+        rest = []
+        while len(rest) < 2 and time.monotonic() < end:
+            rest += rx_link.recv()
+        assert [d for _, d in rest] == [b"\x03", b"\x04"]
+    finally:
+        rx_link.close()
+        if tx_link is not None:
+            tx_link.close()
+
+
 def test_bad_connection_strings():
     for url in ("bogus", "udpin:127.0.0.1", "udpout:host:notaport", "/dev/does-not-exist-offroad"):
         with pytest.raises(LinkError):

@@ -449,18 +449,21 @@ def test_hostile_datagrams_do_not_crash_or_delay_heartbeats(sim, tmp_path):
     while not mon.of_type("HEARTBEAT") and time.monotonic() < end:  # a loaded machine starts it late
         mon.pump(0.2)
     mon.pump(2.0)
-    flood = subprocess.Popen([sys.executable, "-c", FLOOD, str(port), "100000", str(Path(__file__).parent)], stdout=subprocess.PIPE, text=True)
+    # Two senders at once: more than the emulator can parse (~20 us a datagram), so it must shed
+    # the excess rather than fall behind its clock (read 256 at a time, it slipped ~0.5 s here).
+    floods = [subprocess.Popen([sys.executable, "-c", FLOOD, str(port), "100000", str(Path(__file__).parent)], stdout=subprocess.PIPE,
+                               text=True) for _ in range(2)]
     t_flood = time.monotonic()
     flood_from = time.time()  # the kernel's stamps are wall-clock time
-    while flood.poll() is None:
+    while any(f.poll() is None for f in floods):
         mon.pump(0.2)
     flood_s = time.monotonic() - t_flood
     flood_to = time.time()
     mon.pump(3.0)
-    sent = int(flood.stdout.read())
+    sent = [int(f.stdout.read()) for f in floods]
     hbs = np.array([ts for ts, _ in mon.of_type("HEARTBEAT")])
     assert proc.p.poll() is None, "the emulator died"
-    assert sent == 100_000
+    assert sent == [100_000, 100_000]
     # the heartbeats from the one before the flood to the one after it (however long it lasts)
     around = hbs[(hbs >= hbs[hbs < flood_from].max()) & (hbs <= hbs[hbs > flood_to].min())]
     gaps = np.diff(around)
@@ -475,5 +478,7 @@ def test_hostile_datagrams_do_not_crash_or_delay_heartbeats(sim, tmp_path):
     for reason in ("bad_crc", "truncated", "unknown_id", "bad_length"):
         assert dropped.get(reason, 0) > 0, dropped
     assert rep["handler_errors"] == 0
-    print(f"flood of {sent} datagrams in {flood_s:.1f} s; dropped {dropped}; heartbeat gaps {gaps.min():.3f}..{gaps.max():.3f} s;"
+    # what it could not parse was shed in the socket's buffer and counted; its clock never slipped
+    assert dropped.get("kernel_dropped", 0) > 0 and rep["realtime_slips"] == 0, (dropped, rep["realtime_slips"])
+    print(f"flood of {sum(sent)} datagrams in {flood_s:.1f} s; dropped {dropped}; heartbeat gaps {gaps.min():.3f}..{gaps.max():.3f} s;"
           f" realtime slips {rep['realtime_slips']}")
