@@ -92,6 +92,20 @@ def train_map(tmp_path_factory):
 
 
 @pytest.fixture(scope="session")
+def exploration(tmp_path_factory, train_map) -> Path:
+    """1,000 exploration steps in the train world, recorded by `offroad collect` as its users run
+    it (a process of its own, two workers), made once: test_label_dataset works in it (labelling
+    it in place), the other tests copy its drives."""
+    import subprocess
+
+    out = tmp_path_factory.mktemp("exploration") / "col"
+    r = subprocess.run(offroad_cmd("collect", "--world", "train", "--seed", "2", "--samples", "1000", "--map", str(train_map),
+                                   "--workers", "2", "--out", str(out)), capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    return out
+
+
+@pytest.fixture(scope="session")
 def model_and_map(tmp_path_factory, train_map):
     """A randomly initialised fusion model that follows the contract, and the train world's map."""
     from onboard_fixtures import export_random_model

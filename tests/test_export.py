@@ -135,10 +135,9 @@ def test_onnxruntime_alone_runs_the_file(fusion, tmp_path):
 
 def test_cli_export_of_a_training_run(tmp_path, capsys):
     run = tmp_path / "run"
-    train = subprocess.run(offroad_cmd("train", "--data", "synthetic:48", "--run-dir", str(run), "--max-steps", "2",
-                                       "--batch-size", "4", "--hidden-size", "32", "--no-progress", "--eval-every", "2"),
-                           cwd=REPO, capture_output=True, text=True, timeout=300)
-    assert train.returncode == 0, train.stderr
+    code, _, stderr = offroad_in_process(capsys, "train", "--data", "synthetic:48", "--run-dir", str(run), "--max-steps", "2",
+                                         "--batch-size", "4", "--hidden-size", "32", "--no-progress", "--eval-every", "2")
+    assert code == 0, stderr
     out = tmp_path / "model.onnx"
     r = subprocess.run(offroad_cmd("export", str(run), "--out", str(out), "--parity-windows", "12"),
                        cwd=REPO, capture_output=True, text=True, timeout=300)

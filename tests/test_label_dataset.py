@@ -21,13 +21,8 @@ from trainer.label import LabelConfig, LabelError, extract
 
 
 @pytest.fixture(scope="module")
-def data(tmp_path_factory, train_map):
-    root = tmp_path_factory.mktemp("data")
-    out = subprocess.run(offroad_cmd("collect", "--world", "train", "--seed", "2", "--samples", "1000", "--map", str(train_map),
-                                     "--workers", "2", "--out", str(root / "col")),
-                         capture_output=True, text=True, timeout=600)
-    assert out.returncode == 0, out.stderr
-    return root / "col"
+def data(exploration):
+    return exploration
 
 
 def label(*drives, report=None, process=False):

@@ -92,17 +92,17 @@ def _cut_off_copy(src: Path, dst: Path) -> dict:
 
 
 @pytest.fixture(scope="module")
-def drives(tmp_path_factory, train_map):
+def drives(tmp_path_factory, train_map, exploration):
     import torch
 
-    from trainer import collect, label
+    from trainer import label
     from trainer.export import export_onnx
     from trainer.model import ModelConfig, TerrainModel
 
     root = tmp_path_factory.mktemp("log_tools")
     col = root / "collect"
-    assert collect.main(["--world", "train", "--seed", "1", "--samples", "600", "--map", str(train_map), "--workers", "2",
-                         "--out", str(col)]) == 0
+    for d in (exploration / "drives").iterdir():  # the suite's exploration drives, labelled here
+        shutil.copytree(d, col / "drives" / d.name)
     assert label.main([str(col / "drives")]) == 0
     explore = sorted(p for p in (col / "drives").iterdir() if (p / "meta.json").exists())
     torch.manual_seed(0)
@@ -113,7 +113,7 @@ def drives(tmp_path_factory, train_map):
     assert label.main([str(planned)]) == 0
     cut = root / "cut"
     expect_cut = _cut_off_copy(planned, cut)
-    return SimpleNamespace(root=root, explore=explore, planned=planned, truths=truths, map=train_map, cut=cut, expect_cut=expect_cut)
+    return SimpleNamespace(root=root, explore=explore, samples=json.loads((exploration / "collect.json").read_text())["samples"], planned=planned, truths=truths, map=train_map, cut=cut, expect_cut=expect_cut)
 
 
 def _summary(folder):
@@ -161,7 +161,7 @@ def test_summary_of_exploration_drives_matches_the_log(drives):
         # each of the four shares is rounded to 4 decimals: their sum is 1 within 4 x 0.00005
         assert sum(s["truth"]["step_class_shares"].values()) == pytest.approx(1.0, abs=2e-4)
         total_steps += r["steps"]
-    assert total_steps == 600
+    assert total_steps == drives.samples  # every step the collection counted
     # The exploration ran into the Lidar's proximity stop at least once in these drives.
     assert sum(_summary(d)["events"]["failsafe_counts"]["PROXIMITY STOP"] for d in drives.explore) >= 1
 
@@ -296,7 +296,7 @@ def test_plots_of_a_planned_drive(drives, tmp_path, capsys):
 
 def test_plots_of_an_exploration_drive_without_plans_or_labels(drives, tmp_path, capsys):
     d = tmp_path / "drive"
-    shutil.copytree(drives.explore[0], d)
+    shutil.copytree(max(drives.explore, key=lambda p: json.loads((p / "meta.json").read_text())["summary"]["steps"]), d)  # the longest
     (d / "labels.npz").unlink()
     assert cli.main(["plot", str(d)]) == 0
     printed = capsys.readouterr().out

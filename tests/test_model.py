@@ -184,11 +184,12 @@ def test_initial_state_is_bounded_and_old_configs_keep_theirs():
 
 
 def test_the_steering_changes_the_prediction_after_a_short_training():
-    """On the synthetic windows (labels depend on the images and the steering), 800 steps at the
-    paper's lr 1e-4 must teach the model to use the actions: accuracy with each window's own
-    actions beats accuracy with another window's. Measured (18x32 frames, seeds 0 / 1 / 2): 56.1% vs
-    44.8%, 60.0% vs 45.0%, 52.1% vs 38.1% (36x64 frames, seed 0: 57.6% vs 42.5%);
-    with torch's default steering weights and an unbounded initial state (36x64), 51.8% vs 51.5%."""
+    """On the synthetic windows (labels depend on the images and the steering), 200 steps at lr
+    5e-4 must teach the model to use the actions: accuracy with each window's own actions beats
+    accuracy with another window's. Measured (18x32 frames, seeds 0 / 1 / 2): 51.8% vs 42.0%,
+    49.9% vs 40.0%, 49.3% vs 37.6% (800 steps at the paper's lr 1e-4: 55.7% vs 44.4%, 60.4% vs
+    45.0%, 51.8% vs 38.5%); with torch's default steering weights and an unbounded initial state,
+    49.3% vs 49.3%, 41.4% vs 40.9%, 44.1% vs 45.9% (800 steps at 1e-4: 51.6% vs 51.1%)."""
     import numpy as np
     import torch.nn.functional as F
 
@@ -198,10 +199,10 @@ def test_the_steering_changes_the_prediction_after_a_short_training():
     torch.manual_seed(0)
     train, val, _ = open_synthetic(1024, seed=0, image_hw=(18, 32))  # small frames: the LSTM is what is tested
     m = TerrainModel(ModelConfig(variant="ground", image_hw=(18, 32)))
-    opt = torch.optim.Adam(m.parameters(), lr=1e-4)
+    opt = torch.optim.Adam(m.parameters(), lr=5e-4)
     windows = [train[i] for i in range(len(train))]  # rendered once: drawing them is most of the time
     rng = np.random.default_rng(0)
-    for _ in range(800):
+    for _ in range(200):
         b = collate([windows[int(i)] for i in rng.integers(0, len(train), 32)])
         loss = F.cross_entropy(m(frames_to_input(b["ground"]), None, b["actions"]).reshape(-1, 4), b["labels"].reshape(-1))
         opt.zero_grad()

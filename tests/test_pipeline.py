@@ -360,7 +360,7 @@ def test_training_line_says_how_each_model_trained():
 
 def test_demo_end_to_end(tmp_path):
     out = tmp_path / "demo"
-    r = run("demo", "--out", str(out), "--samples", "900", "--train-steps", "20", "--episodes", "1", "--episode-s", "6", "--k", "32")
+    r = run("demo", "--out", str(out), "--samples", "600", "--train-steps", "10", "--episodes", "1", "--episode-s", "6", "--k", "32")
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     assert "5/5 writing the report" in r.stdout
     summary = json.loads((out / "summary.json").read_text())

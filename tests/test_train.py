@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
-from conftest import REPO, offroad_cmd
+from conftest import REPO, offroad_in_process
 
 from trainer.batch import DatasetFormatError, DatasetInfo, ListWindows, check_item, collate
 from trainer.synthetic import open_synthetic
@@ -515,14 +515,18 @@ def test_air_variant_needs_only_aerial(tmp_path):
     assert model.ground is None and model.aerial is not None
 
 
-def test_cli(tmp_path):
-    r = subprocess.run(offroad_cmd("train", "--help"), cwd=REPO, capture_output=True, text=True, timeout=120)
-    assert r.returncode == 0 and "--batch-size" in r.stdout and "--resume" in r.stdout
-    r = subprocess.run(offroad_cmd("train", "--run-dir", str(tmp_path)), cwd=REPO, capture_output=True, text=True, timeout=120)
-    assert r.returncode == 2 and "--data" in r.stderr
-    r = subprocess.run(offroad_cmd("train", "--data", "synthetic:24", "--run-dir", str(tmp_path), "--resume", "--no-progress",
-                                   "--batch-size", "4", "--max-steps", "1"), cwd=REPO, capture_output=True, text=True, timeout=120)
-    assert r.returncode == 2 and "no checkpoint" in r.stderr
+def test_cli(tmp_path, capsys):
+    """The command's help and refusals, through its own main() (the installed command runs as a
+    process of its own in the kill -9 and reproduce tests)."""
+    with pytest.raises(SystemExit) as e:
+        offroad_in_process(capsys, "train", "--help")
+    out = capsys.readouterr().out
+    assert e.value.code == 0 and "--batch-size" in out and "--resume" in out
+    code, _, err = offroad_in_process(capsys, "train", "--run-dir", str(tmp_path))
+    assert code == 2 and "--data" in err
+    code, _, err = offroad_in_process(capsys, "train", "--data", "synthetic:24", "--run-dir", str(tmp_path), "--resume", "--no-progress",
+                                      "--batch-size", "4", "--max-steps", "1")
+    assert code == 2 and "no checkpoint" in err
 
 
 def test_a_capped_validation_takes_windows_spread_over_every_drive_and_shards_them():

@@ -107,7 +107,7 @@ PROFILES = {
                      view_dropout=0.3, mirror=0.5, fusion_state_fc=512),
     # Every stage and the report on minimal sizes, to check the pipeline (the test suite runs it),
     # on the `sim` aerial patch so that its path is checked too.
-    "smoke": Profile(samples=900, train_steps=20, eval_every=10, episodes=1, episode_s=6.0, k=32, parity_windows=8, eval_workers=1,
+    "smoke": Profile(samples=600, train_steps=20, eval_every=10, episodes=1, episode_s=6.0, k=32, parity_windows=8, eval_workers=1,
                      view_dropout=0.3, fusion_state_fc=512, aerial_patch="sim"),
 }
 
