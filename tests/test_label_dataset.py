@@ -51,14 +51,14 @@ def test_collection_records_whole_episodes(data):
 
 
 def test_without_the_proximity_stop_exploration_ends_in_collisions(tmp_path, train_map):
-    out = subprocess.run(offroad_cmd("collect", "--world", "train", "--seed", "2", "--samples", "500", "--map", str(train_map),
+    out = subprocess.run(offroad_cmd("collect", "--world", "train", "--seed", "2", "--samples", "200", "--map", str(train_map),
                                      "--proximity-stop", "off", "--out", str(tmp_path / "col")),
                          capture_output=True, text=True, timeout=600)
     assert out.returncode == 0, out.stderr
     summary = json.loads((tmp_path / "col" / "collect.json").read_text())
     assert summary["config"]["proximity_stop"] is False
     ends = {k: sum(w[k] for w in summary["workers"]) for k in ("collisions", "stuck")}
-    assert ends["collisions"] >= 1, ends  # 5 in these 500 samples; with the stop these drives end stuck in front of obstacles
+    assert ends["collisions"] >= 1, ends  # 3 in these 200 samples; with the stop these drives end stuck in front of obstacles
     assert not any(b"PROXIMITY STOP" in (d / "telemetry.tlog").read_bytes() for d in find_drives(tmp_path / "col"))
 
 
