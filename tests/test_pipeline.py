@@ -13,7 +13,7 @@ import numpy as np
 import onnx
 import pytest
 import torch
-from conftest import offroad_cmd
+from conftest import offroad_cmd, offroad_in_process
 
 from tools.log.summary import episode_return
 from tools.turn_accuracy import bin_masks, parse_bins
@@ -236,9 +236,10 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     resumed = torch.load(ground / "step_00000020.pt", weights_only=False)["model"]
     assert all(torch.equal(finished[k], resumed[k]) for k in finished)
     # and a folder that holds another profile's run is refused before any work: once through the
-    # command line (exit 2, the message), the rest in process (the same check, no interpreter start)
-    r = run("reproduce", "--out", str(out), "--profile", "small", timeout=60)
-    assert r.returncode == 2 and "holds a 'smoke' run" in r.stderr
+    # command's main() (exit 2, the message), the rest through reproduce() (the same check)
+    capfd.readouterr()
+    code, _, err = offroad_in_process(capfd, "reproduce", "--out", str(out), "--profile", "small")
+    assert code == 2 and "holds a 'smoke' run" in err
     for kwargs, message in ((dict(label_source="truth", class_weights="1,1,1,2", mirror=0.5), "labelled by 'imu'"),
                             (dict(mirror=0.5), "trained with class weights 1,1,1,2"),
                             (dict(class_weights="1,1,1,2"), "trained with --mirror 0.5: pass it"),
