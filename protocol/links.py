@@ -51,7 +51,7 @@ class Link:
 
     def recv(self, limit: int | None = None) -> list[tuple[Hashable, bytes]]:
         """What is readable now, as (source, bytes); never blocks. A datagram link reads at most
-        `limit` datagrams (MAX_DATAGRAMS_PER_RECV if None); a byte stream, one read."""
+        `limit` datagrams (MAX_DATAGRAMS_PER_RECV if None); a byte stream ignores it."""
         raise NotImplementedError
 
     def filenos(self) -> list[int]:

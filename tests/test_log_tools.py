@@ -102,7 +102,8 @@ def drives(tmp_path_factory, train_map, exploration):
     root = tmp_path_factory.mktemp("log_tools")
     col = root / "collect"
     for d in (exploration / "drives").iterdir():  # the suite's exploration drives, labelled here
-        shutil.copytree(d, col / "drives" / d.name)
+        if d.is_dir():
+            shutil.copytree(d, col / "drives" / d.name)
     assert label.main([str(col / "drives")]) == 0
     explore = sorted(p for p in (col / "drives").iterdir() if (p / "meta.json").exists())
     torch.manual_seed(0)

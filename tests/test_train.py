@@ -516,8 +516,8 @@ def test_air_variant_needs_only_aerial(tmp_path):
 
 
 def test_cli(tmp_path, capsys):
-    """The command's help and refusals, through its own main() (the installed command runs as a
-    process of its own in the kill -9 and reproduce tests)."""
+    """The command's help and refusals, through its own main(), as `offroad train` calls it
+    (`offroad reproduce` runs that main in a process of its own for each training)."""
     with pytest.raises(SystemExit) as e:
         offroad_in_process(capsys, "train", "--help")
     out = capsys.readouterr().out
