@@ -31,11 +31,12 @@ from protocol.tlog import TlogWriter
 ONBOARD_CONTROLLER = 18  # MAV_TYPE_ONBOARD_CONTROLLER
 # Lockstep runs stamp their tlog from this origin (2026-01-01T00:00:00Z) plus simulated time.
 LOCKSTEP_EPOCH_UNIX_US = 1767225600 * 1_000_000
-# Datagrams parsed at a time in realtime. Parsing costs ~20 us a datagram (pymavlink, one
-# core), so a flood read 256 at a time held each 4.2 ms tick past its deadline until simulated
-# time slipped and every stream (the heartbeat too) came late. Read a slice, then see the
-# clock: a tick is never held more than a slice (~0.3 ms); what the loop cannot take
-# overflows the socket's buffer and is counted there, as on a saturated radio.
+# Datagrams parsed at a time from each UDP link in realtime. Parsing costs ~20 us a datagram
+# (pymavlink, one core), so a flood read 256 at a time held each 4.2 ms tick past its deadline
+# until simulated time slipped and every stream (the heartbeat too) came late. Read a slice,
+# then see the clock: a flood holds a tick at most a slice per link (~0.3 ms); what the loop
+# cannot take overflows the socket's buffer and is counted there, as on a saturated radio.
+# Byte streams (TCP, serial) read as before, up to 1 MiB a call.
 REALTIME_READ_SLICE = 16
 
 

@@ -102,7 +102,7 @@ def drives(tmp_path_factory, train_map, exploration):
     root = tmp_path_factory.mktemp("log_tools")
     col = root / "collect"
     for d in (exploration / "drives").iterdir():  # the suite's exploration drives, labelled here
-        if d.is_dir():
+        if (d / "meta.json").exists():
             shutil.copytree(d, col / "drives" / d.name)
     assert label.main([str(col / "drives")]) == 0
     explore = sorted(p for p in (col / "drives").iterdir() if (p / "meta.json").exists())
@@ -162,7 +162,7 @@ def test_summary_of_exploration_drives_matches_the_log(drives):
         # each of the four shares is rounded to 4 decimals: their sum is 1 within 4 x 0.00005
         assert sum(s["truth"]["step_class_shares"].values()) == pytest.approx(1.0, abs=2e-4)
         total_steps += r["steps"]
-    assert total_steps == drives.samples  # every step the collection counted
+    assert total_steps == drives.samples == 1000  # every step the collection counted, and asked for
     # The exploration ran into the Lidar's proximity stop at least once in these drives.
     assert sum(_summary(d)["events"]["failsafe_counts"]["PROXIMITY STOP"] for d in drives.explore) >= 1
 

@@ -478,7 +478,8 @@ def test_hostile_datagrams_do_not_crash_or_delay_heartbeats(sim, tmp_path):
     for reason in ("bad_crc", "truncated", "unknown_id", "bad_length"):
         assert dropped.get(reason, 0) > 0, dropped
     assert rep["handler_errors"] == 0
-    # what it could not parse was shed in the socket's buffer and counted; its clock never slipped
-    assert dropped.get("kernel_dropped", 0) > 0 and rep["realtime_slips"] == 0, (dropped, rep["realtime_slips"])
+    # its clock never slipped: what it could not parse was shed in the socket's buffer (counted
+    # as kernel_dropped where the machine is slower than the two senders)
+    assert rep["realtime_slips"] == 0, (dropped, rep["realtime_slips"])
     print(f"flood of {sum(sent)} datagrams in {flood_s:.1f} s; dropped {dropped}; heartbeat gaps {gaps.min():.3f}..{gaps.max():.3f} s;"
           f" realtime slips {rep['realtime_slips']}")
