@@ -402,11 +402,9 @@ def test_reproduce_reports_an_os_error_and_stops(tmp_path, monkeypatch, capsys):
 def test_path_readout_goes_to_the_models_that_see_the_aerial_view_and_binds_the_run(tmp_path):
     """--path-readout R: fusion and air train with it, ground-only (no aerial view) without; a
     run made with it is continued only with it, checked before any work."""
-    from dataclasses import replace
-
     from trainer.reproduce import PROFILES, train_args
 
-    prof = replace(PROFILES["smoke"], path_readout=8)
+    prof = dataclasses.replace(PROFILES["smoke"], path_readout=8)
     for v in ("fusion", "ground", "air"):
         args = train_args(tmp_path, v, prof, seed=1)
         assert (args[args.index("--path-readout") + 1] == "8") if v != "ground" else "--path-readout" not in args, (v, args)
