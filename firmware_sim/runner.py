@@ -36,7 +36,9 @@ LOCKSTEP_EPOCH_UNIX_US = 1767225600 * 1_000_000
 # until simulated time slipped and every stream (the heartbeat too) came late. Read a slice,
 # then see the clock: a flood holds a tick at most a slice per link (~0.3 ms); what the loop
 # cannot take overflows the socket's buffer and is counted there, as on a saturated radio.
-# Byte streams (TCP, serial) read as before, up to 1 MiB a call.
+# Byte streams (TCP, serial) read 32 bytes a datagram of the slice (protocol/links.py); the
+# rest waits in the OS's buffer, and TCP slows its sender. Read a MiB a call, a TCP flood held
+# the heartbeat 1.2 s.
 REALTIME_READ_SLICE = 16
 
 

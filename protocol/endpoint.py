@@ -135,7 +135,8 @@ class MavEndpoint:
         return p
 
     def receive(self, limit: int | None = None) -> list[Received]:
-        """The messages of what the link has now: of at most `limit` datagrams on a datagram link."""
+        """The messages of what the link has now: of at most `limit` datagrams on a datagram link,
+        of at most `limit` x STREAM_BYTES_PER_DATAGRAM bytes a peer on a byte stream."""
         out: list[Received] = []
         datagram = self.link.datagram
         for source, data in self.link.recv(limit):

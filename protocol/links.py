@@ -24,7 +24,15 @@ TCP_CONNECT_TIMEOUT_S = 3.0  # a reconnect the server never answers is given up 
 # Bytes read from one TCP peer per recv() call: a peer that sends faster than the loop reads
 # must not keep it reading (the rest waits in the socket, and TCP slows the sender).
 MAX_TCP_BYTES_PER_RECV = 1 << 20
+# A byte stream read with a `limit` (datagrams, on a datagram link) reads at most this many
+# bytes for each: about one short MAVLink frame, so that a limited read costs the parser about
+# as much on a stream as on UDP (the emulator's realtime slices, firmware_sim/runner.py).
+STREAM_BYTES_PER_DATAGRAM = 32
 _RECV_SIZE = 65536
+
+
+def _stream_budget(limit: int | None) -> int:
+    return MAX_TCP_BYTES_PER_RECV if limit is None else limit * STREAM_BYTES_PER_DATAGRAM
 
 
 class LinkError(ValueError):
@@ -51,7 +59,9 @@ class Link:
 
     def recv(self, limit: int | None = None) -> list[tuple[Hashable, bytes]]:
         """What is readable now, as (source, bytes); never blocks. A datagram link reads at most
-        `limit` datagrams (MAX_DATAGRAMS_PER_RECV if None); a byte stream ignores it."""
+        `limit` datagrams (MAX_DATAGRAMS_PER_RECV if None); a byte stream at most
+        `limit * STREAM_BYTES_PER_DATAGRAM` bytes from each peer (MAX_TCP_BYTES_PER_RECV if None).
+        What is not read waits in the OS's buffer."""
         raise NotImplementedError
 
     def filenos(self) -> list[int]:
@@ -286,10 +296,10 @@ class TcpClientLink(Link):
     def recv(self, limit: int | None = None) -> list[tuple[Hashable, bytes]]:
         if not self.connected():
             return []
-        chunks, got = [], 0
-        while got < MAX_TCP_BYTES_PER_RECV:
+        chunks, got, budget = [], 0, _stream_budget(limit)
+        while got < budget:
             try:
-                data = self.sock.recv(_RECV_SIZE)
+                data = self.sock.recv(min(_RECV_SIZE, budget - got))
             except (BlockingIOError, InterruptedError):
                 break
             except OSError:
@@ -361,12 +371,12 @@ class TcpServerLink(Link):
 
     def recv(self, limit: int | None = None) -> list[tuple[Hashable, bytes]]:
         self._accept()
-        out = []
+        out, budget = [], _stream_budget(limit)
         for addr, s in list(self.clients.items()):
             chunks, got = [], 0
-            while got < MAX_TCP_BYTES_PER_RECV:
+            while got < budget:
                 try:
-                    data = s.recv(_RECV_SIZE)
+                    data = s.recv(min(_RECV_SIZE, budget - got))
                 except (BlockingIOError, InterruptedError):
                     break
                 except OSError:
@@ -417,7 +427,7 @@ class SerialLink(Link):
 
     def recv(self, limit: int | None = None) -> list[tuple[Hashable, bytes]]:
         try:
-            waiting = self.port.in_waiting
+            waiting = min(self.port.in_waiting, _stream_budget(limit))
             data = self.port.read(waiting) if waiting else b""
         except (self._serial.SerialException, OSError):
             self.counters.tx_errors += 1

@@ -6,7 +6,7 @@ import pytest
 
 from protocol.dialect import mavlink
 from protocol.endpoint import MavEndpoint
-from protocol.links import LinkError, MemoryLink, SerialLink, open_link
+from protocol.links import STREAM_BYTES_PER_DATAGRAM, LinkError, MemoryLink, SerialLink, open_link
 
 
 def frames(n=5):
@@ -18,11 +18,12 @@ def frames(n=5):
     return out
 
 
-def drain(link, want, timeout=2.0):
+def drain(link, want, timeout=2.0, limit=None):
     got = b""
     end = time.monotonic() + timeout
     while len(got) < want and time.monotonic() < end:
-        for _src, data in link.recv():
+        for _src, data in link.recv(limit):
+            assert limit is None or len(data) <= limit * STREAM_BYTES_PER_DATAGRAM, len(data)
             got += data
         time.sleep(0.005)
     return got
@@ -71,6 +72,8 @@ def test_serial_over_a_pty_pair():
         assert got == data
         os.write(master, data)
         assert drain(link, len(data)) == data
+        os.write(master, data)  # read with a limit (the emulator's realtime slices): all of it, a little at a time
+        assert drain(link, len(data), limit=1) == data
         # The endpoint on top decodes the same frames from the UART byte stream.
         os.write(master, data[:7])
         os.write(master, data[7:])
@@ -182,7 +185,12 @@ def test_a_tcp_reconnect_never_stalls_the_loop_and_a_flood_is_read_in_slices(tcp
                 got += data
             time.sleep(0.002)
         sender.join()
-        assert got == blob and max(sizes) <= links.MAX_TCP_BYTES_PER_RECV + links._RECV_SIZE
+        assert got == blob and max(sizes) <= links.MAX_TCP_BYTES_PER_RECV
+        # Read with a limit, as the emulator's realtime slices read: at most 32 bytes a datagram
+        # of the limit, and what is not read waits in the socket.
+        blob = os.urandom(20_000)
+        peer.sendall(blob)
+        assert drain(client, len(blob), limit=16) == blob
     finally:
         client.close()
         for s in fill + accepted:

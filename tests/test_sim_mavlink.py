@@ -382,11 +382,24 @@ FLOOD = """
 import random, socket, sys
 sys.path.insert(0, sys.argv[3])
 from test_sim_mavlink import mutated_datagrams
-raw = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+port, n_frames, how = int(sys.argv[1]), int(sys.argv[2]), sys.argv[4]
 n = 0
-for d in mutated_datagrams(int(sys.argv[2])):
-    raw.sendto(d, ("127.0.0.1", int(sys.argv[1])))
-    n += 1
+if how == "udp":
+    raw = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    for d in mutated_datagrams(n_frames):
+        raw.sendto(d, ("127.0.0.1", port))
+        n += 1
+else:  # the same frames back to back on one TCP connection, as fast as the emulator takes them
+    s = socket.create_connection(("127.0.0.1", port))
+    frames = list(mutated_datagrams(n_frames, seed=1))
+    s.sendall(b"".join(frames))
+    n = len(frames)
+    # Done when the emulator has read it all and closes (its telemetry read meanwhile: a close
+    # with unread data would reset the connection and discard what it has not read yet).
+    s.shutdown(socket.SHUT_WR)
+    s.settimeout(60.0)
+    while s.recv(65536):
+        pass
 print(n)
 """
 
@@ -437,33 +450,39 @@ class KernelStampedMonitor:
         return [(ts, m) for ts, m in self.received if m.get_type() == t]
 
 
-def test_hostile_datagrams_do_not_crash_or_delay_heartbeats(sim, tmp_path):
+def test_hostile_datagrams_do_not_crash_or_delay_heartbeats(sim, tmp_path, tcp_port):
     import subprocess
     import sys
     from pathlib import Path
 
-    proc, url = sim("--speedup", "1")
+    proc, url = sim("--speedup", "1", "--link", f"tcpin:127.0.0.1:{tcp_port}")
     port = int(url.split(":")[2])
     mon = KernelStampedMonitor(port)
     end = time.monotonic() + 60.0
     while not mon.of_type("HEARTBEAT") and time.monotonic() < end:  # a loaded machine starts it late
         mon.pump(0.2)
     mon.pump(2.0)
-    # Two senders at once: more than the emulator can parse (~20 us a datagram), so it must shed
-    # the excess rather than fall behind its clock (read 256 at a time, it slipped ~0.5 s here).
-    floods = [subprocess.Popen([sys.executable, "-c", FLOOD, str(port), "100000", str(Path(__file__).parent)], stdout=subprocess.PIPE,
-                               text=True) for _ in range(2)]
+    def flood(*senders: tuple[int, int, str]) -> list[subprocess.Popen]:
+        fs = [subprocess.Popen([sys.executable, "-c", FLOOD, str(p), str(n), str(Path(__file__).parent), how], stdout=subprocess.PIPE,
+                               text=True) for p, n, how in senders]
+        while any(f.poll() is None for f in fs):
+            mon.pump(0.2)
+        return fs
+
     t_flood = time.monotonic()
     flood_from = time.time()  # the kernel's stamps are wall-clock time
-    while any(f.poll() is None for f in floods):
-        mon.pump(0.2)
+    # Two UDP senders at once: more than the emulator can parse (~20 us a datagram), so it must
+    # shed the excess rather than fall behind its clock (read 256 at a time, it slipped ~0.5 s
+    # here). Then one TCP sender, whose excess must wait in the socket (read a MiB at a time,
+    # the emulator slipped its clock under it).
+    floods = flood((port, 100_000, "udp"), (port, 100_000, "udp")) + flood((tcp_port, 60_000, "tcp"))
     flood_s = time.monotonic() - t_flood
     flood_to = time.time()
     mon.pump(3.0)
     sent = [int(f.stdout.read()) for f in floods]
     hbs = np.array([ts for ts, _ in mon.of_type("HEARTBEAT")])
     assert proc.p.poll() is None, "the emulator died"
-    assert sent == [100_000, 100_000]
+    assert sent == [100_000, 100_000, 60_000]
     # the heartbeats from the one before the flood to the one after it (however long it lasts)
     around = hbs[(hbs >= hbs[hbs < flood_from].max()) & (hbs <= hbs[hbs > flood_to].min())]
     gaps = np.diff(around)
@@ -474,12 +493,15 @@ def test_hostile_datagrams_do_not_crash_or_delay_heartbeats(sim, tmp_path):
     mon.sock.close()
     proc.stop()
     rep = report(tmp_path)
-    dropped = rep["links"][0]["dropped"]
+    dropped, dropped_tcp = rep["links"][0]["dropped"], rep["links"][1]["dropped"]
     for reason in ("bad_crc", "truncated", "unknown_id", "bad_length"):
         assert dropped.get(reason, 0) > 0, dropped
+    for reason in ("bad_crc", "unknown_id", "bad_length", "garbage_bytes"):  # a stream has no truncated frame, only junk
+        assert dropped_tcp.get(reason, 0) > 0, dropped_tcp
     assert rep["handler_errors"] == 0
     # its clock never slipped: what it could not parse was shed in the socket's buffer (counted
     # as kernel_dropped where the machine is slower than the two senders)
-    assert rep["realtime_slips"] == 0, (dropped, rep["realtime_slips"])
-    print(f"flood of {sum(sent)} datagrams in {flood_s:.1f} s; dropped {dropped}; heartbeat gaps {gaps.min():.3f}..{gaps.max():.3f} s;"
+    assert rep["realtime_slips"] == 0, (dropped, dropped_tcp, rep["realtime_slips"])
+    print(f"flood of {sum(sent)} frames in {flood_s:.1f} s; dropped {dropped} (UDP), {dropped_tcp} (TCP);"
+          f" heartbeat gaps {gaps.min():.3f}..{gaps.max():.3f} s;"
           f" realtime slips {rep['realtime_slips']}")
