@@ -47,6 +47,13 @@ class SimConfig:
     lidar: bool = True
     camera: bool = True  # render the ground camera at every control step boundary
     camera_size: tuple[int, int] = (72, 128)  # height, width
+    # Frames a second; None: one a control step. A real camera runs faster (30 Hz), and the
+    # companion takes one frame a control step from it; a lockstep companion answers every
+    # frame, so lockstep needs the control rate.
+    camera_rate_hz: float | None = None
+    # The board's boot clock at the start: a board up this long already (its 32-bit microsecond
+    # stamps, SERVO_OUTPUT_RAW's, wrap at 4,295 s). A whole number of control steps.
+    start_time_s: float = 0.0
     faults: tuple[Fault, ...] = ()
     start_pose: tuple[float, float, float] | None = None  # north, east, yaw; None: random free pose
     vehicle: VehicleParams = field(default_factory=VehicleParams)
@@ -66,6 +73,15 @@ class SimConfig:
         ratio = TICK_HZ / self.control_rate_hz
         if ratio < 1 or abs(ratio - round(ratio)) > 1e-9:
             raise ValueError(f"the control rate must divide the {TICK_HZ} Hz tick rate")
+        if self.start_time_s < 0:
+            raise ValueError("the start time must not be negative")
+        if self.camera_rate_hz is not None:
+            def whole(x: float) -> bool:
+                return x >= 1 and abs(x - round(x)) < 1e-9
+
+            if not (whole(self.camera_rate_hz / self.control_rate_hz) and whole(TICK_HZ / self.camera_rate_hz)):
+                raise ValueError(f"the camera rate ({self.camera_rate_hz:g} Hz) must be a whole multiple of the control rate "
+                                 f"({self.control_rate_hz:g} Hz) that divides the {TICK_HZ} Hz tick rate")
 
 
 class Simulation:
@@ -73,6 +89,7 @@ class Simulation:
         self.config = c = config
         self.world = world if world is not None else load_world(c.world)
         self.ticks_per_step = int(round(TICK_HZ / c.control_rate_hz))
+        self.ticks_per_frame = self.ticks_per_step if c.camera_rate_hz is None else int(round(TICK_HZ / c.camera_rate_hz))
         self.faults = Faults(tuple(c.faults))
         seed = c.seed
         self.vehicle = Vehicle(self.world, c.vehicle)
@@ -98,7 +115,7 @@ class Simulation:
         self._base_tx = MavEndpoint(a, ids.BASE_STATION_SYSTEM_ID, ids.BASE_STATION_COMPONENT_ID, clock_utc_us=lambda: 0)
         self._base_rx = MavEndpoint(b, ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, clock_utc_us=lambda: 0)
         self._gps_queue: list[tuple[int, object]] = []  # (deliver at tick, fix)
-        self.tick_count = 0
+        self.tick_count = int(round(c.start_time_s * c.control_rate_hz)) * self.ticks_per_step
         self.reset_count = 0
         self.collisions = 0
         self._collided_at_tick: int | None = None
@@ -277,9 +294,10 @@ class Simulation:
         if self.config.truth and self.tick_count % self.ticks_per_step == 0:
             # The truth at each control step boundary, the instant its frame is taken.
             board.outbox.append(Outgoing(self.truth_message()))
-        if self.camera_enabled and self.tick_count % self.ticks_per_step == 0:
+        if self.camera_enabled and self.tick_count % self.ticks_per_frame == 0:
             # The frame of a control step is taken at its boundary, before the companion's
-            # command for that step is awaited (zero latency in lockstep).
+            # command for that step is awaited (zero latency in lockstep); a faster camera's
+            # frames between the boundaries too.
             self.peripheral_out.append(
                 self.camera.capture(self.camera_seq, self.time_us, s.north_m, s.east_m, s.yaw_rad, sus.roll, sus.pitch)
             )

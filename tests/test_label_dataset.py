@@ -345,3 +345,31 @@ def test_a_paths_end_bearing_is_half_its_turn_on_an_arc():
     assert path_end_bearing_deg(drive(np.linspace(0, math.pi / 2, 13)), 0, 12) == pytest.approx(45.0)
     assert path_end_bearing_deg(drive(np.linspace(3.0, 3.0 + math.pi, 13)), 0, 12) == pytest.approx(90.0)  # across +-180
     assert math.isnan(path_end_bearing_deg(drive([0.0] * 5 + [float("nan")] + [0.0] * 7), 0, 12))
+
+
+def test_a_drive_past_the_boards_32_bit_clock_wrap_keeps_its_commands(tmp_path):
+    """SERVO_OUTPUT_RAW stamps its time in 32 bits, which wrap after 4,295 s of board time, and a
+    collection worker's board runs on across its episodes: a drive that starts past the wrap
+    must still give each sample the command in force then (it once gave every sample the drive's
+    last command: 31% of the paper profile's samples)."""
+    from firmware_sim.simulation import SimConfig
+    from onboard.estimator.estimator import Estimator
+    from onboard.pilot import Pilot, PilotConfig
+    from onboard.recorder.drivelog import DriveLog, DriveLogWriter
+    from trainer.rollout import Rollout
+
+    folder = tmp_path / "late-drive"
+    rec = DriveLogWriter(folder, {"source": "sim", "world": "train", "seed": 5, "policy": "explore"}, fsync_period_s=None)
+    pilot = Pilot(PilotConfig(engage=False), Estimator(), planner=None, recorder=rec)
+    ro = Rollout(SimConfig(world="train", seed=5, drive="explore", on_collision="reset", start_time_s=4_300.0), pilot, rec)
+    truths = [ro.step() for _ in range(240)]
+    rec.close({"steps": len(truths)})
+    samples = extract(folder, LabelConfig())
+    assert samples.time_us[0] > 4_300_000_000 > (1 << 32)  # the whole drive past the wrap
+    truth = [(m.time_usec, m.steer) for _ts, m in DriveLog(folder).messages({"OFFROAD_TRUTH"})]
+    t_truth, steer_truth = np.array(truth).T
+    # the wheels follow the command a moment later: the command at a sample against the wheels 0.3 s on
+    at = np.clip(np.searchsorted(t_truth, samples.time_us + 300_000), 0, len(t_truth) - 1)
+    assert len(np.unique(samples.steer)) > 20, np.unique(samples.steer)[:5]
+    r = np.corrcoef(samples.steer, steer_truth[at])[0, 1]
+    assert r > 0.7, r

@@ -91,10 +91,19 @@ class DriveSamples:
     truth_flags: np.ndarray | None = None  # emulator: OFFROAD_TRUTH flags at the sample (tall grass, canopy)
 
 
-def _unwrap_u32(t: np.ndarray) -> np.ndarray:
+def on_board_clock_u32(t: np.ndarray, reference_us: int) -> np.ndarray:
+    """32-bit microsecond stamps (SERVO_OUTPUT_RAW's, which wrap every 71.6 min of board time)
+    on the 64-bit board clock: unwrapped within the drive, then put in the 2^32 us era nearest
+    `reference_us`, a 64-bit time of the same drive (its first IMU sample). Without the era, a
+    drive that starts past a wrap (a collection worker's board runs on across its episodes) had
+    every sample take the drive's last command: 31% of the paper profile's 75,000 samples."""
     out = t.astype(np.int64)
+    if not len(out):
+        return out
     jumps = np.concatenate([[0], np.cumsum(np.diff(out) < -(1 << 31))])
-    return out + jumps * (1 << 32)
+    out = out + jumps * (1 << 32)
+    era = int(np.round((int(reference_us) - int(out[0])) / (1 << 32)))
+    return out + era * (1 << 32)
 
 
 def spectrum_features(windows: np.ndarray, cfg: LabelConfig) -> np.ndarray:
@@ -173,7 +182,7 @@ def extract(folder: str | Path, cfg: LabelConfig) -> DriveSamples:
     else:
         speed = np.full(len(times), np.nan)
     # The command in force from the sample on: the first servo output at or after it.
-    servo_t = _unwrap_u32(np.array(servo_t)) if servo_t else np.zeros(0, np.int64)
+    servo_t = on_board_clock_u32(np.array(servo_t, dtype=np.int64), int(imu_t[0]))
     servo_s = np.array(servo_s)
     si = np.clip(np.searchsorted(servo_t, times, side="left"), 0, max(0, len(servo_t) - 1))
     steer = servo_s[si] if len(servo_s) else np.zeros(len(times))
