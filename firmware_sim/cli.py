@@ -39,6 +39,8 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--peripherals", default=DEFAULT_PERIPHERALS, metavar="URL",
                     help=f"where the camera and Lidar stream is served [{DEFAULT_PERIPHERALS}]")
     ap.add_argument("--no-peripherals", action="store_true", help="do not serve the peripheral stream")
+    ap.add_argument("--camera-hz", type=positive_float, default=None, metavar="HZ",
+                    help="camera frames a second, a whole multiple of the 6 Hz control rate (realtime; a real camera's 30) [6]")
     clock = ap.add_mutually_exclusive_group()
     clock.add_argument("--lockstep", action="store_true", help="simulated time, as fast as the CPU allows; deterministic")
     clock.add_argument("--speedup", type=positive_float, default=1.0, metavar="N", help="realtime, N times the wall clock [1]")
@@ -104,6 +106,8 @@ def main(argv: list[str] | None = None) -> int:
             signing = SigningConfig(load_key(args.signing_key), require=args.require_signing)
         elif args.require_signing:
             raise KeyFileError("--require-signing needs --signing-key")
+        if args.lockstep and args.camera_hz is not None and args.camera_hz != SimConfig.control_rate_hz:
+            raise ValueError("--camera-hz: a lockstep companion answers every frame, so lockstep takes one a control step")
         start = _parse_start(args.start)
         if start is not None and not world.contains(start[0], start[1], 1.0):
             raise ValueError(f"--start {args.start} is outside world {world.name!r}")
@@ -119,6 +123,7 @@ def main(argv: list[str] | None = None) -> int:
             world=args.world, seed=args.seed, drive=args.drive, on_collision=on_collision,
             base_station=not args.no_base_station, truth=not args.no_truth, faults=faults, start_pose=start,
             vehicle=VehicleParams(cruise_speed_mps=args.cruise_speed), lidar=peripherals is not None, camera=peripherals is not None,
+            camera_rate_hz=args.camera_hz,
         )
         sim = Simulation(config, world=world)  # a world without a free pose says so here
         tlog = TlogWriter(args.tlog) if args.tlog else None

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field, replace
 
 from onboard import events as ev
 from onboard.camera.source import Frame
+from onboard.camera.steps import StepFrames
 from onboard.clock import BoardClock
 from onboard.estimator.estimator import Estimator, EstimatorConfig
 from onboard.holdfile import Hold, HoldFileError, hold_now, load_hold, save_hold
@@ -60,12 +61,14 @@ class Daemon:
         self.ep = MavEndpoint(open_link(config.link), ids.VEHICLE_SYSTEM_ID, ids.ONBOARD_COMPONENT_ID, config.signing)
         self.clock = BoardClock()
         self.camera = self._open_camera()
-        pilot_cfg = config.pilot
+        pilot_cfg = replace(config.pilot, control_period_s=config.control_period_s)
         if not config.lockstep and pilot_cfg.plan_deadline_s is None:  # a plan that late is not driven
             pilot_cfg = replace(pilot_cfg, plan_deadline_s=2 * config.control_period_s)
         self.pilot = Pilot(pilot_cfg, Estimator(config.estimator), planner, aerial_map, recorder, model_inputs)
         self._stop = False
         self._queue: list[Frame] = []  # frames not yet planned (realtime keeps only the newest)
+        # Realtime: one frame a control step from a camera that may run faster.
+        self.steps = StepFrames(config.control_period_s)
         self._cue_ms = -1
         self._first_board_us: int | None = None
         self._last_cmd_host = None
@@ -171,10 +174,10 @@ class Daemon:
             if self.cfg.lockstep:
                 self._queue.extend(frames)  # every frame of a lockstep run is one step: answer each
             else:
-                if self._queue:
-                    self.skipped_frames += len(self._queue)  # a newer frame replaces one not yet planned
-                self.skipped_frames += len(frames) - 1
-                self._queue = [frames[-1]]
+                for f in frames:
+                    if self.steps.take(f):  # it starts a step: it replaces one not yet planned
+                        self.skipped_frames += len(self._queue)
+                        self._queue = [f]
         scan_fn = getattr(self.camera, "latest_scan", None)
         scan = scan_fn() if scan_fn else None
         if scan is not None and scan.seq != self._last_scan_seq:
@@ -296,6 +299,8 @@ class Daemon:
             "steps": p.steps,
             "brake_steps": p.brakes,
             "skipped_frames": self.skipped_frames,
+            "frames_between_steps": self.steps.between,
+            "camera_interval_s": self.steps.frame_interval_s,
             "late_steps": self.late_steps,
             "camera": None if cam is None else {"stale": cam.stale, **cam.stats.__dict__},
             "events": [e.as_record() for e in p.events[-100:]],

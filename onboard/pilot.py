@@ -58,6 +58,10 @@ class PilotConfig:
     # history of consecutive control steps (a camera that stalled and came back): two frames
     # lost in a row at 6 Hz (0.5 s) still pass, with room for the timestamps' jitter.
     max_stack_gap_s: float = 0.58
+    # The model's step: the stack's frames are one control period apart (a faster camera's
+    # frames between the steps are not planned, onboard/camera/steps.py); frames of the stack
+    # less than half of it apart are another motion too.
+    control_period_s: float = 1.0 / 6.0
     retry_period_s: float = 1.0  # between arming / engaging attempts
     record_patches: bool = True
     # The aerial patch's geometry: the model's (its metadata), or the SPEC's for collection.
@@ -96,7 +100,7 @@ class Pilot:
         self.recorder = recorder  # onboard.recorder.DriveLogWriter, or None
         self.needs_aerial = planner is not None and "aerial" in model_inputs
         self.needs_ground = planner is not None and "ground" in model_inputs
-        self.stacker = FrameStacker(config.history, config.image_hw)
+        self.stacker = FrameStacker(config.history, config.image_hw, step_s=config.control_period_s)
         # The patch cut at each frame the stacker holds, None where the frame had no pose: the
         # same frames, in the same order, as the ground stack (both views describe one instant).
         self.aerial_history: deque[Patch | None] = deque(maxlen=config.history)
@@ -315,6 +319,9 @@ class Pilot:
         if gap_s > self.cfg.max_stack_gap_s:
             return brake("stack_gap", ev.Kind.STACK_GAP,
                          f"braking: frames of the stack {gap_s:.2f} s apart (at most {self.cfg.max_stack_gap_s:.2f} s)")
+        if stack.min_gap_s < 0.5 * self.cfg.control_period_s:
+            return brake("stack_gap", ev.Kind.STACK_GAP, f"braking: frames of the stack {stack.min_gap_s:.3f} s apart "
+                         f"(the model's steps are {self.cfg.control_period_s:.3f} s)")
         self._clear(ev.Kind.STACK_GAP, "frame stack whole again")
         aerial = None
         if self.needs_aerial:

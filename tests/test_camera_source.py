@@ -235,3 +235,32 @@ def test_opencv_source_reads_a_video_file(tmp_path):
 def test_opencv_source_refuses_a_missing_camera(tmp_path):
     with pytest.raises(CameraError, match="cannot open"):
         OpenCvSource(str(tmp_path / "no-such-clip.avi"), clock_map=lambda t: int(t * 1e6))
+
+
+def _planned(times_s, period_s=1 / 6):
+    from onboard.camera.steps import StepFrames
+
+    steps = StepFrames(period_s)
+    frames = [Frame(k, int(round(t * 1e6)), image(0), 0.0) for k, t in enumerate(times_s)]
+    return [f.time_usec * 1e-6 for f in frames if steps.take(f)], steps
+
+
+def test_one_frame_a_control_step_from_a_faster_camera():
+    """A 30 Hz camera: every fifth frame, 1/6 s apart; 25 Hz (not a whole multiple): 6 a second
+    on average, none closer than 0.16 s; a 6 Hz camera with jitter: every frame; after a stall
+    the steps start again at the next frame; a camera restarted (its clock back) too."""
+    t30 = np.arange(90) / 30
+    planned, steps = _planned(t30)
+    assert np.allclose(np.diff(planned), 1 / 6) and len(planned) == 18 and steps.between == 72
+    assert steps.frame_interval_s == pytest.approx(1 / 30, abs=2e-6)
+    planned, _ = _planned(np.arange(100) / 25)
+    assert len(planned) == 24 and min(np.diff(planned)) >= 0.16 - 1e-9  # 4 s at 6 Hz, on the step grid
+    jitter = np.random.default_rng(0).uniform(-0.02, 0.02, 30)
+    planned, steps = _planned(np.arange(30) / 6 + jitter)
+    assert len(planned) == 30 and steps.between == 0
+    stall = np.concatenate([np.arange(30) / 30, 2.0 + np.arange(30) / 30])  # nothing for a second
+    planned, _ = _planned(stall)
+    assert 2.0 in planned and np.allclose(np.diff([t for t in planned if t >= 2.0]), 1 / 6)
+    restarted = np.concatenate([np.arange(30) / 30, np.arange(30) / 30])
+    planned, _ = _planned(restarted)
+    assert planned.count(0.0) == 2 and len(planned) == 12

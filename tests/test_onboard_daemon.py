@@ -286,9 +286,11 @@ class StreamProxy:
 
 
 def test_a_camera_that_stops_brakes_without_a_failsafe(tmp_path, model_and_map):
+    """The emulated camera runs at 30 Hz, as the vehicle's does: the daemon plans one frame a
+    control step (6 Hz, frames 1/6 s apart); then the camera stops and it brakes."""
     model, amap = model_and_map
     port = free_port()
-    sim, periph = start_sim(tmp_path, f"udpin:127.0.0.1:{port}")
+    sim, periph = start_sim(tmp_path, f"udpin:127.0.0.1:{port}", "--camera-hz", "30")
     proxy = StreamProxy(periph)
     onb = start_onboard(tmp_path, f"udpout:127.0.0.1:{port}", proxy.port, model, amap, "--k", "128")
     try:
@@ -330,3 +332,14 @@ def test_a_camera_that_stops_brakes_without_a_failsafe(tmp_path, model_and_map):
     log = the_drive(tmp_path)
     assert log.scan().closed_cleanly
     assert (len(log.steps()), (log.folder / "records.bin").stat().st_size) == (steps_live, stored_live)
+    # One frame a control step from the 30 Hz camera: planned frames 1/6 s apart (five camera
+    # frames), commands at 6 Hz, the frames between counted as such and not as lost.
+    plans = np.array([s["t_us"] for s in log.steps() if s["reason"] == "plan"])
+    gaps = np.diff(plans) * 1e-6
+    assert len(plans) > 15 and np.median(gaps) == pytest.approx(1 / 6, abs=0.005) and gaps.min() > 0.15, gaps
+    driving = np.array([r.unix_us for r in recs if r.msg.get_type() == "MANUAL_CONTROL" and r.msg.z > 0])
+    rate_hz = (len(driving) - 1) / ((driving[-1] - driving[0]) * 1e-6)
+    assert 5.0 < rate_hz < 7.0, rate_hz
+    onboard = json.loads((tmp_path / "onboard.json").read_text())
+    assert onboard["frames_between_steps"] >= 3 * onboard["steps"], onboard
+    assert onboard["camera_interval_s"] == pytest.approx(1 / 30, abs=0.005)

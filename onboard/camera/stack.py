@@ -16,7 +16,9 @@ class StackedFrames:
     tensor: np.ndarray  # float32 [3M, H, W]
     seqs: tuple[int, ...]  # oldest first
     times_usec: tuple[int, ...]
-    consecutive: bool  # the sequence numbers follow each other (no frame lost or skipped between)
+    # No frame lost or skipped between: the sequence numbers follow each other or, for a stacker
+    # given the control period (frames a step apart from a faster camera), no step is missing.
+    consecutive: bool
 
     @property
     def max_gap_s(self) -> float:
@@ -25,17 +27,26 @@ class StackedFrames:
         return max((b - a for a, b in zip(t, t[1:])), default=0) * 1e-6
 
     @property
+    def min_gap_s(self) -> float:
+        """The shortest time between two neighbouring frames of the stack."""
+        t = self.times_usec
+        return min((b - a for a, b in zip(t, t[1:])), default=0) * 1e-6
+
+    @property
     def time_usec(self) -> int:
         """Board time of the newest frame, the instant the stack describes."""
         return self.times_usec[-1]
 
 
 class FrameStacker:
-    def __init__(self, history: int = 4, size: tuple[int, int] = (72, 128)):
+    def __init__(self, history: int = 4, size: tuple[int, int] = (72, 128), step_s: float | None = None):
+        """step_s: the control period, when the frames pushed are one a step from a faster camera
+        (onboard/camera/steps.py): the stack is consecutive when no gap reaches 1.5 steps."""
         if history < 1:
             raise ValueError("history must be at least 1")
         self.history = history
         self.size = tuple(size)
+        self.step_s = step_s
         self._frames: deque[Frame] = deque(maxlen=history)
         self._buf = np.empty((history, 3, size[0], size[1]), dtype=np.float32)
 
@@ -66,6 +77,11 @@ class FrameStacker:
             # HxWx3 uint8 -> 3xHxW in [0, 1]
             np.multiply(np.moveaxis(f.image, 2, 0), np.float32(1.0 / 255.0), out=buf[i], casting="unsafe")
         seqs = tuple(f.seq for f in frames)
-        consecutive = all(b - a == 1 for a, b in zip(seqs, seqs[1:]))
+        times = tuple(f.time_usec for f in frames)
+        if self.step_s is None:
+            consecutive = all(b - a == 1 for a, b in zip(seqs, seqs[1:]))
+        else:
+            consecutive = all((b - a) * 1e-6 < 1.5 * self.step_s for a, b in zip(times, times[1:]))
         tensor = buf.reshape(3 * self.history, self.size[0], self.size[1]).copy()
-        return StackedFrames(tensor, seqs, tuple(f.time_usec for f in frames), consecutive)
+        return StackedFrames(tensor, seqs, times, consecutive)
+
