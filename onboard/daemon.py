@@ -310,6 +310,11 @@ class Daemon:
         }
 
     def close(self) -> None:
+        try:
+            self.pilot.stop_commands()
+            self._flush()
+        except Exception as e:  # noqa: BLE001 - a link already gone: the board's own failsafe brakes
+            print(f"offroad onboard: the stop's brake was not sent: {e}", file=sys.stderr)
         self.ep.close()
         self.camera.close()
 

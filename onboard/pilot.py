@@ -156,8 +156,12 @@ class Pilot:
         if t == "HEARTBEAT":
             first = not self.board_seen
             self.board_seen = True
-            self.board_armed = bool(msg.base_mode & mavlink.MAV_MODE_FLAG_SAFETY_ARMED)
+            was_armed, self.board_armed = self.board_armed, bool(msg.base_mode & mavlink.MAV_MODE_FLAG_SAFETY_ARMED)
             prev, self.board_mode = self.board_mode, int(msg.custom_mode)
+            if self.state in (Engage.ENGAGED, Engage.ENGAGING) and was_armed and not self.board_armed:
+                # A person disarmed it (the remote's arm switch): the board stays in COMPANION,
+                # and re-arming must not drive off on the plans that come after.
+                self._hold("override", ev.Kind.DISENGAGED, "board disarmed while driving (a person stopped it)")
             if first:
                 self._ask_for_origin()
                 if self.cfg.model_speed_mps is not None:
@@ -448,6 +452,18 @@ class Pilot:
         self.last_command = (0.0, 0.0)
         self.brakes += 1
         self.outbox.append(manual_control(0.0, 0.0))
+
+    def stop_commands(self) -> None:
+        """The daemon stops (SIGTERM, --duration): brake now and, if driving, put the board in
+        HOLD, rather than leave it on the last command until its failsafe. A person decides what
+        comes next (a daemon started later finds the board in HOLD, and is held)."""
+        if self.state == Engage.RECORD_ONLY:
+            return
+        self.brake_command()
+        if self.state in (Engage.ENGAGED, Engage.ENGAGING):
+            self.outbox.append(mavlink.MAVLink_command_long_message(
+                ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, mavlink.MAV_CMD_DO_SET_MODE, 0,
+                mavlink.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, int(ids.CustomMode.HOLD), 0, 0, 0, 0, 0))
 
     def repeat_command(self) -> None:
         if self.state != Engage.RECORD_ONLY and self.last_command is not None:

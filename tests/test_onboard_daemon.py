@@ -322,12 +322,12 @@ def test_a_camera_that_stops_brakes_without_a_failsafe(tmp_path, model_and_map):
     assert len(brakes_after) >= 10 and all(r.msg.z == 0 for r in brakes_after)  # it keeps commanding: brake
     truth = [r.msg for r in recs if r.msg.get_type() == "OFFROAD_TRUTH" and r.unix_us > last_frame_cmd + 1_500_000]
     assert truth and max(m.speed for m in truth) == 0.0  # stopped
-    # braked by the on-board computer, not by the board's failsafe; the board's own failsafe once
-    # the daemon is stopped (after its last command, with the sim still running) is correct
-    last_cmd = max(r.unix_us for r in recs if r.msg.get_type() == "MANUAL_CONTROL")
-    failsafes = [r.msg.text for r in recs if r.msg.get_type() == "STATUSTEXT" and "FAILSAFE" in r.msg.text and r.unix_us <= last_cmd]
-    assert not failsafes and rep["drive"]["failsafes"] <= 1, (failsafes, rep["drive"])
+    # braked by the on-board computer, not by the board's failsafe; and once stopped (SIGINT,
+    # the emulator still running) the daemon put the board in HOLD: no failsafe then either
+    failsafes = [r.msg.text for r in recs if r.msg.get_type() == "STATUSTEXT" and "FAILSAFE" in r.msg.text]
+    assert not failsafes and rep["drive"]["failsafes"] == 0, (failsafes, rep["drive"])
     texts = [r.msg.text for r in recs if r.msg.get_type() == "STATUSTEXT"]
+    assert texts[-1] == "mode COMPANION -> HOLD", texts[-5:]
     assert any("camera stopped" in t for t in texts), texts[-10:]
     log = the_drive(tmp_path)
     assert log.scan().closed_cleanly

@@ -562,3 +562,39 @@ def test_no_engage_with_a_model_is_shadow_mode_it_plans_and_records_but_never_co
     assert said == ["shadow: braking: the camera stopped"] and d.late_steps == 1
     assert not [m for m in sent if m.get_type() == "MANUAL_CONTROL"]
     d.close()
+
+
+def test_a_disarm_while_driving_holds_the_pilot_and_a_stop_puts_the_board_in_hold(ground_model):
+    """A person flips the remote's arm switch down while the pilot drives: the board brakes and
+    stays in COMPANION, so on re-arming it would drive off on the next plans; the pilot is held
+    instead (the remote's mode switch hands back). And a daemon that stops (SIGTERM) brakes and
+    puts the board in HOLD rather than leave it on its last command until the failsafe."""
+    from onboard import events as ev
+    from protocol import ids
+
+    ro, pilot, reasons = _engaged_rollout(ground_model)
+    arm = ro.sim._idle_remote
+    arm[ids.RC_ARM - 1] = 2000  # the switch up, as the person left it
+    for _ in range(6):
+        ro.step()
+    assert pilot.state.value == "engaged" and ro.sim.board.state.armed
+    arm[ids.RC_ARM - 1] = 1000  # down: disarmed
+    for _ in range(12):
+        ro.step()
+    arm[ids.RC_ARM - 1] = 2000  # up again: armed, still in COMPANION
+    speeds = [ro.step().speed_mps for _ in range(36)]
+    assert ro.sim.board.state.armed and ro.sim.board.state.mode == ids.CustomMode.COMPANION
+    assert pilot.state.value == "held" and pilot.held_why == "override" and max(speeds[-18:]) < 0.05, (reasons[-20:], speeds)
+    assert any(e.kind == ev.Kind.DISENGAGED and "disarmed" in e.text for e in pilot.events)
+    # A fresh pilot that drives, then the daemon stops.
+    ro2, pilot2, _ = _engaged_rollout(ground_model)
+    assert pilot2.state.value == "engaged" and ro2.sim.vehicle.s.speed_mps > 0.5
+    pilot2.stop_commands()
+    pilot2.on_frame = lambda frame: None  # the daemon is gone: nothing more from it
+    stop_msgs = pilot2.take_outbox()
+    pilot2.take_outbox = lambda: []
+    for m in stop_msgs:
+        ro2.obc_ep.send(m)
+    speeds = [ro2.step().speed_mps for _ in range(18)]
+    assert ro2.sim.board.state.mode == ids.CustomMode.HOLD and max(speeds[-6:]) == 0.0
+    assert ro2.sim.board.drive_stats["failsafes"] == 0  # held by command, not by the failsafe
