@@ -149,6 +149,17 @@ def test_truncated_and_corrupt_drives(data, tmp_path):
     assert rep["drives"] == len(drives)  # the cut one is used up to its cut
     assert any(s["drive"].endswith("broken") and "corrupt" in s["reason"] for s in rep["skipped"])
     assert "skipped" in out.stderr
+    # A labels file torn mid-write (labelling writes a whole new one, but a copy can tear): the
+    # dataset skips its drive with the reason, the log tools report it; the first drive's too,
+    # whose file names the dataset's classes.
+    from tools.log.summary import read_drive, summarise
+    from trainer.dataset import build
+
+    torn = work / sorted(d.name for d in drives)[0] / "labels.npz"
+    torn.write_bytes(torn.read_bytes()[: torn.stat().st_size // 2])
+    desc = build(work, progress=False)
+    assert any(s["drive"] == str(torn.parent) and "unreadable labels" in s["reason"] for s in desc["skipped"]), desc["skipped"]
+    assert "error" in read_drive(torn.parent).labels and summarise(read_drive(torn.parent))
 
 
 def test_windows_split_by_drive_and_named_by_hash(data):

@@ -35,7 +35,7 @@ from onboard.recorder.store import KIND_AERIAL, StoreError
 from protocol.dialect import mavlink as mav
 from protocol.peripheral import CAMERA_META, KIND_CAMERA
 from trainer.batch import HIDDEN_CANOPY, HIDDEN_GRASS, DatasetInfo
-from trainer.label import LABELS
+from trainer.label import LABELS, read_labels
 
 INDEX = "windows.npz"
 INDEX_ARRAYS = ("camera", "aerial", "actions", "labels", "yaw", "starts", "hidden")  # per drive, DriveWindows' fields
@@ -84,7 +84,7 @@ def drive_patch(folder: Path) -> dict:
 
 
 def _scan_drive(folder: Path, cfg: DatasetConfig, classes: tuple[str, ...]) -> DriveWindows:
-    lab = np.load(folder / LABELS, allow_pickle=False)
+    lab = read_labels(folder)
     if tuple(str(c) for c in lab["classes"]) != classes:
         raise DriveLogError(f"{folder}: labelled with classes {list(lab['classes'])}, the dataset uses {list(classes)}")
     log = DriveLog(folder)
@@ -102,7 +102,7 @@ def _scan_drive(folder: Path, cfg: DatasetConfig, classes: tuple[str, ...]) -> D
     seqs = np.array([entries[c].seq for c in camera], dtype=np.int64)
     aerial = np.array([aer_by_seq.get(int(q), -1) if aer_ok.get(int(q), False) else -1 for q in seqs], dtype=np.int64)
     yaw = np.array([steps[int(q)]["pose"][2] if int(q) in steps and "pose" in steps[int(q)] else np.nan for q in seqs])
-    hidden = sample_hidden(lab["truth_flags"][keep]) if "truth_flags" in lab.files else np.full(len(camera), -1, np.int8)
+    hidden = sample_hidden(lab["truth_flags"][keep]) if "truth_flags" in lab else np.full(len(camera), -1, np.int8)
     m, h = cfg.history, cfg.horizon
     s = len(camera)
     starts = []
@@ -157,7 +157,7 @@ def drive_sampling(folder: Path) -> dict | None:
     median time and distance between consecutive moving samples (by distance, step_m is the
     labelling's spacing); None with fewer than two moving samples. Each step of a model is one
     such step: the on-board stack checks that the vehicle will drive steps of the same length."""
-    lab = np.load(folder / LABELS, allow_pickle=False)
+    lab = read_labels(folder)
     config = label_config(folder)
     by = "step" if sampled_by_step(lab, config) else "distance"
     t_s = lab["time_us"].astype(np.int64) * 1e-6
@@ -302,7 +302,15 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
     unlabelled = [str(f) for f in drives if not (f / LABELS).exists()]
     if not folders:
         raise DriveLogError(f"no labelled drive logs under {root} (run offroad label first)")
-    classes = tuple(str(c) for c in np.load(folders[0] / LABELS)["classes"])
+    classes, unreadable = None, []
+    for f in folders:  # the first readable drive's; the unreadable are skipped below with the reason
+        try:
+            classes = tuple(str(c) for c in read_labels(f)["classes"])
+            break
+        except ValueError as e:
+            unreadable.append(str(e))
+    if classes is None:
+        raise DriveLogError(f"no readable labels under {root}: " + "; ".join(unreadable[:3]))
     # One patch geometry per dataset: the first drive's; a model learns what its patches show.
     # Read once per drive, by its path under root (two collections may both hold a w0-e0000);
     # an unreadable one is the reason its drive is skipped below.

@@ -47,6 +47,28 @@ class LabelError(ValueError):
     """A drive that cannot be labelled; the message says why."""
 
 
+def read_labels(folder: str | Path) -> dict[str, np.ndarray]:
+    """A drive's labels.npz, every array read; LabelError for a torn or corrupt file (a write
+    cut off, a full disk), so that a dataset skips that drive with the reason."""
+    import zipfile
+
+    path = Path(folder) / LABELS
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            return {k: z[k] for k in z.files}
+    except (zipfile.BadZipFile, EOFError, OSError, ValueError, KeyError) as e:
+        raise LabelError(f"{path}: unreadable labels ({type(e).__name__}: {e}); label the drive again") from e
+
+
+def write_labels(folder: str | Path, **arrays) -> None:
+    """labels.npz written whole or not at all: a temporary file renamed over the old one."""
+    path = Path(folder) / LABELS
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "wb") as f:
+        np.savez(f, **arrays)
+    os.replace(tmp, path)
+
+
 @dataclass(frozen=True)
 class LabelConfig:
     classes: tuple[str, ...] = SIM_CLASSES  # the last one is the obstacle class
@@ -323,9 +345,9 @@ def label_drives(folders: list[str | Path], cfg: LabelConfig, report_dir: Path |
     labels, energy = fit_and_label(samples, cfg)
     written = [truth_labels(s, cfg) for s in samples] if cfg.source == "truth" else labels
     for s, lab in zip(samples, written):
-        np.savez(Path(s.drive) / LABELS, time_us=s.time_us, frame_index=s.frame_index, label=lab, rms_mps2=s.rms_mps2,
-                 speed_mps=s.speed_mps, steer=s.steer, obstacle=s.obstacle, classes=np.array(cfg.classes),
-                 **({"truth": s.truth, "truth_flags": s.truth_flags} if s.truth is not None else {}))
+        write_labels(s.drive, time_us=s.time_us, frame_index=s.frame_index, label=lab, rms_mps2=s.rms_mps2,
+                     speed_mps=s.speed_mps, steer=s.steer, obstacle=s.obstacle, classes=np.array(cfg.classes),
+                     **({"truth": s.truth, "truth_flags": s.truth_flags} if s.truth is not None else {}))
         write_json_atomic(Path(s.drive) / "labels.json", {"config": asdict(cfg), "samples": int(len(lab))})
     # Only now, with the others labelled anew: a skipped drive's old labels are of another clustering.
     skipped = [entry | set_aside_labels(entry["drive"]) for entry in skipped]

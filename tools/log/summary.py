@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import math
+import zipfile
 from collections import Counter, defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -166,7 +167,7 @@ def read_drive(folder: str | Path) -> DriveData:
         try:
             with np.load(lab) as z:
                 data.labels = {k: z[k] for k in z.files}
-        except (OSError, ValueError) as e:  # a damaged labels file is reported, not fatal
+        except (OSError, ValueError, EOFError, zipfile.BadZipFile) as e:  # a damaged labels file is reported, not fatal
             data.labels = {"error": f"{lab}: {e}"}
     return data
 
