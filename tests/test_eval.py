@@ -77,7 +77,7 @@ def test_random_and_model_episodes_and_their_returns_from_the_logs(tmp_path, mod
     assert (tmp_path / "plots" / "shares-fusion-test.png").exists()
 
 
-@pytest.mark.parametrize("case", ["classes", "horizon", "world", "unwritable", "costs", "short_map", "speed"])
+@pytest.mark.parametrize("case", ["classes", "horizon", "world", "unwritable", "costs", "short_map", "speed", "ground_no_map"])
 def test_refused_before_any_work(tmp_path, model_and_map, case, capsys):
     from onboard_fixtures import export_random_model, short_map
 
@@ -94,6 +94,9 @@ def test_refused_before_any_work(tmp_path, model_and_map, case, capsys):
         args += ["--cruise-speed", "3"]
     elif case == "costs":
         args += ["--class-costs", "0,1,9"]
+    elif case == "ground_no_map":  # a ground-only model needs no map, but one given is read (its pilot records patches)
+        args[1] = str(export_random_model(tmp_path / "ground.onnx", variant="ground"))
+        args += ["--map", str(tmp_path / "no-such-map")]
     elif case == "short_map":  # a map by hand that stops 5 m past the fence: the patch reaches 8.5 m
         args[3] = "train"
         args += ["--map", str(short_map(train_map, tmp_path / "short", "train", beyond_m=5.0))]
@@ -107,7 +110,7 @@ def test_refused_before_any_work(tmp_path, model_and_map, case, capsys):
     assert time.monotonic() - t0 < 60  # said before the episodes
     expected = {"classes": "class", "horizon": "horizon", "world": "unknown world 'mars'", "unwritable": "cannot write",
                 "costs": "--class-costs needs 4 costs", "short_map": "does not reach 8.5 m beyond world train's fence",
-                "speed": "the model learnt steps of 0.333 m, 2.00 m/s at 6 Hz"}[case]
+                "speed": "the model learnt steps of 0.333 m, 2.00 m/s at 6 Hz", "ground_no_map": "no-such-map"}[case]
     assert expected in stderr, stderr
     assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())  # nothing written
 

@@ -122,7 +122,7 @@ def check(cfg: EvalConfig) -> dict:
         if speed is not None and not speed_fits(cfg.cruise_speed_mps, speed):
             raise EvalError(f"the model learnt steps of {s.info.step_m:.3g} m, {speed:.2f} m/s at {SimConfig.control_rate_hz:g} Hz; "
                             f"at a cruise speed of {cfg.cruise_speed_mps:g} m/s the vehicle would brake at every step (--cruise-speed)")
-        if cfg.map_dir and s.info.variant in ("fusion", "air"):
+        if cfg.map_dir:  # every model's pilot cuts (and records) patches from a map given
             from onboard.aerial import AerialMapError
             from trainer.collect import check_map_reach
 
@@ -499,7 +499,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--k", type=positive_int, default=1024, help="sequences per planning step [1024]")
     ap.add_argument("--sampler", default="uniform", choices=SAMPLERS)
     ap.add_argument("--class-costs", help="the planner's cost per class, e.g. 0,1,2,9 [the SPEC's 0,1,2,3]")
-    ap.add_argument("--horizon", type=int, default=12, help="the horizon the model must have [12]")
+    ap.add_argument("--horizon", type=positive_int, default=12, help="the horizon the model must have [12]")
     ap.add_argument("--map", help="the world's aligned aerial map (made if not given)")
     ap.add_argument("--cruise-speed", type=positive_float, default=2.0, metavar="MPS",
                     help="the vehicle's speed at full throttle [2.0]; a model whose steps are another length is refused")
