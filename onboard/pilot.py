@@ -112,6 +112,7 @@ class Pilot:
         self._manual_since_hold = False  # the remote's mode switch seen in MANUAL since the pilot was held
         self.board_mode: int | None = None
         self.board_armed = False
+        self._origin_asked_us = -(1 << 62)  # board time of the last request for HOME_POSITION and MAG_DEC
         self.board_seen = False
         self.last_scan = None  # the newest usable scan
         self.lidar_heard = False  # any scan came, usable or not
@@ -220,6 +221,7 @@ class Pilot:
 
     def _ask_for_origin(self) -> None:
         """What the estimator needs from the board: the local origin and the declination."""
+        self._origin_asked_us = self.est.now_us
         self.outbox.append(mavlink.MAVLink_command_long_message(
             ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, mavlink.MAV_CMD_REQUEST_MESSAGE, 0,
             mavlink.MAVLINK_MSG_ID_HOME_POSITION, 0, 0, 0, 0, 0, 0))
@@ -252,6 +254,9 @@ class Pilot:
         if self.recorder is not None:
             self.recorder.camera(_as_camera_frame(frame))
         t = frame.time_usec
+        if self.board_seen and (self.est.home is None or self.est.declination_rad is None) \
+                and t - self._origin_asked_us >= self.cfg.retry_period_s * 1e6:
+            self._ask_for_origin()  # the answer was lost (a radio, a UART error): asked until it comes
         try:
             restarted = self.stacker.push(frame)
         except ValueError as e:  # another camera mode than the model's: nothing to plan on
@@ -302,7 +307,10 @@ class Pilot:
             return brake("gps_lost", ev.Kind.GPS_LOST, "braking: GPS lost")
         self._clear(ev.Kind.GPS_LOST, "GPS back")
         if not status.usable:
-            why = "no estimate yet" if not status.initialized else ("estimate stale" if not status.fresh else f"pose sigma {status.pos_sigma_m:.2f} m")
+            why = ("no estimate yet" if not status.initialized else "estimate stale" if not status.fresh
+                   else f"pose sigma {status.pos_sigma_m:.2f} m" if status.pos_sigma_m > self.est.cfg.max_pos_sigma_m
+                   else f"heading sigma {status.yaw_sigma_deg:.0f} deg" + ("" if self.est.declination_rad is not None
+                                                                          else " (no MAG_DEC from the board yet)"))
             return brake("pose_invalid", ev.Kind.POSE_INVALID, f"braking: {why}")
         self._clear(ev.Kind.POSE_INVALID, "pose valid again")
         if pose is None:

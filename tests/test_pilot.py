@@ -598,3 +598,45 @@ def test_a_disarm_while_driving_holds_the_pilot_and_a_stop_puts_the_board_in_hol
     speeds = [ro2.step().speed_mps for _ in range(18)]
     assert ro2.sim.board.state.mode == ids.CustomMode.HOLD and max(speeds[-6:]) == 0.0
     assert ro2.sim.board.drive_stats["failsafes"] == 0  # held by command, not by the failsafe
+
+
+def test_a_lost_mag_dec_is_asked_again_and_the_pilot_brakes_until_the_heading_is_known(ground_model):
+    """The board's answer with MAG_DEC is lost (a radio, a UART error): without the declination
+    the compass is not fused and a vehicle at rest has no heading (57 degrees of sigma), so its
+    aerial patch would be cut turned. The pilot brakes (pose_invalid, saying why) and asks again
+    until the answer comes, then drives."""
+    from firmware_sim.simulation import SimConfig
+    from onboard import events as ev
+    from onboard.estimator.estimator import Estimator
+    from onboard.infer import InferConfig, ModelSession
+    from onboard.pilot import Pilot, PilotConfig
+    from onboard.plan import Planner, PlannerConfig
+    from protocol import ids
+    from trainer.rollout import Rollout
+
+    sess = ModelSession(InferConfig(str(ground_model), warmup_k=16, warmup_runs=0))
+    pilot = Pilot(PilotConfig(), Estimator(), Planner(sess, PlannerConfig(k=16)), None, None, sess.info.image_inputs)
+    on_message, lost = pilot.on_message, []
+
+    def lossy(msg):
+        if msg.get_type() == "PARAM_VALUE" and ids.param_name(msg) == "MAG_DEC" and not lost:
+            lost.append(msg)  # the first answer never arrives
+            return
+        on_message(msg)
+
+    pilot.on_message = lossy
+    sent = _sent(pilot)
+    ro = Rollout(SimConfig(world="train", seed=3, lidar=False), pilot)
+    reasons, for_heading = [], 0
+    for _ in range(240):
+        ro.step()
+        r, st = ro.last_result, pilot.est.status()
+        reasons.append(None if r is None else r.reason)
+        # braked for the heading alone: the position is good enough to drive on
+        for_heading += r is not None and r.reason == "pose_invalid" and st.pos_sigma_m <= pilot.est.cfg.max_pos_sigma_m
+        if pilot.state.value == "engaged" and reasons[-3:] == ["plan"] * 3:
+            break
+    assert lost and pilot.est.declination_rad is not None and pilot.state.value == "engaged", reasons[-5:]
+    assert for_heading > 0 and any(e.kind == ev.Kind.POSE_INVALID for e in pilot.events)
+    asks = [m for m in sent if m.get_type() == "PARAM_REQUEST_READ" and m.param_id.rstrip("\x00") == "MAG_DEC"]
+    assert len(asks) >= 2, len(asks)

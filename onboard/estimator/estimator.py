@@ -4,7 +4,7 @@ for timestamp lookups, watches freshness, and cross-checks the board's own estim
 Inputs: HIGHRES_IMU (gyro, accel, compass), GPS_RAW_INT (lat/lon, converted with the board's
 HOME_POSITION; its time_usec is the fix's epoch), WHEEL_DISTANCE (wheel speed), and the board's
 LOCAL_POSITION_NED / ESTIMATOR_STATUS for the cross-check. The compass declination comes from
-the board's MAG_DEC parameter (requested at start).
+the board's MAG_DEC parameter (requested at start, and again until it comes).
 """
 
 from __future__ import annotations
@@ -26,6 +26,10 @@ class EstimatorConfig:
     params: EstimatorParams = field(default_factory=EstimatorParams)
     imu_timeout_s: float = 0.2  # no IMU for this long: the estimate is stale
     max_pos_sigma_m: float = 0.5  # more uncertain than this: not fit to drive on
+    # Nor a heading this uncertain: the aerial patch would be cut turned (without the board's
+    # MAG_DEC the compass is not fused, and a vehicle at rest has no course: 57 degrees).
+    # Driving with the compass it stays under 1 degree (99th percentile; 4 right after a reset).
+    max_yaw_sigma_deg: float = 10.0
     crosscheck_sigma: float = 3.0  # board and on-board disagree beyond this many sigmas...
     crosscheck_floor_m: float = 0.05  # ...plus this (both filters' model errors)
     crosscheck_persist_s: float = 1.0  # ...for this long: flag it
@@ -48,8 +52,9 @@ class EstimatorStatus:
     fresh: bool
     gps_aiding: bool
     pos_sigma_m: float
-    usable: bool  # fresh, initialised, GPS-aided and certain enough to drive on
+    usable: bool  # fresh, initialised, GPS-aided and certain enough (position and heading) to drive on
     disagrees_with_board: bool
+    yaw_sigma_deg: float = 180.0
 
 
 class Estimator:
@@ -189,8 +194,10 @@ class Estimator:
         ekf = self.ekf
         sigma = ekf.pos_sigma_m()
         # Without GPS the pose drifts and the aerial patch with it: not fit to drive on.
-        usable = fresh and ekf.initialized and ekf.gps_aiding(now) and sigma <= self.cfg.max_pos_sigma_m
-        return EstimatorStatus(now, ekf.initialized, fresh, ekf.gps_aiding(now), sigma, usable, self.check.disagreeing)
+        yaw_sigma_deg = math.degrees(math.sqrt(max(0.0, float(ekf.P[2, 2])))) if ekf.initialized else 180.0
+        usable = (fresh and ekf.initialized and ekf.gps_aiding(now) and sigma <= self.cfg.max_pos_sigma_m
+                  and yaw_sigma_deg <= self.cfg.max_yaw_sigma_deg)
+        return EstimatorStatus(now, ekf.initialized, fresh, ekf.gps_aiding(now), sigma, usable, self.check.disagreeing, yaw_sigma_deg)
 
     def pop_notices(self) -> list[str]:
         n, self.notices = self.notices, []
