@@ -28,9 +28,9 @@ def cam_record(seq: int, t_us: int | None = None) -> bytes:
     return encode_camera(CameraFrame(0, seq, t_us if t_us is not None else 1000 + seq * 166_667, image(seq)))
 
 
-def scan_record(seq: int) -> bytes:
-    r = np.full(1081, 5.0, dtype=np.float32)
-    return encode_lidar(LidarScan(0, seq, 2000 + seq * 100_000, -2.35, 0.00436, 0.1, 30.0, r))
+def scan_record(seq: int, sensor: int = 0, range_m: float = 5.0) -> bytes:
+    r = np.full(1081, range_m, dtype=np.float32)
+    return encode_lidar(LidarScan(sensor, seq, 2000 + seq * 100_000, -2.35, 0.00436, 0.1, 30.0, r))
 
 
 @pytest.fixture
@@ -64,12 +64,13 @@ def test_stream_delivers_frames_and_scans(server):
         server.send(cam_record(k))
         if k % 2 == 0:
             server.send(scan_record(k // 2))
+            server.send(scan_record(10 + k, sensor=1, range_m=0.5))  # another Lidar (a rear one): not the forward stop's
     frames = collect(src, 5)
     assert [f.seq for f in frames] == [0, 1, 2, 3, 4]
     assert np.array_equal(frames[3].image, image(3)) and frames[3].time_usec == 1000 + 3 * 166_667
     assert src.latest().seq == 4 and not src.stale
     scan = src.latest_scan()
-    assert scan is not None and scan.seq == 2 and len(scan.ranges_m) == 1081
+    assert scan is not None and scan.seq == 2 and len(scan.ranges_m) == 1081 and scan.sensor == 0 and scan.ranges_m.max() == 5.0
     st = src.status()
     assert st.stats.frames == 5 and st.stats.dropped == 0 and src.scans == 3 and src.scans_dropped == 0
     src.close()

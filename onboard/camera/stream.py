@@ -21,7 +21,9 @@ class PeripheralStreamSource(FrameSource):
     name = "peripheral-stream"
 
     def __init__(self, url: str = DEFAULT_URL, sensor: int = 0, stale_after_s: float = 0.5, scan_stale_after_s: float = 0.5,
-                 max_pending: int = 32, clock: Callable[[], float] = time.monotonic):
+                 max_pending: int = 32, clock: Callable[[], float] = time.monotonic, lidar_sensor: int = 0):
+        """sensor, lidar_sensor: the camera's and the forward Lidar's sensor ids on the stream; a
+        bridge may serve others (a rear Lidar): their records are not this source's."""
         super().__init__(stale_after_s, max_pending, clock)
         scheme, _, rest = url.partition(":")
         host, _, port = rest.rpartition(":")
@@ -33,6 +35,7 @@ class PeripheralStreamSource(FrameSource):
             raise CameraError(f"peripheral stream {url!r}: {e}") from e
         self.url = url
         self.sensor = sensor
+        self.lidar_sensor = lidar_sensor
         self.scan_stale_after_s = scan_stale_after_s
         self.decoder = PeripheralDecoder()
         self._sock = self.link.sock
@@ -64,7 +67,7 @@ class PeripheralStreamSource(FrameSource):
                 if isinstance(rec, CameraFrame):
                     if rec.sensor == self.sensor:
                         out.append(Frame(rec.seq, rec.time_usec, rec.image, now, self.url))
-                elif isinstance(rec, LidarScan):
+                elif isinstance(rec, LidarScan) and rec.sensor == self.lidar_sensor:
                     if self._scan_seq is not None and rec.seq > self._scan_seq + 1:
                         self.scans_dropped += rec.seq - self._scan_seq - 1
                     self._scan_seq = rec.seq
