@@ -233,6 +233,40 @@ def test_opencv_source_reads_a_video_file(tmp_path):
     assert src.ended
 
 
+def test_a_camera_that_hangs_in_its_read_is_not_released_under_it(monkeypatch):
+    """A stalled CSI pipeline: cap.read() never returns. Releasing the capture under that read
+    can crash the process before the drive log is closed, so close() leaves it to the exit."""
+    import threading
+
+    from onboard.camera import opencv
+
+    class HungCapture:  # the camera driver, at the outer edge
+        def __init__(self, *_args):
+            self.reading, self.go, self.released = threading.Event(), threading.Event(), False
+
+        def isOpened(self):
+            return True
+
+        def get(self, _prop):
+            return 30.0
+
+        def read(self):
+            self.reading.set()
+            self.go.wait(10.0)
+            return False, None
+
+        def release(self):
+            self.released = True
+
+    monkeypatch.setattr(opencv.cv2, "VideoCapture", HungCapture)
+    monkeypatch.setattr(OpenCvSource, "close_timeout_s", 0.1)
+    src = OpenCvSource(0, clock_map=lambda t: int(t * 1e6))
+    assert src.cap.reading.wait(2.0)
+    src.close()
+    assert not src.cap.released
+    src.cap.go.set()  # the driver comes back: the thread ends
+
+
 def test_opencv_source_refuses_a_missing_camera(tmp_path):
     with pytest.raises(CameraError, match="cannot open"):
         OpenCvSource(str(tmp_path / "no-such-clip.avi"), clock_map=lambda t: int(t * 1e6))

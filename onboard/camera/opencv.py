@@ -11,6 +11,7 @@ too, so the skipped frames count as dropped.
 
 from __future__ import annotations
 
+import sys
 import threading
 import time
 from collections import deque
@@ -32,6 +33,7 @@ def jetson_csi_pipeline(sensor_id: int = 0, width: int = 1280, height: int = 720
 
 class OpenCvSource(FrameSource):
     name = "opencv"
+    close_timeout_s = 2.0  # for the reader thread to leave cap.read()
 
     def __init__(self, device: int | str, clock_map: Callable[[float], int], size: tuple[int, int] | None = (72, 128),
                  stale_after_s: float = 0.5, fps: float | None = None, pace: bool = False, max_pending: int = 32,
@@ -116,5 +118,11 @@ class OpenCvSource(FrameSource):
 
     def close(self) -> None:
         self._stop.set()
-        self._thread.join(timeout=2.0)
+        self._thread.join(timeout=self.close_timeout_s)
+        if self._thread.is_alive():
+            # Still inside cap.read(): a hung driver (a stalled CSI pipeline). Releasing the
+            # capture under that read can crash the process before the drive log is closed;
+            # the process's exit frees it instead.
+            print(f"offroad onboard: camera {self.device!r} hangs in its read; not released", file=sys.stderr)
+            return
         self.cap.release()
