@@ -267,8 +267,13 @@ def test_resume_with_other_settings_that_decide_the_weights_is_refused(tmp_path)
     weighted = tmp_path / "weighted"
     train(small(weighted, max_steps=3, checkpoint_every=3, class_weights="1,1,1,4"), tr, va, info)
     train(small(weighted, max_steps=4, checkpoint_every=4, class_weights="1.0,1,1,4.0"), tr, va, info)
-    # anew in the same folder with --no-auto-resume, or continued with the settings free to change
+    # anew in the same folder with --no-auto-resume (the run before's checkpoints set aside, so
+    # its step 5 neither wins a later resume or `export --checkpoint last` nor prunes this run's),
+    # or continued with the settings free to change
     train(small(run, max_steps=2, no_auto_resume=True, **changed), tr, va, info)
+    assert [p.name for p in checkpoint_paths(run)] == ["step_00000002.pt"]
+    (aside,) = run.glob("checkpoints.replaced-*")
+    assert (aside / "step_00000005.pt").is_file()
     full = train(small(tmp_path / "full", max_steps=8, checkpoint_every=5, dropout=0.3), tr, va, info)
     resumed = train(small(run, max_steps=8, checkpoint_every=4, eval_every=4, keep_checkpoints=2, tensorboard=False,
                           torch_threads=torch.get_num_threads(), dropout=0.3, resume=str(tmp_path / "run-5.pt")), tr, va, info)

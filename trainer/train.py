@@ -153,6 +153,23 @@ def checkpoint_paths(run_dir: str | Path) -> list[Path]:
     return sorted(d.glob("step_*.pt")) if d.is_dir() else []
 
 
+def set_aside_checkpoints(run_dir: str | Path) -> Path | None:
+    """A run started anew in a folder that holds another run's checkpoints (--no-auto-resume):
+    they go to checkpoints.replaced-<time>/, kept, so that resuming, pruning and `export
+    --checkpoint last` see this run's only (the other's newer steps would win by name)."""
+    d = Path(run_dir) / "checkpoints"
+    if not d.is_dir() or not any(d.iterdir()):
+        return None
+    aside = d.with_name(f"checkpoints.replaced-{time.strftime('%Y%m%d-%H%M%S')}")
+    n = 1
+    while aside.exists():
+        n += 1
+        aside = d.with_name(f"checkpoints.replaced-{time.strftime('%Y%m%d-%H%M%S')}-{n}")
+    d.rename(aside)
+    print(f"train: starting anew: the checkpoints of the run before are set aside in {aside}", file=sys.stderr)
+    return aside
+
+
 def load_checkpoint(path: str | Path) -> dict:
     try:
         ck = torch.load(path, map_location="cpu", weights_only=False)
@@ -645,6 +662,8 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
         found = last_checkpoint(run_dir)
         if found is None and config.resume == "last":
             raise FileNotFoundError(f"--resume: no checkpoint in {run_dir / 'checkpoints'}")
+    if found is None and main_proc:
+        set_aside_checkpoints(run_dir)
     if found is not None:
         path, ck = found
         differ = resume_differences(ck, config, world)
