@@ -113,6 +113,7 @@ class Pilot:
         self.board_mode: int | None = None
         self.board_armed = False
         self._origin_asked_us = -(1 << 62)  # board time of the last request for HOME_POSITION and MAG_DEC
+        self._companion_accepted = False  # ENGAGING: the board acknowledged COMPANION
         self.board_seen = False
         self.last_scan = None  # the newest usable scan
         self.lidar_heard = False  # any scan came, usable or not
@@ -172,7 +173,11 @@ class Pilot:
                     # The board holds a failsafe from before this start (the daemon before it
                     # died, say): a restart must not drive off by itself.
                     self._hold("failsafe", ev.Kind.BOARD_FAILSAFE, "board is in HOLD (a failsafe): not engaging")
-            if self.state == Engage.ENGAGED and self.board_mode != COMPANION:
+            # ENGAGED, or ENGAGING with COMPANION accepted (its COMMAND_ACK) before a heartbeat
+            # showed it: either way the board was the pilot's, and leaving COMPANION now is the
+            # failsafe or a person (the sticks moved at once), never a cue to ask again.
+            taken = self.state == Engage.ENGAGED or (self.state == Engage.ENGAGING and self._companion_accepted)
+            if taken and self.board_mode != COMPANION:
                 failsafe = self.board_mode == int(ids.CustomMode.HOLD)
                 text = f"board left COMPANION mode ({'failsafe' if failsafe else 'the remote took over'})"
                 if failsafe and self.cfg.reengage_after_failsafe:
@@ -183,6 +188,9 @@ class Pilot:
             elif self.state == Engage.ENGAGING and self.board_mode == COMPANION and prev != COMPANION:
                 self.state = Engage.ENGAGED
                 self._event(ev.Kind.ENGAGED, ev.INFO, "engaged: driving")
+        elif t == "COMMAND_ACK" and msg.command == mavlink.MAV_CMD_DO_SET_MODE and self.state == Engage.ENGAGING \
+                and msg.target_component == ids.ONBOARD_COMPONENT_ID:
+            self._companion_accepted = msg.result == mavlink.MAV_RESULT_ACCEPTED
         elif t == "RC_CHANNELS" and msg.chancount >= ids.RC_MODE:  # a remote heard (none: 0 channels)
             self._on_mode_switch(int(getattr(msg, f"chan{ids.RC_MODE}_raw")))
         elif t == "PARAM_VALUE" and ids.param_name(msg) == CRUISE_SPEED_PARAM and math.isfinite(msg.param_value):
@@ -431,7 +439,7 @@ class Pilot:
             self.outbox.append(mavlink.MAVLink_command_long_message(
                 ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, mavlink.MAV_CMD_COMPONENT_ARM_DISARM, 0, 1, 0, 0, 0, 0, 0, 0))
         elif self.board_mode != COMPANION:
-            self.state = Engage.ENGAGING
+            self.state, self._companion_accepted = Engage.ENGAGING, False
             self.outbox.append(mavlink.MAVLink_command_long_message(
                 ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, mavlink.MAV_CMD_DO_SET_MODE, 0,
                 mavlink.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, COMPANION, 0, 0, 0, 0, 0))

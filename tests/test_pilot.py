@@ -640,3 +640,36 @@ def test_a_lost_mag_dec_is_asked_again_and_the_pilot_brakes_until_the_heading_is
     assert for_heading > 0 and any(e.kind == ev.Kind.POSE_INVALID for e in pilot.events)
     asks = [m for m in sent if m.get_type() == "PARAM_REQUEST_READ" and m.param_id.rstrip("\x00") == "MAG_DEC"]
     assert len(asks) >= 2, len(asks)
+
+
+def test_the_remote_taking_over_while_the_pilot_engages_holds_it(ground_model):
+    """The board accepts COMPANION and the person moves the sticks before its next heartbeat
+    shows the mode: the pilot, still engaging, learns of the acceptance from the COMMAND_ACK,
+    so the board back in MANUAL is the remote taking over, not a cue to ask again."""
+    from firmware_sim.simulation import SimConfig
+    from onboard.estimator.estimator import Estimator
+    from onboard.infer import InferConfig, ModelSession
+    from onboard.pilot import Pilot, PilotConfig
+    from onboard.plan import Planner, PlannerConfig
+    from protocol import ids
+    from protocol.dialect import mavlink
+    from trainer.rollout import Rollout
+
+    sess = ModelSession(InferConfig(str(ground_model), warmup_k=16, warmup_runs=0))
+    pilot = Pilot(PilotConfig(), Estimator(), Planner(sess, PlannerConfig(k=16)), None, None, sess.info.image_inputs)
+    ro = Rollout(SimConfig(world="train", seed=3, lidar=False), pilot)
+    for _ in range(300):
+        ro.step()
+        if pilot.state.value == "engaging" and ro.sim.board.state.mode == ids.CustomMode.COMPANION:
+            break
+    assert pilot.state.value == "engaging" and ro.sim.board.state.mode == ids.CustomMode.COMPANION
+    remote = ro.sim._idle_remote
+    remote[ids.RC_STEERING - 1] = ids.RC_NEUTRAL_US + 400  # at once, before the next heartbeat
+    ro.step()
+    remote[ids.RC_STEERING - 1] = ids.RC_NEUTRAL_US
+    sent = _sent(pilot)
+    for _ in range(60):
+        ro.step()
+    asks = [m for m in sent if m.get_type() == "COMMAND_LONG" and m.command == mavlink.MAV_CMD_DO_SET_MODE]
+    assert pilot.state.value == "held" and pilot.held_why == "override" and not asks
+    assert ro.sim.board.state.mode == ids.CustomMode.MANUAL
