@@ -384,3 +384,30 @@ def test_a_drive_past_the_boards_32_bit_clock_wrap_keeps_its_commands(tmp_path):
     assert len(np.unique(samples.steer)) > 20, np.unique(samples.steer)[:5]
     r = np.corrcoef(samples.steer, steer_truth[at])[0, 1]
     assert r > 0.7, r
+
+
+def test_a_window_never_spans_a_lost_step(data, tmp_path):
+    """Sampled by step, a window's history and its horizon are consecutive control steps: a lost
+    frame (here one sample taken out of a drive's labels) shifts the horizon's labels and
+    actions by a step, so every window whose span holds the gap goes, those whose horizon
+    alone crosses it too."""
+    from trainer.dataset import DatasetConfig, _scan_drive
+    from trainer.label import read_labels, write_labels
+
+    src = max(find_drives(data), key=lambda d: (d / "records.bin").stat().st_size)
+    drive = tmp_path / "drives" / src.name
+    shutil.copytree(src, drive)
+    assert label(drive).returncode == 0
+    lab = read_labels(drive)
+    classes = tuple(str(c) for c in lab["classes"])
+    cfg = DatasetConfig()
+    m, h = cfg.history, cfg.horizon
+    n = len(lab["time_us"])
+    k = n // 2
+    before = _scan_drive(drive, cfg, classes)
+    assert any(k - h <= j <= k - m for j in before.starts)  # windows whose horizon alone will cross the gap
+    write_labels(drive, **{key: (np.delete(v, k) if v.ndim and len(v) == n else v) for key, v in lab.items()})
+    after = _scan_drive(drive, cfg, classes)
+    # the gap lies between samples k - 1 and k now: no window's span holds it
+    spanning = [j for j in after.starts if j - m + 1 <= k - 1 and j + h >= k]
+    assert not spanning and len(after.starts) < len(before.starts), spanning

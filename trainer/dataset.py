@@ -108,9 +108,18 @@ def _scan_drive(folder: Path, cfg: DatasetConfig, classes: tuple[str, ...]) -> D
     starts = []
     need_aerial = "aerial" in cfg.views
     by_step = sampled_by_step(lab, label_config(folder))
+    # Sampled by step, the window's samples (its history and its horizon, whose labels and
+    # actions are y_t+1..y_t+H) must be consecutive control steps: a lost frame shifts them by a
+    # step. Judged by the frames' times, as the pilot stacks them: a drive of a camera faster
+    # than the control rate records one frame a step, and its sequence numbers jump.
+    t_frame = np.array([entries[c].time_usec for c in camera], dtype=np.int64)
+    lost = np.zeros(max(0, s - 1), dtype=bool)
+    if by_step and s > 1:
+        gaps = np.diff(t_frame)
+        lost = gaps >= 1.5 * float(np.median(gaps))
+    lost_before = np.concatenate([[0], np.cumsum(lost)])  # lost gaps among the first k samples
     for j in range(m - 1, s - h):
-        frames = seqs[j - m + 1 : j + 1]
-        if by_step and np.any(np.diff(frames) != 1):  # a frame lost inside the history
+        if lost_before[j + h] - lost_before[j - m + 1]:  # a step lost from the history to the horizon's end
             continue
         if need_aerial and np.any(aerial[j - m + 1 : j + 1] < 0):
             continue
