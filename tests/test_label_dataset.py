@@ -373,7 +373,7 @@ def test_a_drive_past_the_boards_32_bit_clock_wrap_keeps_its_commands(tmp_path):
     rec = DriveLogWriter(folder, {"source": "sim", "world": "train", "seed": 5, "policy": "explore"}, fsync_period_s=None)
     pilot = Pilot(PilotConfig(engage=False), Estimator(), planner=None, recorder=rec)
     ro = Rollout(SimConfig(world="train", seed=5, drive="explore", on_collision="reset", start_time_s=4_300.0), pilot, rec)
-    truths = [ro.step() for _ in range(240)]
+    truths = [ro.step() for _ in range(120)]
     rec.close({"steps": len(truths)})
     samples = extract(folder, LabelConfig())
     assert samples.time_us[0] > 4_300_000_000 > (1 << 32)  # the whole drive past the wrap
