@@ -439,6 +439,8 @@ class Pilot:
             self.outbox.append(mavlink.MAVLink_command_long_message(
                 ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, mavlink.MAV_CMD_COMPONENT_ARM_DISARM, 0, 1, 0, 0, 0, 0, 0, 0))
         elif self.board_mode != COMPANION:
+            if self.state == Engage.ENGAGING and self._companion_accepted:
+                return  # accepted: its heartbeat will show COMPANION (asking again would forget that)
             self.state, self._companion_accepted = Engage.ENGAGING, False
             self.outbox.append(mavlink.MAVLink_command_long_message(
                 ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, mavlink.MAV_CMD_DO_SET_MODE, 0,
@@ -476,7 +478,9 @@ class Pilot:
         if self.state == Engage.RECORD_ONLY:
             return
         self.brake_command()
-        if self.state in (Engage.ENGAGED, Engage.ENGAGING):
+        # HOLD only for a board that is the pilot's: not one a person drives in MANUAL (the
+        # pilot engaging, refused COMPANION while the sticks are moved)
+        if self.state in (Engage.ENGAGED, Engage.ENGAGING) and (self.board_mode == COMPANION or self._companion_accepted):
             self.outbox.append(mavlink.MAVLink_command_long_message(
                 ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, mavlink.MAV_CMD_DO_SET_MODE, 0,
                 mavlink.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, int(ids.CustomMode.HOLD), 0, 0, 0, 0, 0))

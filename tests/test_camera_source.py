@@ -197,6 +197,9 @@ def test_frame_stacker_layout():
     s = st.stack()
     assert s.tensor.dtype == np.float32 and s.tensor.shape == (12, 72, 128)
     assert s.seqs == (11, 12, 13, 14) and s.consecutive and s.time_usec == 5004
+    one = FrameStacker(history=1, step_s=1 / 6)  # a model of one frame: no gap to judge
+    one.push(frames[0])
+    assert one.stack().min_gap_s == float("inf") and one.stack().consecutive
     for i, f in enumerate(frames[1:]):  # oldest first, [f0.R, f0.G, f0.B, f1.R, ...]
         for c in range(3):
             assert np.allclose(s.tensor[3 * i + c], f.image[..., c] / 255.0)
@@ -296,6 +299,9 @@ def test_one_frame_a_control_step_from_a_faster_camera():
     stall = np.concatenate([np.arange(30) / 30, 2.0 + np.arange(30) / 30])  # nothing for a second
     planned, _ = _planned(stall)
     assert 2.0 in planned and np.allclose(np.diff([t for t in planned if t >= 2.0]), 1 / 6)
+    late = np.delete(np.arange(90) / 30, [15, 16, 17])  # a 100 ms hiccup at a step's boundary (0.5 s)
+    planned, _ = _planned(late)
+    assert min(np.diff(planned)) >= 1 / 6 - 1 / 30 - 1e-9, np.diff(planned)  # the next step's frame not soon after the late one
     restarted = np.concatenate([np.arange(30) / 30, np.arange(30) / 30])
     planned, _ = _planned(restarted)
     assert planned.count(0.0) == 2 and len(planned) == 12

@@ -390,3 +390,19 @@ def test_bad_drives_give_clear_errors(tmp_path, capsys):
     for cmd in ("summary", "plot", "dump"):
         assert cli.main([cmd, str(tmp_path / "bad")]) == 2
         assert "corrupt" in capsys.readouterr().err
+
+
+def test_sequence_gaps_are_judged_against_the_records_stride():
+    """One frame a control step from a 30 Hz camera: sequence numbers 5 apart are the stride, not
+    four frames lost each time; one record missing is one lost."""
+    from types import SimpleNamespace
+
+    from tools.log.summary import _seq_stats
+
+    def entries(seqs):
+        return [SimpleNamespace(seq=q, time_usec=1000 + 166_667 * i) for i, q in enumerate(seqs)]
+
+    st = _seq_stats(entries([0, 5, 10, 15, 25, 30]))
+    assert (st["dropped"], st["gaps"], st["seq_stride"]) == (1, 1, 5)
+    st = _seq_stats(entries([0, 1, 2, 4, 5]))
+    assert (st["dropped"], st["gaps"]) == (1, 1) and "seq_stride" not in st

@@ -673,3 +673,19 @@ def test_the_remote_taking_over_while_the_pilot_engages_holds_it(ground_model):
     asks = [m for m in sent if m.get_type() == "COMMAND_LONG" and m.command == mavlink.MAV_CMD_DO_SET_MODE]
     assert pilot.state.value == "held" and pilot.held_why == "override" and not asks
     assert ro.sim.board.state.mode == ids.CustomMode.MANUAL
+
+
+def test_a_stop_while_a_person_drives_leaves_the_board_in_their_hands():
+    """Engaging but refused COMPANION (the remote's sticks are moved: a person drives in
+    MANUAL): a daemon that stops then brakes its own commands but puts no HOLD on that board."""
+    from onboard.estimator.estimator import Estimator
+    from onboard.pilot import Engage, Pilot, PilotConfig
+    from protocol import ids
+
+    pilot = Pilot(PilotConfig(), Estimator(), planner=object(), model_inputs=("ground",))
+    pilot.state, pilot.board_mode = Engage.ENGAGING, int(ids.CustomMode.MANUAL)
+    pilot.stop_commands()
+    assert [m.get_type() for m in pilot.take_outbox()] == ["MANUAL_CONTROL"]
+    pilot.board_mode = int(ids.CustomMode.COMPANION)  # the pilot's board: HOLD as well
+    pilot.stop_commands()
+    assert [m.get_type() for m in pilot.take_outbox()] == ["MANUAL_CONTROL", "COMMAND_LONG"]

@@ -40,6 +40,9 @@ from trainer.label import LABELS, read_labels
 INDEX = "windows.npz"
 INDEX_ARRAYS = ("camera", "aerial", "actions", "labels", "yaw", "starts", "hidden")  # per drive, DriveWindows' fields
 INFO = "dataset.json"
+# The rules that choose a drive's windows: an index of an older format is built again (2: a
+# window spans no lost step, its horizon included). Same labels and configuration, same name.
+INDEX_FORMAT = 2
 
 
 @dataclass(frozen=True)
@@ -116,7 +119,7 @@ def _scan_drive(folder: Path, cfg: DatasetConfig, classes: tuple[str, ...]) -> D
     lost = np.zeros(max(0, s - 1), dtype=bool)
     if by_step and s > 1:
         gaps = np.diff(t_frame)
-        lost = gaps >= 1.5 * float(np.median(gaps))
+        lost = (gaps <= 0) | (gaps >= 1.5 * float(np.median(gaps)))  # (back in time: the board restarted)
     lost_before = np.concatenate([[0], np.cumsum(lost)])  # lost gaps among the first k samples
     for j in range(m - 1, s - h):
         if lost_before[j + h] - lost_before[j - m + 1]:  # a step lost from the history to the horizon's end
@@ -342,7 +345,8 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
     if info_path.exists():
         info = json.loads(info_path.read_text())
         # (an index from before the sampling was recorded is built again, checked as any)
-        if info.get("dataset_hash") == digest and (root / INDEX).exists() and "sampling" in info:
+        if info.get("dataset_hash") == digest and (root / INDEX).exists() and "sampling" in info \
+                and info.get("index_format", 1) == INDEX_FORMAT:
             return info
     drives, skipped = [], [{"drive": d, "reason": "not labelled"} for d in unlabelled]
     sampling: list[dict] = []  # of the drives kept, where known
@@ -375,6 +379,7 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
                               for k in INDEX_ARRAYS})
     info = {
         "dataset_hash": digest,
+        "index_format": INDEX_FORMAT,
         "class_names": list(classes),
         "horizon": cfg.horizon,
         "history": cfg.history,

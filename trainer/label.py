@@ -64,9 +64,15 @@ def write_labels(folder: str | Path, **arrays) -> None:
     """labels.npz written whole or not at all: a temporary file renamed over the old one."""
     path = Path(folder) / LABELS
     tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "wb") as f:
-        np.savez(f, **arrays)
-    os.replace(tmp, path)
+    try:
+        with open(tmp, "wb") as f:
+            np.savez(f, **arrays)
+            f.flush()
+            os.fsync(f.fileno())  # the contents on disk before the rename (a power cut)
+        os.replace(tmp, path)
+    except OSError:
+        tmp.unlink(missing_ok=True)  # a full disk: the old labels stay, no half file beside them
+        raise
 
 
 @dataclass(frozen=True)

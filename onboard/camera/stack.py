@@ -28,9 +28,9 @@ class StackedFrames:
 
     @property
     def min_gap_s(self) -> float:
-        """The shortest time between two neighbouring frames of the stack."""
+        """The shortest time between two neighbouring frames of the stack (inf for one frame)."""
         t = self.times_usec
-        return min((b - a for a, b in zip(t, t[1:])), default=0) * 1e-6
+        return min((b - a for a, b in zip(t, t[1:])), default=float("inf")) * 1e-6
 
     @property
     def time_usec(self) -> int:

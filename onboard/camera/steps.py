@@ -53,7 +53,9 @@ class StepFrames:
         if self._due_us is not None and t < self._due_us - tol:
             self.between += 1
             return False
-        # On the grid; a frame more than a step past its slot (a stall) starts the grid again.
+        # On the grid, but never a step's frame sooner than a period (less the tolerance) after
+        # this one: a late frame (a hiccup at a step's boundary) pushes the next slot on. A frame
+        # more than a step past its slot (a stall) starts the grid again.
         on_grid = self._due_us is not None and t < self._due_us + self.period_us - tol
-        self._due_us = (self._due_us if on_grid else t) + self.period_us
+        self._due_us = max(self._due_us + self.period_us, t + self.period_us - tol) if on_grid else t + self.period_us
         return True

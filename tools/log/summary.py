@@ -284,13 +284,24 @@ def episode_return(log, num_classes: int) -> dict:
 
 
 # --- the summary ----------------------------------------------------------------------------
+def seq_stride(d: np.ndarray) -> int:
+    """The usual step between recorded sequence numbers: 1, or 5 for one frame a control step
+    from a 30 Hz camera (its frames between the steps are not recorded, not lost)."""
+    pos = d[d > 0]
+    return max(1, int(round(float(np.median(pos))))) if len(pos) else 1
+
+
 def _seq_stats(entries: list) -> dict:
     seqs = np.array([e.seq for e in entries], dtype=np.int64)
     out = {"count": int(len(seqs))}
     if len(seqs):
         d = np.diff(seqs)
+        stride = seq_stride(d)
+        late = d > 1.5 * stride  # a record lost between: more than one stride on
         out.update({"first_seq": int(seqs[0]), "last_seq": int(seqs[-1]),
-                    "dropped": int(np.sum(d[d > 1] - 1)), "gaps": int(np.sum(d > 1)), "out_of_order": int(np.sum(d < 1))})
+                    "dropped": int(np.sum(np.rint(d[late] / stride) - 1)), "gaps": int(np.sum(late)), "out_of_order": int(np.sum(d < 1))})
+        if stride > 1:
+            out["seq_stride"] = stride
         t = np.array([e.time_usec for e in entries], dtype=np.int64)
         if len(t) > 1 and t[-1] > t[0]:
             out["rate_hz"] = round((len(t) - 1) / ((t[-1] - t[0]) * 1e-6), 2)
@@ -446,7 +457,7 @@ def _step_stats(data: DriveData) -> dict:
     seqs = np.array([int(s.get("seq", -1)) for s in steps])
     if len(seqs) > 1:
         d = np.diff(seqs)
-        out["seq_gaps"] = int(np.sum(d > 1))
+        out["seq_gaps"] = int(np.sum(d > 1.5 * seq_stride(d)))
     cover = [s["aerial_coverage"] for s in steps if "aerial_coverage" in s]
     if cover:
         out["aerial_partial_steps"] = int(sum(1 for v in cover if v < 1.0))
