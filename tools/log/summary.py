@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import json
 import math
-import zipfile
 from collections import Counter, defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -23,6 +22,7 @@ from onboard.recorder.drivelog import META, TLOG, DriveLog, DriveLogError
 from protocol import ids
 from protocol.statustext import TextJoiner
 from protocol.tlog import TlogScan, read_tlog
+from trainer.label import LABELS, LabelError, read_labels
 
 SIM_CLASSES = ("smooth", "medium", "rough", "obstacle")  # the emulator's terrain classes (OFFROAD_TRUTH)
 # The board's STATUSTEXT events that take the vehicle from the companion or stop it, in capitals as
@@ -162,13 +162,12 @@ def read_drive(folder: str | Path) -> DriveData:
         local=(np.array(loc_t, dtype=np.int64), np.array(loc_n), np.array(loc_e)),
         truth=truth, statustext=texts, home=home, unix_us=(u_lo, u_hi) if u_lo is not None else None,
     )
-    lab = log.folder / "labels.npz"
+    lab = log.folder / LABELS
     if lab.is_file():
         try:
-            with np.load(lab) as z:
-                data.labels = {k: z[k] for k in z.files}
-        except (OSError, ValueError, EOFError, zipfile.BadZipFile) as e:  # a damaged labels file is reported, not fatal
-            data.labels = {"error": f"{lab}: {e}"}
+            data.labels = read_labels(log.folder)
+        except LabelError as e:  # a damaged labels file is reported, not fatal
+            data.labels = {"error": str(e)}
     return data
 
 
