@@ -312,6 +312,7 @@ class Daemon:
     def close(self) -> None:
         try:
             self.pilot.stop_commands()
+            self._keep_hold()  # a restart finds the pilot held by this stop, not by a failsafe
             self._flush()
         except Exception as e:  # noqa: BLE001 - a link already gone: the board's own failsafe brakes
             print(f"offroad onboard: the stop's brake was not sent: {e}", file=sys.stderr)

@@ -2,8 +2,10 @@
 
 After a failsafe or the remote taking over, the pilot brakes and takes COMPANION no more
 (onboard/pilot.py, Engage.HELD). A daemon restarted then (systemd, a crash) finds the board in
-MANUAL, as a power-up leaves it, and could not tell it was held: this file tells it. It is
-written when the pilot is held and when it engages again; the file is small JSON:
+MANUAL, as a power-up leaves it, and could not tell it was held: this file tells it. A daemon
+that stops while driving puts the board in HOLD and is held too ("stopped"), so that one started
+with --reengage-after-failsafe does not take that HOLD for a failsafe. It is written when the
+pilot is held and when it engages again; the file is small JSON:
 
     {"held": true, "why": "override", "text": "board left COMPANION mode (...)", "at_unix_s": 1798000000.0}
 """
@@ -17,7 +19,7 @@ from pathlib import Path
 
 from onboard.recorder.drivelog import write_json_atomic
 
-WHYS = ("failsafe", "override", "unknown")
+WHYS = ("failsafe", "override", "stopped", "unknown")
 
 
 class HoldFileError(ValueError):

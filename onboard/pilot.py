@@ -107,7 +107,7 @@ class Pilot:
         self.outbox: list = []  # MAVLink messages for the board
         self.events: list[ev.StatusEvent] = []
         self.state = Engage.RECORD_ONLY if planner is None or not config.engage else Engage.WAITING
-        self.held_why: str | None = None  # while HELD: "failsafe", "override" or "unknown" (the daemon keeps it across restarts)
+        self.held_why: str | None = None  # while HELD: one of onboard.holdfile.WHYS (the daemon keeps it across restarts)
         self.held_text = ""
         self._manual_since_hold = False  # the remote's mode switch seen in MANUAL since the pilot was held
         self.board_mode: int | None = None
@@ -225,7 +225,7 @@ class Pilot:
         """The daemon before this one was held (its state file says why): so is this one, even
         on a board in MANUAL, which a power-up leaves it in too."""
         if self.state == Engage.WAITING and not (why == "failsafe" and self.cfg.reengage_after_failsafe):
-            self._hold(why, ev.Kind.BOARD_FAILSAFE if why != "override" else ev.Kind.DISENGAGED, text)
+            self._hold(why, ev.Kind.DISENGAGED if why in ("override", "stopped") else ev.Kind.BOARD_FAILSAFE, text)
 
     def _ask_for_origin(self) -> None:
         """What the estimator needs from the board: the local origin and the declination."""
@@ -474,7 +474,8 @@ class Pilot:
     def stop_commands(self) -> None:
         """The daemon stops (SIGTERM, --duration): brake now and, if driving, put the board in
         HOLD, rather than leave it on the last command until its failsafe. A person decides what
-        comes next (a daemon started later finds the board in HOLD, and is held)."""
+        comes next: the pilot is held ("stopped", which the daemon's state file keeps), so a
+        daemon started later is held too, also one told to re-engage after a failsafe."""
         if self.state == Engage.RECORD_ONLY:
             return
         self.brake_command()
@@ -484,6 +485,7 @@ class Pilot:
             self.outbox.append(mavlink.MAVLink_command_long_message(
                 ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, mavlink.MAV_CMD_DO_SET_MODE, 0,
                 mavlink.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, int(ids.CustomMode.HOLD), 0, 0, 0, 0, 0))
+            self._hold("stopped", ev.Kind.DISENGAGED, "stopped while driving: board put in HOLD")
 
     def repeat_command(self) -> None:
         if self.state != Engage.RECORD_ONLY and self.last_command is not None:

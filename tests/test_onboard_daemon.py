@@ -327,7 +327,9 @@ def test_a_camera_that_stops_brakes_without_a_failsafe(tmp_path, model_and_map):
     failsafes = [r.msg.text for r in recs if r.msg.get_type() == "STATUSTEXT" and "FAILSAFE" in r.msg.text]
     assert not failsafes and rep["drive"]["failsafes"] == 0, (failsafes, rep["drive"])
     texts = [r.msg.text for r in recs if r.msg.get_type() == "STATUSTEXT"]
-    assert texts[-1] == "mode COMPANION -> HOLD", texts[-5:]
+    board_texts = [t for t in texts if not t.startswith("OBC: ")]
+    assert board_texts[-1] == "mode COMPANION -> HOLD", texts[-5:]
+    assert any(t == "OBC: stopped while driving: board put in HOLD" for t in texts[-5:]), texts[-5:]
     assert any("camera stopped" in t for t in texts), texts[-10:]
     log = the_drive(tmp_path)
     assert log.scan().closed_cleanly

@@ -401,6 +401,7 @@ def test_a_hold_is_kept_across_daemon_restarts_and_handed_back_by_the_remotes_mo
     from onboard import events as ev
     from onboard.daemon import Daemon, DaemonConfig
     from onboard.infer import InferConfig, ModelSession
+    from onboard.pilot import PilotConfig
     from onboard.plan import Planner, PlannerConfig
     from protocol import ids
     from protocol.dialect import mavlink
@@ -453,7 +454,19 @@ def test_a_hold_is_kept_across_daemon_restarts_and_handed_back_by_the_remotes_mo
     assert second.pilot.state.value == "engaged" and ro.sim.board.state.mode == ids.CustomMode.COMPANION
     assert any(e.kind == ev.Kind.HANDED_BACK for e in second.pilot.events)
     assert json.loads(state.read_text()) == {"held": False}
-    second.close()
+    second.close()  # stopped while driving: the board is put in HOLD, and the pilot held
+    assert json.loads(state.read_text())["why"] == "stopped"
+
+    # Started again, told to re-engage after a failsafe: that HOLD was the stop's, not a
+    # failsafe's, so a person still decides.
+    third = daemon(pilot=PilotConfig(reengage_after_failsafe=True))
+    assert third.pilot.state.value == "held" and third.pilot.held_why == "stopped"
+    ro.pilot = third.pilot
+    sent = _sent(third.pilot)
+    for _ in range(20):
+        ro.step()
+    assert third.pilot.state.value == "held" and not set_modes(sent) and ro.last_result.reason == "held"
+    third.close()
 
     # A lockstep daemon drives an emulator that starts as a board just powered up: no hold kept.
     state.write_text(json.dumps({"held": True, "why": "override", "text": "x", "at_unix_s": 0}))
@@ -686,6 +699,8 @@ def test_a_stop_while_a_person_drives_leaves_the_board_in_their_hands():
     pilot.state, pilot.board_mode = Engage.ENGAGING, int(ids.CustomMode.MANUAL)
     pilot.stop_commands()
     assert [m.get_type() for m in pilot.take_outbox()] == ["MANUAL_CONTROL"]
-    pilot.board_mode = int(ids.CustomMode.COMPANION)  # the pilot's board: HOLD as well
+    assert pilot.state == Engage.ENGAGING
+    pilot.board_mode = int(ids.CustomMode.COMPANION)  # the pilot's board: HOLD as well, and held
     pilot.stop_commands()
-    assert [m.get_type() for m in pilot.take_outbox()] == ["MANUAL_CONTROL", "COMMAND_LONG"]
+    assert [m.get_type() for m in pilot.take_outbox()] == ["MANUAL_CONTROL", "COMMAND_LONG", "STATUSTEXT"]
+    assert pilot.state == Engage.HELD and pilot.held_why == "stopped"
