@@ -411,3 +411,35 @@ def test_a_window_never_spans_a_lost_step(data, tmp_path):
     # the gap lies between samples k - 1 and k now: no window's span holds it
     spanning = [j for j in after.starts if j - m + 1 <= k - 1 and j + h >= k]
     assert not spanning and len(after.starts) < len(before.starts), spanning
+
+
+def test_a_dataset_moved_whole_reads_its_own_drives_and_a_torn_index_is_built_again(data, tmp_path):
+    """The index names its drives relative to the collection's folder: moved whole, it reads the
+    drives where they are now, not built again. A description torn mid-write, or one whose drives
+    are gone, is built again."""
+    from pathlib import Path
+
+    work = tmp_path / "col"
+    for d in find_drives(data):
+        shutil.copytree(d, work / "drives" / d.name)
+    assert label(work / "drives").returncode == 0
+    train, val, info = open_dataset(work, progress=False)
+    built = json.loads((work / "dataset.json").read_text())
+    assert built["index_format"] == 3 and not any(Path(d["folder"]).is_absolute() for d in built["drives"])
+    first = train[0]
+    moved = tmp_path / "moved"
+    work.rename(moved)
+    stamp = (moved / "windows.npz").stat().st_mtime_ns
+    train2, val2, info2 = open_dataset(moved, progress=False)
+    assert info2.dataset_hash == info.dataset_hash and (moved / "windows.npz").stat().st_mtime_ns == stamp
+    assert all(d.folder.parent == moved / "drives" for d in train2.drives + val2.drives)
+    again = train2[0]
+    for key in ("ground", "aerial", "actions", "labels"):
+        np.testing.assert_array_equal(again[key], first[key])
+    (moved / "dataset.json").write_text(json.dumps(built)[:100])  # torn by a kill mid-write
+    assert open_dataset(moved, progress=False)[2].dataset_hash == info.dataset_hash
+    assert json.loads((moved / "dataset.json").read_text())["drives"] == built["drives"]
+    gone = moved / built["drives"][0]["folder"]
+    shutil.rmtree(gone)  # a drive deleted: the index is built from the drives that are there
+    train3, val3, _ = open_dataset(moved, progress=False)
+    assert {d.name for d in train3.drives + val3.drives} == {d["name"] for d in built["drives"][1:]}

@@ -35,14 +35,16 @@ from onboard.recorder.store import KIND_AERIAL, StoreError
 from protocol.dialect import mavlink as mav
 from protocol.peripheral import CAMERA_META, KIND_CAMERA
 from trainer.batch import HIDDEN_CANOPY, HIDDEN_GRASS, DatasetInfo
+from trainer.files import atomic_write
 from trainer.label import LABELS, read_labels
 
 INDEX = "windows.npz"
 INDEX_ARRAYS = ("camera", "aerial", "actions", "labels", "yaw", "starts", "hidden")  # per drive, DriveWindows' fields
 INFO = "dataset.json"
-# The rules that choose a drive's windows: an index of an older format is built again (2: a
-# window spans no lost step, its horizon included). Same labels and configuration, same name.
-INDEX_FORMAT = 2
+# The index's rules and layout: an index of an older format is built again (2: a window spans
+# no lost step, its horizon included; 3: drive folders relative to the dataset's root, so a
+# dataset moved or copied whole reads its own drives). Same labels and configuration, same name.
+INDEX_FORMAT = 3
 
 
 @dataclass(frozen=True)
@@ -303,6 +305,16 @@ def _labels_digest(folders: list[Path]) -> str:
     return h.hexdigest()
 
 
+def _folder_name(root: Path, folder: Path) -> str:
+    """A drive's folder as the index keeps it: relative to the dataset's root (find_drives finds
+    it there; through the links of a run made --data-from another, too)."""
+    return str(folder.relative_to(root))
+
+
+def drive_folder(root: Path, name: str) -> Path:
+    return root / name
+
+
 def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = True) -> dict:
     """Index the labelled drives under root (cached); returns the dataset description."""
     from tqdm import tqdm
@@ -342,12 +354,16 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
         key += json.dumps(other, sort_keys=True)
     digest = hashlib.sha256(key.encode()).hexdigest()[:16]
     info_path = root / INFO
-    if info_path.exists():
-        info = json.loads(info_path.read_text())
-        # (an index from before the sampling was recorded is built again, checked as any)
-        if info.get("dataset_hash") == digest and (root / INDEX).exists() and "sampling" in info \
-                and info.get("index_format", 1) == INDEX_FORMAT:
-            return info
+    try:  # (one torn by a kill before descriptions were written whole is built again)
+        info = json.loads(info_path.read_text()) if info_path.exists() else None
+    except (OSError, ValueError):
+        info = None
+    # (an index from before the sampling was recorded is built again, checked as any; so is one
+    # whose drives are gone)
+    if isinstance(info, dict) and info.get("dataset_hash") == digest and (root / INDEX).exists() and "sampling" in info \
+            and info.get("index_format", 1) == INDEX_FORMAT \
+            and all(drive_folder(root, d["folder"]).is_dir() for d in info.get("drives", [])):
+        return info
     drives, skipped = [], [{"drive": d, "reason": "not labelled"} for d in unlabelled]
     sampling: list[dict] = []  # of the drives kept, where known
     for f in tqdm(folders, desc="indexing drives", unit="drive", disable=not progress):
@@ -375,8 +391,10 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
     for d in sorted(drives, key=lambda d: _hash(d.name)):
         d.validation = val_windows < cfg.val_fraction * total and len(drives) > 1
         val_windows += len(d.starts) if d.validation else 0
-    np.savez(root / INDEX, **{f"{k}_{i}": getattr(d, k) for i, d in enumerate(drives)
-                              for k in INDEX_ARRAYS})
+    # Written whole (torchrun's ranks may build the same index at once), the index before its
+    # description: a description on disk always names a whole index.
+    atomic_write(root / INDEX, lambda f: np.savez(f, **{f"{k}_{i}": getattr(d, k) for i, d in enumerate(drives)
+                                                         for k in INDEX_ARRAYS}))
     info = {
         "dataset_hash": digest,
         "index_format": INDEX_FORMAT,
@@ -388,13 +406,14 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
         "aerial_patch": patch,
         "sampling": dataset_sampling(sampling),
         "config": asdict(cfg),
-        "drives": [{"name": d.name, "folder": str(d.folder.resolve()), "validation": bool(d.validation), "windows": int(len(d.starts))}
-                   for d in drives],
+        # under root: relative to it, so a dataset moved or copied whole reads its own drives
+        "drives": [{"name": d.name, "folder": _folder_name(root, d.folder), "validation": bool(d.validation),
+                    "windows": int(len(d.starts))} for d in drives],
         "train_windows": int(sum(len(d.starts) for d in drives if not d.validation)),
         "val_windows": int(sum(len(d.starts) for d in drives if d.validation)),
         "skipped": skipped,
     }
-    info_path.write_text(json.dumps(info, indent=2) + "\n")
+    atomic_write(info_path, lambda f: f.write((json.dumps(info, indent=2) + "\n").encode()))
     return info
 
 
@@ -409,7 +428,7 @@ def open_dataset(path: str | Path, cfg: DatasetConfig | None = None, progress: b
         arrays = [idx[f"{k}_{i}"] for k in INDEX_ARRAYS[:-1]]
         # an index from before the hidden bits: its labels had no truth flags either
         hidden = idx[f"hidden_{i}"] if f"hidden_{i}" in idx.files else np.full(len(arrays[0]), -1, np.int8)
-        drives.append(DriveWindows(Path(d["folder"]), d["name"], d["validation"], *arrays, hidden))
+        drives.append(DriveWindows(drive_folder(root, d["folder"]), d["name"], d["validation"], *arrays, hidden))
     train = WindowSet([d for d in drives if not d.validation], cfg)
     val = WindowSet([d for d in drives if d.validation], cfg)
     dinfo = DatasetInfo(info["dataset_hash"], tuple(info["class_names"]), cfg.horizon, cfg.history, cfg.image_hw, cfg.views,

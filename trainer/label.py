@@ -36,6 +36,7 @@ import numpy as np
 from onboard.obstacles import StopConfig, VehicleGeometry, distance_along_path, points_in_vehicle_frame
 from onboard.recorder.drivelog import DriveLog, DriveLogError, find_drives, write_json_atomic
 from protocol.argtypes import positive_float
+from trainer.files import atomic_write
 
 LABELS = "labels.npz"
 STALE_LABELS = "labels-stale.npz"  # a drive's labels from before a labelling that failed on it: no dataset reads them
@@ -62,17 +63,7 @@ def read_labels(folder: str | Path) -> dict[str, np.ndarray]:
 
 def write_labels(folder: str | Path, **arrays) -> None:
     """labels.npz written whole or not at all: a temporary file renamed over the old one."""
-    path = Path(folder) / LABELS
-    tmp = path.with_name(path.name + ".tmp")
-    try:
-        with open(tmp, "wb") as f:
-            np.savez(f, **arrays)
-            f.flush()
-            os.fsync(f.fileno())  # the contents on disk before the rename (a power cut)
-        os.replace(tmp, path)
-    except OSError:
-        tmp.unlink(missing_ok=True)  # a full disk: the old labels stay, no half file beside them
-        raise
+    atomic_write(Path(folder) / LABELS, lambda f: np.savez(f, **arrays))
 
 
 @dataclass(frozen=True)

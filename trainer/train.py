@@ -21,7 +21,6 @@ import math
 import os
 import random
 import sys
-import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -37,6 +36,7 @@ from torch.utils.data import DataLoader, DistributedSampler
 
 from onboard.aerial.patch import PatchSpec
 from trainer.batch import HIDDEN_CANOPY, HIDDEN_GRASS, DatasetInfo, check_item, collate
+from trainer.files import atomic_write
 from trainer.model import (
     DEFAULT_HIDDEN_SIZE,
     ConvBranch,
@@ -125,28 +125,6 @@ def open_data(data: str, config: TrainConfig | None = None):
 
 
 # ---------------------------------------------------------------- checkpoints
-
-def _atomic_write(path: Path, write) -> None:
-    """Write via a temporary file in the same directory, fsync, rename: a kill at any instant
-    leaves the old file or the new one, never a partial one."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix="." + path.name + ".", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            write(f)
-            f.flush()
-            os.fsync(f.fileno())
-        os.chmod(tmp, 0o644)  # mkstemp makes it private; these are ordinary outputs
-        os.replace(tmp, path)
-        dfd = os.open(path.parent, os.O_RDONLY)
-        try:
-            os.fsync(dfd)
-        finally:
-            os.close(dfd)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
 
 def checkpoint_paths(run_dir: str | Path) -> list[Path]:
     d = Path(run_dir) / "checkpoints"
@@ -368,7 +346,7 @@ def write_val_accuracy(run_dir: Path, history: list[dict], best: dict | None = N
     """val_accuracy.json (every evaluation, and the step and loss of the one best.pt holds) and
     val_accuracy.png (accuracy per horizon step at the last evaluation)."""
     doc = {"evaluations": history, "best": None if best is None else {**best, "by": "val_loss", "checkpoint": "checkpoints/best.pt"}}
-    _atomic_write(run_dir / "val_accuracy.json", lambda f: f.write(json.dumps(doc, indent=1).encode()))
+    atomic_write(run_dir / "val_accuracy.json", lambda f: f.write(json.dumps(doc, indent=1).encode()))
     try:
         import matplotlib
 
@@ -392,7 +370,7 @@ def write_val_accuracy(run_dir: Path, history: list[dict], best: dict | None = N
     fig.tight_layout()
     buf = _png(fig)
     plt.close(fig)
-    _atomic_write(run_dir / "val_accuracy.png", lambda f: f.write(buf))
+    atomic_write(run_dir / "val_accuracy.png", lambda f: f.write(buf))
 
 
 def exported_evaluation(run: str | Path) -> dict:
@@ -482,6 +460,11 @@ def val_indices(n_windows: int, max_windows: int, rank: int = 0, world: int = 1)
     return chosen[rank::world]
 
 
+def _all_reduced(t: torch.Tensor) -> torch.Tensor:
+    dist.all_reduce(t)
+    return t
+
+
 @torch.no_grad()
 def evaluate(model: TerrainModel, val_ds, mc: ModelConfig, config: TrainConfig, rank: int, world: int) -> dict:
     """Per-horizon accuracy and loss over the validation set, sharded over the processes; the
@@ -523,9 +506,9 @@ def evaluate(model: TerrainModel, val_ds, mc: ModelConfig, config: TrainConfig, 
                     sums[k_sub + i, 0] += m.sum()
             sums[k_loss, 0] += ce.cpu().sum()
             sums[k_count, 0] += y.shape[0]
-    if world > 1:
-        dist.all_reduce(sums)
-        dist.all_reduce(confusion)
+    if world > 1:  # on the model's device: NCCL reduces CUDA tensors only (gloo: the CPU, no copy)
+        on = next(model.parameters()).device
+        sums, confusion = (_all_reduced(t.to(on)).cpu() for t in (sums, confusion))
     count = sums[k_count, 0].item()
     out = {"windows": int(count), "val_loss": sums[k_loss, 0].item() / max(count, 1),
            "horizon_accuracy": (sums[k_all] / max(count, 1)).tolist()}
@@ -611,6 +594,10 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     world = int(os.environ.get("WORLD_SIZE", "1"))
     rank = int(os.environ.get("RANK", "0"))
     device = pick_device(config.device)
+    if device.type == "cuda":
+        # NCCL's object collectives (the best.pt broadcast, the RNG gather) put their tensors on
+        # the current device: without this every rank's would be on GPU 0
+        torch.cuda.set_device(device)
     if world > 1 and not dist.is_initialized():
         dist.init_process_group("nccl" if device.type == "cuda" else "gloo")
     main_proc = rank == 0
@@ -698,7 +685,7 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
         dist.broadcast_object_list(shared, src=0)  # every rank must agree on when best.pt is written
         best = shared[0]
     if main_proc:
-        _atomic_write(run_dir / "config.json", lambda f: f.write(json.dumps(
+        atomic_write(run_dir / "config.json", lambda f: f.write(json.dumps(
             {"train": config.to_dict(), "model": mc.to_dict(), "dataset": info.to_dict(), "world_size": world}, indent=2).encode()))
 
     net = DistributedDataParallel(model, device_ids=[device.index] if device.type == "cuda" else None) if world > 1 else model
@@ -727,9 +714,9 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
             buf = io.BytesIO()
             torch.save(ck, buf)  # once, for one or both files
             if as_best:
-                _atomic_write(best_checkpoint_path(run_dir), lambda f: f.write(buf.getbuffer()))
+                atomic_write(best_checkpoint_path(run_dir), lambda f: f.write(buf.getbuffer()))
             if regular:
-                _atomic_write(run_dir / "checkpoints" / f"step_{step:08d}.pt", lambda f: f.write(buf.getbuffer()))
+                atomic_write(run_dir / "checkpoints" / f"step_{step:08d}.pt", lambda f: f.write(buf.getbuffer()))
                 for old in checkpoint_paths(run_dir)[:-config.keep_checkpoints]:
                     old.unlink(missing_ok=True)
         if world > 1:
