@@ -65,8 +65,17 @@ def board_brakes_for(points_body, stop_m: float) -> bool:
     from protocol.geo import Home
 
     board = Board(Home(45.0, -73.0), VehicleParams(), BoardParams(proximity_stop_m=stop_m))
-    board.handle(obstacle_distance(scan_with(points_body), 0))
+    board.handle(from_onboard(obstacle_distance(scan_with(points_body), 0)))
     return board._proximity_blocked(0.0)
+
+
+def from_onboard(msg, system_id: int | None = None):
+    """The message as the board receives it: packed and parsed, from the on-board computer's ids
+    (or another system's)."""
+    from protocol import ids
+
+    mav = mavlink.MAVLink(None, ids.VEHICLE_SYSTEM_ID if system_id is None else system_id, ids.ONBOARD_COMPONENT_ID)
+    return mav.decode(bytearray(msg.pack(mav)))
 
 
 def test_the_boards_stop_brakes_within_its_distance_and_never_when_off():
@@ -75,6 +84,38 @@ def test_the_boards_stop_brakes_within_its_distance_and_never_when_off():
     assert not board_brakes_for([(G.front_reach_m + 2.0, 0.0)], 1.0)
     # PRX_STOP_DIST 0 is off: not even for a return beside the front (evaluation and collection rely on it)
     assert not board_brakes_for(ahead, 0.0) and not board_brakes_for(beside_front, 0.0)
+
+
+def test_the_boards_stop_releases_only_after_the_path_is_clear_for_0_3_s_on_end():
+    """A post the Lidar sees on 3 scans of 4 (10 Hz) keeps the stop on: each scan that sees it
+    starts the 0.3 s of clear path again. Another system's clear scans change nothing, a scan
+    whose angles are not numbers is dropped (said once), and a clear path releases the stop."""
+    from firmware_sim.board.firmware import Board
+    from firmware_sim.board.params import BoardParams
+    from firmware_sim.vehicle import VehicleParams
+    from protocol.geo import Home
+
+    board = Board(Home(45.0, -73.0), VehicleParams(), BoardParams(proximity_stop_m=1.0))
+    post, clear = scan_with([(G.front_reach_m + 0.6, 0.0)]), scan_with([])
+    stopped = []
+    for k in range(40):  # 4 s
+        board.now_us = k * 100_000
+        board.handle(from_onboard(obstacle_distance(clear if k % 4 == 3 else post, board.now_us)))
+        board.handle(from_onboard(obstacle_distance(clear, board.now_us), system_id=7))  # another vehicle's
+        stopped.append(board._proximity_blocked(0.0))
+    assert all(stopped) and board.drive_stats["proximity_stops"] == 1
+    nan = from_onboard(obstacle_distance(clear, 0))
+    nan.angle_offset = float("nan")
+    board.handle(nan)
+    board.handle(nan)
+    assert board.rejected_scans == 2 and sum("not finite" in t for _, _, t in board.events) == 1
+    released = []
+    for k in range(40, 50):
+        board.now_us = k * 100_000
+        board.handle(from_onboard(obstacle_distance(clear, board.now_us)))
+        released.append(board._proximity_blocked(0.0))
+    assert released.index(False) == 2, released  # clear from 3.9 s (the last scan above), released at 4.2 s
+    assert board.state.proximity_stop is False
 
 
 def test_a_scan_that_cannot_be_a_lidars_is_refused_by_the_stream_reader():

@@ -16,6 +16,7 @@ import pytest
 from mavclient import Client, SimProcess
 
 from firmware_sim.board.firmware import TICK_HZ
+from firmware_sim.board.params import FIELD_BY_ID
 from firmware_sim.simulation import SimConfig, Simulation
 from firmware_sim.world import load_world
 from protocol import ids
@@ -344,6 +345,64 @@ def test_cruise_speed_zero_brakes_a_driving_companion():
     assert all(m.flags & mavlink.OFFROAD_TRUTH_BRAKING for m in truth[2:]), [m.flags for m in truth[:6]]
     assert truth[len(truth) // 2].speed == 0.0  # stopped within half a second (coasting takes two)
     assert {m.servo4_raw for m in of_type(got, "SERVO_OUTPUT_RAW")[1:]} == {2000}  # the brake servo
+
+
+def test_the_board_refuses_parameters_and_commands_that_would_switch_off_its_safety():
+    """PARAM_SET outside a parameter's range (a failsafe timeout of hours, a deadband wider than a
+    stick's travel) is refused, the answer says the value kept; another vehicle's PARAM_SET is not
+    this board's; a disarm whose param1 is junk is denied; MANUAL_CONTROL whose steering or
+    throttle axis is marked invalid (INT16_MAX) is no command, so the companion sending only those
+    is braked by the failsafe."""
+    w = WiredBoard()
+    w.run(2.0)
+    p = w.sim.board.params
+    for name, value in (("FS_CMD_TIMEOUT", 1e6), ("RC_OVR_DEADBAND", 1000.0), ("FS_HB_TIMEOUT", -1.0), ("MAG_DEC", 400.0)):
+        before = getattr(p, FIELD_BY_ID[name])
+        w.set_param(name, value)
+        got = w.run(0.2)
+        assert getattr(p, FIELD_BY_ID[name]) == before, name
+        assert of_type(got, "PARAM_VALUE")[-1].param_value == pytest.approx(before), name
+        assert any(f"param {name} = {value:g} refused" in m.text for m in of_type(got, "STATUSTEXT")), name
+    w.set_param("FS_CMD_TIMEOUT", 0.8)
+    w.run(0.2)
+    assert p.cmd_timeout_s == pytest.approx(0.8)
+    w.send(mavlink.MAVLink_param_set_message(7, 1, b"FS_CMD_TIMEOUT", 5.0, mavlink.MAV_PARAM_TYPE_REAL32))  # vehicle 7's
+    assert not of_type(w.run(0.2), "PARAM_VALUE") and p.cmd_timeout_s == pytest.approx(0.8)
+    w.set_param("FS_CMD_TIMEOUT", 0.5)
+    w.engage()
+    for junk in (float("nan"), 0.3):
+        w.command(mavlink.MAV_CMD_COMPONENT_ARM_DISARM, junk)
+        acks = of_type(w.run(0.2, 0, 0), "COMMAND_ACK")
+        assert acks[-1].result == mavlink.MAV_RESULT_DENIED and w.sim.board.state.armed, junk
+    w.command(mavlink.MAV_CMD_DO_SET_MODE, mavlink.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, float("nan"))
+    assert of_type(w.run(0.2, 0, 0), "COMMAND_ACK")[-1].result == mavlink.MAV_RESULT_DENIED
+    assert w.sim.board.state.mode == ids.CustomMode.COMPANION
+    got = w.run(1.0, 0, 32767)  # throttle marked invalid: not full throttle, no command at all
+    assert w.sim.board.state.mode == ids.CustomMode.HOLD and w.sim.board.drive_stats["failsafes"] == 1
+    assert max(m.speed for m in of_type(got, "OFFROAD_TRUTH")) < 0.3
+
+
+def test_an_expired_rc_override_brings_none_of_its_channels_back():
+    """A ground station overrides the throttle, the override times out (back to the radio); a
+    later override of the steering alone leaves the throttle where the radio has it."""
+    w = WiredBoard()
+    w.run(2.0)
+    w.command(mavlink.MAV_CMD_COMPONENT_ARM_DISARM, 1)
+    keep = [0xFFFF] * 8
+    throttle = list(keep)
+    throttle[ids.RC_THROTTLE - 1] = 2000
+    w.send(mavlink.MAVLink_rc_channels_override_message(ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, *throttle))
+    w.run(0.5)
+    assert w.sim.board._remote_channels()[ids.RC_THROTTLE - 1] == 2000
+    w.run(2.0)  # past RC_OVR_TIMEOUT
+    steering = list(keep)
+    steering[ids.RC_STEERING - 1] = 1600
+    w.send(mavlink.MAVLink_rc_channels_override_message(ids.VEHICLE_SYSTEM_ID, ids.BOARD_COMPONENT_ID, *steering))
+    got = w.run(1.0)
+    ch = w.sim.board._remote_channels()
+    assert ch[ids.RC_STEERING - 1] == 1600 and ch[ids.RC_THROTTLE - 1] == ids.RC_NEUTRAL_US
+    speeds = [m.speed for m in of_type(got, "OFFROAD_TRUTH")]
+    assert speeds[-1] < speeds[0], speeds  # coasting down, not driven by the old full throttle
 
 
 def mutated_datagrams(n: int, seed: int = 0):

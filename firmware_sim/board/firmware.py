@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 from firmware_sim.base_station import RtcmReassembler, count_rtcm3_frames
 from firmware_sim.board.ekf import BoardEkf, EkfParams
-from firmware_sim.board.params import FIELD_BY_ID, PARAM_IDS, BoardParams
+from firmware_sim.board.params import FIELD_BY_ID, PARAM_IDS, PARAM_RANGES, BoardParams
 from firmware_sim.sensors.gps import GpsFix
 from firmware_sim.vehicle import Actuation, VehicleParams
 from protocol import ids
@@ -29,6 +29,7 @@ from protocol.statustext import TextIds, statustext_messages
 
 TICK_HZ = 240
 PREDICT_EVERY = 8
+INT16_MAX = 32767  # MANUAL_CONTROL: an axis that is not given
 # Telemetry periods in ticks (SPEC rates) and phase offsets that spread them over ticks.
 SCHEDULE = {
     "imu": (4, 0),  # HIGHRES_IMU 60 Hz
@@ -127,6 +128,7 @@ class Board:
         self._rc_radio_us = -(10**12)
         self._rc_override: list[int] = [0] * 8
         self._rc_override_us = -(10**12)
+        self.rejected_scans = 0  # OBSTACLE_DISTANCE whose angles are not numbers
         self._arm_switch: bool | None = None  # last position of the remote's arm switch
         self._arm_pending = False
         self._obstacles: tuple[float, float, list[int]] | None = None  # angle0, increment (deg), cm
@@ -182,7 +184,9 @@ class Board:
             peer.mav_type = msg.type
             peer.last_heartbeat_us = self.now_us
         elif t == "MANUAL_CONTROL":
-            if msg.target in (0, self.system_id):
+            # INT16_MAX marks an axis invalid (MAVLink): a command without its steering or its
+            # throttle is none, so a companion that sends only those goes stale and is braked
+            if msg.target in (0, self.system_id) and INT16_MAX not in (msg.y, msg.z):
                 peer.command = (msg.x, msg.y, msg.z, msg.r)
                 peer.last_command_us = self.now_us
         elif t == "COMMAND_LONG":
@@ -193,6 +197,8 @@ class Board:
                 self._set_mode(int(msg.custom_mode), peer, link, ack_command=None)
         elif t == "RC_CHANNELS_OVERRIDE":
             if msg.target_system in (0, self.system_id):
+                if (self.now_us - self._rc_override_us) * 1e-6 > self.params.rc_override_timeout_s:
+                    self._rc_override = [0] * 8  # an override that expired brings none of its channels back
                 vals = [msg.chan1_raw, msg.chan2_raw, msg.chan3_raw, msg.chan4_raw,
                         msg.chan5_raw, msg.chan6_raw, msg.chan7_raw, msg.chan8_raw]
                 for k, v in enumerate(vals):
@@ -202,7 +208,16 @@ class Board:
                         self._rc_override[k] = v
                 self._rc_override_us = self.now_us
         elif t == "OBSTACLE_DISTANCE":
+            # Only this vehicle's Lidar (another system's on a shared radio would clear or
+            # block this one's path), and only a scan whose rays have angles.
+            if src[0] != self.system_id:
+                return
             inc = msg.increment_f if msg.increment_f > 0 else float(msg.increment)
+            if not (math.isfinite(msg.angle_offset) and math.isfinite(inc)):
+                self.rejected_scans += 1
+                if self.rejected_scans == 1:
+                    self._event(mav.MAV_SEVERITY_WARNING, "OBSTACLE_DISTANCE dropped: angles not finite")
+                return
             self._obstacles = (float(msg.angle_offset), inc, list(msg.distances))
             self._obstacle_distance_max_cm = int(msg.max_distance)
             self._obstacles_us = self.now_us
@@ -211,6 +226,9 @@ class Board:
             blob = self._rtcm.add(msg.flags, data)
             if blob:
                 self.rtcm_for_gps.append(count_rtcm3_frames(blob))
+        elif t.startswith("PARAM_") and not (msg.target_system in (0, self.system_id)
+                                             and msg.target_component in (0, ids.BOARD_COMPONENT_ID)):
+            return  # another vehicle's parameters (a ground station on a shared radio)
         elif t == "PARAM_REQUEST_LIST":
             for k, name in enumerate(PARAM_IDS):
                 self.outbox.append(Outgoing(self._param_value(name, k), link))
@@ -222,20 +240,28 @@ class Board:
                 self.outbox.append(Outgoing(self._param_value(name, list(PARAM_IDS).index(name)), link))
         elif t == "PARAM_SET":
             name = FIELD_BY_ID.get(msg.param_id)
-            if name is not None and math.isfinite(msg.param_value):
+            if name is not None and not math.isfinite(msg.param_value):
+                self._event(mav.MAV_SEVERITY_WARNING, f"param {msg.param_id} = {msg.param_value} refused: not a number")
+                self.outbox.append(Outgoing(self._param_value(name, list(PARAM_IDS).index(name)), link))
+            elif name is not None:
                 value = held = float(msg.param_value)
                 top = self.vehicle.cruise_speed_mps
+                lo, hi = PARAM_RANGES.get(name, (-math.inf, math.inf))
                 # the speed controller cannot pass the motor's top speed: hold what it can drive (a
                 # float32 of the top speed itself, as a station writes back what it read, is no more)
                 if name == "cruise_speed_mps" and (value < 0.0 or value > top * (1 + 1e-6)):
                     held = min(max(value, 0.0), top)
+                elif not lo <= value <= hi:
+                    held = float(getattr(self.params, name))  # refused: the parameter keeps its value
                 setattr(self.params, name, held)
                 if name == "mag_declination_deg":
                     self._use_declination(held)
                 if held == value:
                     self._event(mav.MAV_SEVERITY_INFO, f"param {msg.param_id} = {value:g}")
-                else:  # the PARAM_VALUE that answers says the value held, as the parameter protocol has it
+                elif name == "cruise_speed_mps":  # the PARAM_VALUE that answers says the value held
                     self._event(mav.MAV_SEVERITY_WARNING, f"param {msg.param_id} = {value:g} out of range: held at {held:g}")
+                else:
+                    self._event(mav.MAV_SEVERITY_WARNING, f"param {msg.param_id} = {value:g} refused: not in {lo:g}..{hi:g}")
                 self.outbox.append(Outgoing(self._param_value(name, list(PARAM_IDS).index(name))))
         elif t == "MISSION_REQUEST_LIST":
             self.outbox.append(Outgoing(mav.MAVLink_mission_count_message(src[0], src[1], 0, msg.mission_type), link))
@@ -253,8 +279,13 @@ class Board:
 
     def _command(self, msg, peer: Peer, link: int) -> None:
         c = msg.command
-        if c == mav.MAV_CMD_COMPONENT_ARM_DISARM:
-            if msg.param1 >= 0.5:
+        if not all(math.isfinite(v) for v in (msg.param1, msg.param2)):
+            self._event(mav.MAV_SEVERITY_WARNING, f"command {c} denied: parameters not numbers")
+            self._ack(c, mav.MAV_RESULT_DENIED, peer, link)
+        elif c == mav.MAV_CMD_COMPONENT_ARM_DISARM:
+            if msg.param1 not in (0.0, 1.0):  # junk is neither: it must not disarm a vehicle driving
+                self._ack(c, mav.MAV_RESULT_DENIED, peer, link)
+            elif msg.param1 == 1.0:
                 if not self.ekf.initialized:
                     self._event(mav.MAV_SEVERITY_WARNING, "arming denied: no position estimate yet")
                     self._ack(c, mav.MAV_RESULT_DENIED, peer, link)
@@ -262,10 +293,12 @@ class Board:
                 if not self.state.armed:
                     self.state.armed = True
                     self._event(mav.MAV_SEVERITY_INFO, f"armed by {peer.system_id}/{peer.component_id}")
-            elif self.state.armed:
-                self.state.armed = False
-                self._event(mav.MAV_SEVERITY_INFO, f"disarmed by {peer.system_id}/{peer.component_id}")
-            self._ack(c, mav.MAV_RESULT_ACCEPTED, peer, link)
+                self._ack(c, mav.MAV_RESULT_ACCEPTED, peer, link)
+            else:
+                if self.state.armed:
+                    self.state.armed = False
+                    self._event(mav.MAV_SEVERITY_INFO, f"disarmed by {peer.system_id}/{peer.component_id}")
+                self._ack(c, mav.MAV_RESULT_ACCEPTED, peer, link)
         elif c == mav.MAV_CMD_DO_SET_MODE:
             if not int(msg.param1) & mav.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED:
                 self._ack(c, mav.MAV_RESULT_DENIED, peer, link)
@@ -521,9 +554,10 @@ class Board:
                 if lateral < half and 0.0 < along + 0.3 and along < p.proximity_stop_m:
                     blocked = True
                     nearest = min(nearest, along)
+        if blocked:
+            self._prox_clear_since_us = None  # the path must be clear for 0.3 s on end to release
         if blocked and not st.proximity_stop:
             st.proximity_stop = True
-            self._prox_clear_since_us = None
             self.drive_stats["proximity_stops"] += 1
             self._event(mav.MAV_SEVERITY_WARNING, f"PROXIMITY STOP: obstacle {max(0.0, nearest):.2f} m ahead")
         elif not blocked and st.proximity_stop:

@@ -34,3 +34,20 @@ PARAM_IDS = {
 }
 assert set(PARAM_IDS) == {f.name for f in fields(BoardParams)}
 FIELD_BY_ID = {v: k for k, v in PARAM_IDS.items()}
+
+# What PARAM_SET may set (inclusive): outside it a value is refused and the parameter keeps
+# its value, as the answering PARAM_VALUE says (a failsafe timeout of hours, or a deadband wider
+# than a stick's travel, would switch off what the board is there for). CRUISE_SPEED is held
+# at the nearest the vehicle can drive instead (the board's motor decides its top).
+PARAM_RANGES = {
+    "cmd_timeout_s": (0.05, 10.0),
+    "hb_timeout_s": (0.1, 10.0),
+    "rc_timeout_s": (0.05, 10.0),
+    "rc_override_timeout_s": (0.1, 10.0),
+    "override_deadband_us": (20.0, 400.0),
+    "proximity_stop_m": (-1.0, 5.0),  # 0 or less: no stop
+    "proximity_margin_m": (0.0, 1.0),
+    "obstacle_timeout_s": (0.05, 5.0),
+    "mag_declination_deg": (-180.0, 180.0),
+}
+assert set(PARAM_RANGES) == set(PARAM_IDS) - {"cruise_speed_mps"}
