@@ -73,9 +73,18 @@ def test_a_stage_made_from_one_to_be_done_again_is_done_again(tmp_path):
     state = json.loads((tmp_path / "state.json").read_text())
     del state["done"]["train-air"], state["done"]["dataset"]  # by hand, to do them again
     (tmp_path / "state.json").write_text(json.dumps(state))
+    for v in ("fusion", "ground", "air"):
+        (tmp_path / "runs" / v / "checkpoints").mkdir(parents=True)
+        (tmp_path / "runs" / v / "checkpoints" / "step_00000020.pt").write_bytes(b"finished")
     st = Stage(tmp_path, print)
     assert st.forget_stale() == ["train-fusion", "train-ground", "export-fusion", "export-ground", "export-air"] + [
         f"eval-{p}-{w}" for p in ("fusion", "ground", "air") for w in ("train", "test")]
+    # The trainings made stale start anew (their finished checkpoints set aside, kept); the one
+    # whose mark was deleted by hand resumes from its own, as an interrupted one does.
+    for v in ("fusion", "ground"):
+        assert not (tmp_path / "runs" / v / "checkpoints").exists()
+        assert [p.read_bytes() for p in (tmp_path / "runs" / v).glob("checkpoints.replaced-*/step_*.pt")] == [b"finished"]
+    assert (tmp_path / "runs" / "air" / "checkpoints" / "step_00000020.pt").exists()
     kept = json.loads((tmp_path / "state.json").read_text())["done"]  # and the file says so
     assert sorted(kept) == ["collect", "eval-random-test", "eval-random-train", "label", "maps"]
     del kept["maps"]  # made again as they were: nothing after them is done again

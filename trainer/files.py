@@ -1,9 +1,11 @@
-"""Outputs written whole or not at all: checkpoints, labels, the dataset's index."""
+"""Outputs written whole or not at all (checkpoints, labels, the dataset's index), and a run's
+checkpoints set aside for one that starts anew."""
 
 from __future__ import annotations
 
 import os
 import tempfile
+import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import BinaryIO
@@ -31,3 +33,20 @@ def atomic_write(path: Path, write: Callable[[BinaryIO], object]) -> None:
     except BaseException:
         Path(tmp).unlink(missing_ok=True)  # a full disk leaves no half-written temporary behind
         raise
+
+
+def set_aside_checkpoints(run_dir: str | Path) -> Path | None:
+    """A run started anew in a folder that holds another run's checkpoints (--no-auto-resume, or
+    a reproduce stage done again on new data): they go to checkpoints.replaced-<time>/, kept, so
+    that resuming, pruning and `export --checkpoint last` see this run's only (the other's newer
+    steps would win by name). Returns where they went (None: there were none)."""
+    d = Path(run_dir) / "checkpoints"
+    if not d.is_dir() or not any(d.iterdir()):
+        return None
+    aside = d.with_name(f"checkpoints.replaced-{time.strftime('%Y%m%d-%H%M%S')}")
+    n = 1
+    while aside.exists():
+        n += 1
+        aside = d.with_name(f"checkpoints.replaced-{time.strftime('%Y%m%d-%H%M%S')}-{n}")
+    d.rename(aside)
+    return aside

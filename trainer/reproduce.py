@@ -37,6 +37,7 @@ from firmware_sim.world import CLASS_NAMES
 from onboard.aerial.patch import PATCHES, patch_spec
 from onboard.recorder.drivelog import find_drives, write_json_atomic
 from trainer.cores import usable_cores
+from trainer.files import set_aside_checkpoints
 from trainer.schedule import Task, run_tasks
 
 VARIANTS = ("fusion", "ground", "air")
@@ -142,6 +143,13 @@ class Stage:
                 stale.append(name)
         if stale:
             self.forget(stale)
+        # A training done again starts anew: resumed from its finished checkpoints it would end at
+        # once on the old data (whose labels, and so the dataset's name, may be the same).
+        for name in stale:
+            if name.startswith("train-"):
+                aside = set_aside_checkpoints(self.out / "runs" / name.removeprefix("train-"))
+                if aside is not None:
+                    self.log(f"[reproduce] {name}: the checkpoints of the training before are set aside in {aside}")
         return stale
 
 

@@ -36,7 +36,7 @@ from torch.utils.data import DataLoader, DistributedSampler
 
 from onboard.aerial.patch import PatchSpec
 from trainer.batch import HIDDEN_CANOPY, HIDDEN_GRASS, DatasetInfo, check_item, collate
-from trainer.files import atomic_write
+from trainer.files import atomic_write, set_aside_checkpoints
 from trainer.model import (
     DEFAULT_HIDDEN_SIZE,
     ConvBranch,
@@ -129,23 +129,6 @@ def open_data(data: str, config: TrainConfig | None = None):
 def checkpoint_paths(run_dir: str | Path) -> list[Path]:
     d = Path(run_dir) / "checkpoints"
     return sorted(d.glob("step_*.pt")) if d.is_dir() else []
-
-
-def set_aside_checkpoints(run_dir: str | Path) -> Path | None:
-    """A run started anew in a folder that holds another run's checkpoints (--no-auto-resume):
-    they go to checkpoints.replaced-<time>/, kept, so that resuming, pruning and `export
-    --checkpoint last` see this run's only (the other's newer steps would win by name)."""
-    d = Path(run_dir) / "checkpoints"
-    if not d.is_dir() or not any(d.iterdir()):
-        return None
-    aside = d.with_name(f"checkpoints.replaced-{time.strftime('%Y%m%d-%H%M%S')}")
-    n = 1
-    while aside.exists():
-        n += 1
-        aside = d.with_name(f"checkpoints.replaced-{time.strftime('%Y%m%d-%H%M%S')}-{n}")
-    d.rename(aside)
-    print(f"train: starting anew: the checkpoints of the run before are set aside in {aside}", file=sys.stderr)
-    return aside
 
 
 def load_checkpoint(path: str | Path) -> dict:
@@ -650,7 +633,9 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
         if found is None and config.resume == "last":
             raise FileNotFoundError(f"--resume: no checkpoint in {run_dir / 'checkpoints'}")
     if found is None and main_proc:
-        set_aside_checkpoints(run_dir)
+        aside = set_aside_checkpoints(run_dir)
+        if aside is not None:
+            print(f"train: starting anew: the checkpoints of the run before are set aside in {aside}", file=sys.stderr)
     if found is not None:
         path, ck = found
         differ = resume_differences(ck, config, world)
