@@ -191,3 +191,33 @@ def test_default_map_dir_is_named_after_the_world():
     # A world file's path names one folder beside the logs, not a tree of its directories.
     assert default_map_dir("/data/worlds/hills.json", "out/logs") == Path("out/map-hills")
     assert default_map_dir("worlds/hills.json", None) == Path("runs/map-hills")
+
+
+def test_an_evaluation_worker_killed_outright_is_said_not_waited_for(tmp_path):
+    """A worker process killed outright (the OOM killer) mid-evaluation: the evaluation ends at
+    once with the reason instead of waiting for its lost episodes for ever."""
+    import multiprocessing
+    import signal
+    import threading
+
+    from trainer.evaluate import EvalConfig, EvalError, evaluate
+
+    killed: list[int] = []
+
+    def kill_a_worker() -> None:
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and not killed:
+            workers = [p for p in multiprocessing.active_children() if p.name.startswith("SpawnProcess")]
+            if len(workers) == 2:
+                time.sleep(3.0)  # into its episodes
+                os.kill(workers[0].pid, signal.SIGKILL)
+                killed.append(workers[0].pid)
+            time.sleep(0.1)
+
+    th = threading.Thread(target=kill_a_worker, daemon=True)
+    th.start()
+    t0 = time.monotonic()
+    with pytest.raises(EvalError, match="worker process died"):
+        evaluate(EvalConfig(policy="random", world="test", episodes=2, episode_s=120.0, workers=2), progress=False)
+    th.join(5)
+    assert killed and time.monotonic() - t0 < 60

@@ -9,7 +9,11 @@ from __future__ import annotations
 import multiprocessing
 import multiprocessing.connection
 import os
+import queue
 import threading
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
 from multiprocessing.managers import SyncManager
 
 EXIT_PARENT_GONE = 70  # EX_SOFTWARE: this process ended because the one that started it did
@@ -36,3 +40,25 @@ def manager(ctx) -> SyncManager:
     m = SyncManager(ctx=ctx)
     m.start(stop_with_parent)
     return m
+
+
+class WorkerDied(RuntimeError):
+    """A worker process ended without its result (killed outright: the OOM killer, kill -9)."""
+
+
+def run_parts(ctx, fn: Callable, calls: Sequence[tuple], progress: queue.Queue, on_progress: Callable[[int], object]) -> list:
+    """fn(*args) for each of `calls`, each in a worker process of its own (children that end with
+    this one), while what the workers put on `progress` (a manager's queue) goes to on_progress;
+    the results in the order of `calls`. An executor, not a Pool: a worker killed outright breaks
+    it (WorkerDied, said at once) where a Pool would wait for its lost part for ever."""
+    with ProcessPoolExecutor(len(calls), mp_context=ctx, initializer=stop_with_parent) as pool:
+        parts = [pool.submit(fn, *args) for args in calls]
+        while not all(f.done() for f in parts) or not progress.empty():
+            try:
+                on_progress(progress.get(timeout=0.5))
+            except queue.Empty:
+                pass
+        try:
+            return [f.result() for f in parts]
+        except BrokenProcessPool as e:
+            raise WorkerDied(f"a worker process died ({e})") from None

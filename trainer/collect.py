@@ -257,14 +257,12 @@ def collect(cfg: CollectConfig, progress_bar: bool = True) -> dict:
                 if failed:
                     raise failed[0]
             else:
-                with ctx.Pool(cfg.workers, initializer=children.stop_with_parent) as pool:
-                    pending = [pool.apply_async(_worker, (cfg, w, q, map_dir, queue)) for w, q in enumerate(quotas)]
-                    while not all(p.ready() for p in pending) or not queue.empty():
-                        try:
-                            bar.update(queue.get(timeout=0.5))
-                        except Exception:
-                            pass
-                    results = [p.get() for p in pending]
+                calls = [(cfg, w, q, map_dir, queue) for w, q in enumerate(quotas)]
+                try:
+                    results = children.run_parts(ctx, _worker, calls, queue, bar.update)
+                except children.WorkerDied as e:
+                    raise RuntimeError(f"collection: {e}; the drives written before it are in {out / 'drives'}: collect "
+                                       "again into a new folder (with fewer --workers if the machine ran out of memory)") from None
     summary = {"config": asdict(cfg), "map": map_dir, "wall_s": round(time.monotonic() - t0, 1), "workers": results,
                "samples": sum(r["samples"] for r in results), "episodes": sum(r["episodes"] for r in results)}
     (out / "collect.json").write_text(json.dumps(summary, indent=2, default=str) + "\n")

@@ -312,11 +312,6 @@ def run_part(cfg: EvalConfig, episodes: list[int], threads: int, done=lambda n: 
     return out
 
 
-def _worker(args) -> list[dict]:
-    """run_part in a pool process (Pool.map passes one argument)."""
-    return run_part(*args)
-
-
 def default_map_dir(world: str, logs_dir: str | None) -> Path:
     """Where an evaluation without --map keeps the world's aerial map: beside its logs, named
     after the world (a world file by its stem: its path would nest folders). The map records the
@@ -344,14 +339,13 @@ def evaluate(cfg: EvalConfig, progress: bool = True) -> dict:
         ctx = mp.get_context("spawn")
         with children.manager(ctx) as manager:
             q = manager.Queue()
-            with ctx.Pool(workers, initializer=children.stop_with_parent) as pool:
-                pending = pool.map_async(_worker, [(cfg, ch, threads, q.put) for ch in chunks])
-                while not pending.ready() or not q.empty():
-                    try:
-                        bar.update(q.get(timeout=0.5))
-                    except Exception:
-                        pass
-                episodes = [e for part in pending.get() for e in part]
+            try:
+                parts = children.run_parts(ctx, run_part, [(cfg, ch, threads, q.put) for ch in chunks], q, bar.update)
+            except children.WorkerDied as e:
+                bar.close()
+                raise EvalError(f"{e}; nothing of this evaluation is kept: run it again (with fewer --workers if the "
+                                "machine ran out of memory)") from None
+            episodes = [e for part in parts for e in part]
     bar.close()
     return result_of(cfg, info, episodes, time.monotonic() - t0)
 
