@@ -280,6 +280,26 @@ def test_resume_with_other_settings_that_decide_the_weights_is_refused(tmp_path)
     assert same_weights(full.state_dict(), resumed.state_dict())
 
 
+def test_resuming_an_older_checkpoint_sets_the_later_ones_aside(tmp_path, capsys):
+    """--resume of step 2 in a run that went on to step 6: the later checkpoints are set aside
+    (kept), so this run's own are neither pruned in their place nor beaten by them at the next
+    resume; the run ends on the weights of one never interrupted."""
+    tr, va, info = open_synthetic(48)
+    run = tmp_path / "run"
+    train(small(run, max_steps=6, checkpoint_every=2, eval_every=2, keep_checkpoints=3), tr, va, info)
+    assert [p.name for p in checkpoint_paths(run)] == ["step_00000002.pt", "step_00000004.pt", "step_00000006.pt"]
+    shutil.copy(checkpoint_paths(run)[0], tmp_path / "at-2.pt")
+    first = train(small(run, max_steps=5, checkpoint_every=2, eval_every=2, keep_checkpoints=3, resume=str(tmp_path / "at-2.pt")),
+                  tr, va, info)
+    assert "the checkpoints after step 2 are set aside" in capsys.readouterr().err
+    assert [p.name for p in checkpoint_paths(run)] == ["step_00000002.pt", "step_00000004.pt", "step_00000005.pt"]
+    (aside,) = run.glob("checkpoints.replaced-*")
+    assert sorted(p.name for p in aside.iterdir()) == ["step_00000004.pt", "step_00000006.pt"]
+    again = train(small(run, max_steps=5, checkpoint_every=2, eval_every=2, keep_checkpoints=3), tr, va, info)  # resumes its own 5
+    whole = train(small(tmp_path / "whole", max_steps=5, checkpoint_every=2, eval_every=2, keep_checkpoints=3), tr, va, info)
+    assert same_weights(first.state_dict(), whole.state_dict()) and same_weights(again.state_dict(), whole.state_dict())
+
+
 def test_ema_validates_and_exports_the_average_of_the_weights_and_resumes_it(tmp_path):
     """The average leaves training alone (the same weights step by step as without it); after
     two steps it is decay x the first step's weights + (1 - decay) x the second's; validation,

@@ -35,18 +35,31 @@ def atomic_write(path: Path, write: Callable[[BinaryIO], object]) -> None:
         raise
 
 
-def set_aside_checkpoints(run_dir: str | Path) -> Path | None:
+def set_aside_checkpoints(run_dir: str | Path, after_step: int | None = None) -> Path | None:
     """A run started anew in a folder that holds another run's checkpoints (--no-auto-resume, or
     a reproduce stage done again on new data): they go to checkpoints.replaced-<time>/, kept, so
     that resuming, pruning and `export --checkpoint last` see this run's only (the other's newer
-    steps would win by name). Returns where they went (None: there were none)."""
+    steps would win by name). With `after_step` (a run resumed from an older checkpoint) only the
+    regular checkpoints of later steps go. Returns where they went (None: there were none)."""
     d = Path(run_dir) / "checkpoints"
-    if not d.is_dir() or not any(d.iterdir()):
+    if not d.is_dir():
+        return None
+    if after_step is None:
+        moving = list(d.iterdir())
+    else:
+        moving = [p for p in d.glob("step_*.pt") if p.stem.removeprefix("step_").isdigit()
+                  and int(p.stem.removeprefix("step_")) > after_step]
+    if not moving:
         return None
     aside = d.with_name(f"checkpoints.replaced-{time.strftime('%Y%m%d-%H%M%S')}")
     n = 1
     while aside.exists():
         n += 1
         aside = d.with_name(f"checkpoints.replaced-{time.strftime('%Y%m%d-%H%M%S')}-{n}")
-    d.rename(aside)
+    if after_step is None:
+        d.rename(aside)
+    else:
+        aside.mkdir()
+        for p in moving:
+            p.rename(aside / p.name)
     return aside

@@ -664,6 +664,11 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
         _set_rng_state(states[rank] if rank < len(states) else states[0], device)
         if main_proc:
             print(f"train: resumed from {path} at step {step}", file=sys.stderr)
+            # An older checkpoint resumed by hand: the later ones of the run it left would be
+            # pruned in place of this run's and win the next resume by name. Set aside, kept.
+            aside = set_aside_checkpoints(run_dir, after_step=step)
+            if aside is not None:
+                print(f"train: the checkpoints after step {step} are set aside in {aside}", file=sys.stderr)
     best = _best_on_resume(run_dir, None if found is None else found[1], step, info.dataset_hash) if main_proc else None
     if world > 1:
         shared = [best]
