@@ -342,6 +342,20 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     assert planned == "held" and "drawn by the 'held' sampler" in (out / "report.md").read_text()
     marks = json.loads((out / "state.json").read_text())["done"]
     assert marks["eval-ground-train"]["sampler"] == "held" and "sampler" not in marks["eval-random-train"]  # random plans nothing
+    assert "redo_eval_at" not in json.loads((out / "state.json").read_text())
+    # Evaluating again interrupted (air in test not done yet) and run again with --redo-eval: it
+    # goes on with what it evaluated rather than set that aside too.
+    state = json.loads((out / "state.json").read_text())
+    state["redo_eval_at"] = 1.0
+    del state["done"]["eval-air-test"], state["done"]["report"]
+    (out / "state.json").write_text(json.dumps(state))
+    (out / "eval" / "air-test.json").unlink()
+    capfd.readouterr()
+    reproduce(out, "smoke", redo_eval=True, class_weights="1,1,1,2", mirror=0.5, ema_decay=0.9, sampler="held")
+    said = capfd.readouterr().out
+    assert "[reproduce] eval-fusion-test: done already" in said and "[reproduce] eval-air-test ..." in said
+    assert len(list(out.glob("eval-before-*"))) == 1 and (out / "eval" / "air-test.json").exists()
+    assert "redo_eval_at" not in json.loads((out / "state.json").read_text())
     reproduce(out, "smoke", class_weights="1,1,1,2", mirror=0.5, ema_decay=0.9)
     assert json.loads((out / "profile.json").read_text())["sampler"] == "held"
     with pytest.raises(ValueError, match="planned with --sampler held: pass it"):

@@ -503,11 +503,14 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     evals = [f"eval-{p}-{w}" for w in WORLDS for p in POLICIES]
     # After a change to the evaluation: nothing of the old one lost (also where the evaluations'
     # marks went with a stage done again).
-    if redo_eval and (any(st.done(n) for n in evals) or any((out / "eval").glob("*.json"))):
+    # An evaluating again that was interrupted goes on with what it evaluated (state.json's
+    # "redo_eval_at" says it began) rather than set that aside too.
+    if redo_eval and "redo_eval_at" not in st.state and (any(st.done(n) for n in evals) or any((out / "eval").glob("*.json"))):
         kept = out / f"eval-before-{int(time.time())}"
         if (out / "eval").exists():
             (out / "eval").rename(kept)
-        st.forget(evals + ["report"])
+        st.state["redo_eval_at"] = time.time()
+        st.forget(evals + ["report"])  # (which writes the state)
         print("[reproduce] evaluating again; " + (f"the evaluations before are in {kept}" if kept.exists() else "no evaluations were left"),
               flush=True)
     (out / "eval").mkdir(exist_ok=True)
@@ -581,6 +584,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     if failed:
         raise RuntimeError(_failure_words(failed))
     report = write_report(out, profile_name, prof)
+    st.state.pop("redo_eval_at", None)  # evaluated again whole: a later --redo-eval starts another
     st.mark("report", {"total_wall_s_this_invocation": round(time.monotonic() - t0, 1)})
     return report
 
