@@ -312,8 +312,10 @@ class Daemon:
     def close(self) -> None:
         try:
             self.pilot.stop_commands()
+            self._flush()  # the brake and the HOLD first: the state file's fsyncs may take a while
+            self._hold_retry_at = 0.0  # the last chance to keep it: not put off by a failed write before
             self._keep_hold()  # a restart finds the pilot held by this stop, not by a failsafe
-            self._flush()
+            self._flush()  # (a hold_not_kept said)
         except Exception as e:  # noqa: BLE001 - a link already gone: the board's own failsafe brakes
             print(f"offroad onboard: the stop's brake was not sent: {e}", file=sys.stderr)
         self.ep.close()

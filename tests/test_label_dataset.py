@@ -416,7 +416,7 @@ def test_a_window_never_spans_a_lost_step(data, tmp_path):
 def test_a_dataset_moved_whole_reads_its_own_drives_and_a_torn_index_is_built_again(data, tmp_path):
     """The index names its drives relative to the collection's folder: moved whole, it reads the
     drives where they are now, not built again. A description torn mid-write, or one whose drives
-    are gone, is built again."""
+    are not where it says, is built again."""
     from pathlib import Path
 
     work = tmp_path / "col"
@@ -439,7 +439,11 @@ def test_a_dataset_moved_whole_reads_its_own_drives_and_a_torn_index_is_built_ag
     (moved / "dataset.json").write_text(json.dumps(built)[:100])  # torn by a kill mid-write
     assert open_dataset(moved, progress=False)[2].dataset_hash == info.dataset_hash
     assert json.loads((moved / "dataset.json").read_text())["drives"] == built["drives"]
-    gone = moved / built["drives"][0]["folder"]
-    shutil.rmtree(gone)  # a drive deleted: the index is built from the drives that are there
-    train3, val3, _ = open_dataset(moved, progress=False)
-    assert {d.name for d in train3.drives + val3.drives} == {d["name"] for d in built["drives"][1:]}
+    # The drives moved from drives/ up into the collection's folder: the same names and labels
+    # (the same dataset), but not where the index says: it is built again, naming them there.
+    stamp = (moved / "windows.npz").stat().st_mtime_ns
+    for d in built["drives"]:
+        (moved / d["folder"]).rename(moved / d["name"])
+    train3, val3, info3 = open_dataset(moved, progress=False)
+    assert info3.dataset_hash == info.dataset_hash and (moved / "windows.npz").stat().st_mtime_ns != stamp
+    assert {d.folder for d in train3.drives + val3.drives} == {moved / d["name"] for d in built["drives"]}

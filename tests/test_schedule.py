@@ -247,3 +247,35 @@ def test_workers_end_when_the_process_that_started_them_is_killed(tmp_path, kind
         run.kill()
         for pid in filter(alive, pids):
             os.kill(pid, signal.SIGKILL)
+
+
+def part(n: int, seconds: float, progress) -> int:
+    """One part of a run_parts call: says it began, then fails (n = 0) or naps."""
+    progress.put(1)
+    if n == 0:
+        raise ValueError("part 0 fails")
+    time.sleep(seconds)
+    return n
+
+
+def test_run_parts_keeps_the_order_and_the_first_failure_ends_every_part():
+    """The parts' results come in the order of the calls, progress drained as they run; a part
+    that fails ends the others at once (no waiting out their minute), with its own error."""
+    import multiprocessing
+
+    from trainer import children
+
+    ctx = multiprocessing.get_context("spawn")
+    seen: list[int] = []
+    with children.manager(ctx) as m:
+        q = m.Queue()
+        assert children.run_parts(ctx, part, [(2, 0.5, q), (1, 0.0, q)], q, seen.append) == [2, 1]
+        assert seen == [1, 1]
+        t0 = time.monotonic()
+        with pytest.raises(ValueError, match="part 0 fails"):
+            children.run_parts(ctx, part, [(0, 0.0, q), (1, 60.0, q)], q, seen.append)
+        assert time.monotonic() - t0 < 30
+    deadline = time.monotonic() + 10  # the other part's worker terminated, not left napping
+    while [p for p in multiprocessing.active_children() if p.name.startswith("SpawnProcess")] and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert not [p for p in multiprocessing.active_children() if p.name.startswith("SpawnProcess")]

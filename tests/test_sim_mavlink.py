@@ -377,9 +377,16 @@ def test_the_board_refuses_parameters_and_commands_that_would_switch_off_its_saf
     w.command(mavlink.MAV_CMD_DO_SET_MODE, mavlink.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, float("nan"))
     assert of_type(w.run(0.2, 0, 0), "COMMAND_ACK")[-1].result == mavlink.MAV_RESULT_DENIED
     assert w.sim.board.state.mode == ids.CustomMode.COMPANION
+    # another board's PARAM_VALUE on a shared radio: not this board's business, and no error
+    other = mavlink.MAVLink(None, 2, 1)
+    w.sim.board.handle(other.decode(bytearray(mavlink.MAVLink_param_value_message(b"FS_CMD_TIMEOUT", 9.0, 9, 10, 0).pack(other))))
+    assert p.cmd_timeout_s == pytest.approx(0.5)
     got = w.run(1.0, 0, 32767)  # throttle marked invalid: not full throttle, no command at all
     assert w.sim.board.state.mode == ids.CustomMode.HOLD and w.sim.board.drive_stats["failsafes"] == 1
     assert max(m.speed for m in of_type(got, "OFFROAD_TRUTH")) < 0.3
+    # a disarm with its force flag unset (NaN, as MAVSDK sends it) disarms
+    w.command(mavlink.MAV_CMD_COMPONENT_ARM_DISARM, 0, float("nan"))
+    assert of_type(w.run(0.2), "COMMAND_ACK")[-1].result == mavlink.MAV_RESULT_ACCEPTED and not w.sim.board.state.armed
 
 
 def test_an_expired_rc_override_brings_none_of_its_channels_back():

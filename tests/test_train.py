@@ -20,7 +20,7 @@ from conftest import REPO, offroad_in_process
 
 from trainer.batch import DatasetFormatError, DatasetInfo, ListWindows, check_item, collate
 from trainer.synthetic import open_synthetic
-from trainer.train import TrainConfig, checkpoint_paths, load_checkpoint, load_run, mirror, train
+from trainer.train import TrainConfig, best_checkpoint_path, checkpoint_paths, load_checkpoint, load_run, mirror, train
 
 WORKER = REPO / "tests" / "train_worker.py"
 TORCHRUN = Path(sys.executable).with_name("torchrun")
@@ -289,12 +289,14 @@ def test_resuming_an_older_checkpoint_sets_the_later_ones_aside(tmp_path, capsys
     train(small(run, max_steps=6, checkpoint_every=2, eval_every=2, keep_checkpoints=3), tr, va, info)
     assert [p.name for p in checkpoint_paths(run)] == ["step_00000002.pt", "step_00000004.pt", "step_00000006.pt"]
     shutil.copy(checkpoint_paths(run)[0], tmp_path / "at-2.pt")
+    best_step = load_checkpoint(best_checkpoint_path(run))["step"]
     first = train(small(run, max_steps=5, checkpoint_every=2, eval_every=2, keep_checkpoints=3, resume=str(tmp_path / "at-2.pt")),
                   tr, va, info)
     assert "the checkpoints after step 2 are set aside" in capsys.readouterr().err
     assert [p.name for p in checkpoint_paths(run)] == ["step_00000002.pt", "step_00000004.pt", "step_00000005.pt"]
     (aside,) = run.glob("checkpoints.replaced-*")
-    assert sorted(p.name for p in aside.iterdir()) == ["step_00000004.pt", "step_00000006.pt"]
+    # and the best of those later steps with them (the resumed run writes its own)
+    assert sorted(p.name for p in aside.iterdir()) == sorted(["step_00000004.pt", "step_00000006.pt"] + (["best.pt"] if best_step > 2 else []))
     again = train(small(run, max_steps=5, checkpoint_every=2, eval_every=2, keep_checkpoints=3), tr, va, info)  # resumes its own 5
     whole = train(small(tmp_path / "whole", max_steps=5, checkpoint_every=2, eval_every=2, keep_checkpoints=3), tr, va, info)
     assert same_weights(first.state_dict(), whole.state_dict()) and same_weights(again.state_dict(), whole.state_dict())

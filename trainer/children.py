@@ -49,16 +49,30 @@ class WorkerDied(RuntimeError):
 def run_parts(ctx, fn: Callable, calls: Sequence[tuple], progress: queue.Queue, on_progress: Callable[[int], object]) -> list:
     """fn(*args) for each of `calls`, each in a worker process of its own (children that end with
     this one), while what the workers put on `progress` (a manager's queue) goes to on_progress;
-    the results in the order of `calls`. An executor, not a Pool: a worker killed outright breaks
-    it (WorkerDied, said at once) where a Pool would wait for its lost part for ever."""
-    with ProcessPoolExecutor(len(calls), mp_context=ctx, initializer=stop_with_parent) as pool:
+    the results in the order of `calls`. The first part to fail ends them all, with its error (a
+    worker killed outright: WorkerDied). An executor, not a Pool: a Pool would wait for a killed
+    worker's lost part for ever."""
+    pool = ProcessPoolExecutor(len(calls), mp_context=ctx, initializer=stop_with_parent)
+    try:
         parts = [pool.submit(fn, *args) for args in calls]
         while not all(f.done() for f in parts) or not progress.empty():
+            if any(f.done() and f.exception() is not None for f in parts):
+                break  # no need to wait for the others' episodes
             try:
                 on_progress(progress.get(timeout=0.5))
             except queue.Empty:
                 pass
         try:
-            return [f.result() for f in parts]
+            results = [f.result() for f in parts]
         except BrokenProcessPool as e:
             raise WorkerDied(f"a worker process died ({e})") from None
+    except BaseException:
+        # The others stop now (a failed part, Ctrl-C, a progress queue gone): the executor has no
+        # public way to end running workers, so its processes are terminated.
+        workers = list(getattr(pool, "_processes", {}).values())
+        pool.shutdown(wait=False, cancel_futures=True)
+        for w in workers:
+            w.terminate()
+        raise
+    pool.shutdown()
+    return results

@@ -6,7 +6,7 @@ from __future__ import annotations
 import os
 import tempfile
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import BinaryIO
 
@@ -35,12 +35,13 @@ def atomic_write(path: Path, write: Callable[[BinaryIO], object]) -> None:
         raise
 
 
-def set_aside_checkpoints(run_dir: str | Path, after_step: int | None = None) -> Path | None:
+def set_aside_checkpoints(run_dir: str | Path, after_step: int | None = None, also: Sequence[Path] = ()) -> Path | None:
     """A run started anew in a folder that holds another run's checkpoints (--no-auto-resume, or
     a reproduce stage done again on new data): they go to checkpoints.replaced-<time>/, kept, so
     that resuming, pruning and `export --checkpoint last` see this run's only (the other's newer
     steps would win by name). With `after_step` (a run resumed from an older checkpoint) only the
-    regular checkpoints of later steps go. Returns where they went (None: there were none)."""
+    regular checkpoints of later steps go, and the files in `also` (a best.pt of a later step:
+    this module reads no checkpoint). Returns where they went (None: there were none)."""
     d = Path(run_dir) / "checkpoints"
     if not d.is_dir():
         return None
@@ -48,7 +49,7 @@ def set_aside_checkpoints(run_dir: str | Path, after_step: int | None = None) ->
         moving = list(d.iterdir())
     else:
         moving = [p for p in d.glob("step_*.pt") if p.stem.removeprefix("step_").isdigit()
-                  and int(p.stem.removeprefix("step_")) > after_step]
+                  and int(p.stem.removeprefix("step_")) > after_step] + [Path(p) for p in also if Path(p).exists()]
     if not moving:
         return None
     aside = d.with_name(f"checkpoints.replaced-{time.strftime('%Y%m%d-%H%M%S')}")

@@ -141,15 +141,16 @@ class Stage:
         for name, needs in STAGE_NEEDS.items():
             if self.done(name) and any(m in stale or not self.done(m) for m in needs):
                 stale.append(name)
-        if stale:
-            self.forget(stale)
         # A training done again starts anew: resumed from its finished checkpoints it would end at
-        # once on the old data (whose labels, and so the dataset's name, may be the same).
+        # once on the old data (whose labels, and so the dataset's name, may be the same). Set
+        # aside before its mark goes, so that a kill between the two leaves it marked stale.
         for name in stale:
             if name.startswith("train-"):
                 aside = set_aside_checkpoints(self.out / "runs" / name.removeprefix("train-"))
                 if aside is not None:
                     self.log(f"[reproduce] {name}: the checkpoints of the training before are set aside in {aside}")
+        if stale:
+            self.forget(stale)
         return stale
 
 
@@ -505,7 +506,9 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     # marks went with a stage done again).
     # An evaluating again that was interrupted goes on with what it evaluated (state.json's
     # "redo_eval_at" says it began) rather than set that aside too.
-    if redo_eval and "redo_eval_at" not in st.state and (any(st.done(n) for n in evals) or any((out / "eval").glob("*.json"))):
+    # (but not when the evaluations kept were planned with another sampler than this one's)
+    if redo_eval and ("redo_eval_at" not in st.state or planned) and (any(st.done(n) for n in evals)
+                                                                      or any((out / "eval").glob("*.json"))):
         kept = out / f"eval-before-{int(time.time())}"
         if (out / "eval").exists():
             (out / "eval").rename(kept)
@@ -872,7 +875,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--torch-threads", type=int, default=None, metavar="N",
                     help="torch threads per training [the CPUs divided by --train-jobs]; the weights depend on it (docs/training.md)")
     ap.add_argument("--redo-eval", action="store_true",
-                    help="evaluate the models again (after a change to the evaluation); the evaluations before are kept in eval-before-TIME/")
+                    help="evaluate the models again (after a change to the evaluation); the evaluations before are kept in "
+                         "eval-before-TIME/ (an evaluating again that was interrupted goes on with what it evaluated)")
     ap.add_argument("--sampler", default=None,
                     help="the evaluations' planner sampler: uniform (the paper's), held, cem or mppi (offroad eval --sampler); "
                          "another on a run already evaluated needs --redo-eval [uniform; a run's own when continued]")

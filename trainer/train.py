@@ -577,9 +577,10 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
     world = int(os.environ.get("WORLD_SIZE", "1"))
     rank = int(os.environ.get("RANK", "0"))
     device = pick_device(config.device)
-    if device.type == "cuda":
+    if device.type == "cuda" and device.index is not None:
         # NCCL's object collectives (the best.pt broadcast, the RNG gather) put their tensors on
-        # the current device: without this every rank's would be on GPU 0
+        # the current device: without this every rank's would be on GPU 0 (torchrun's ranks have
+        # an index from LOCAL_RANK; a plain "cuda" is the current device already)
         torch.cuda.set_device(device)
     if world > 1 and not dist.is_initialized():
         dist.init_process_group("nccl" if device.type == "cuda" else "gloo")
@@ -666,7 +667,12 @@ def train(config: TrainConfig, train_ds, val_ds, info: Any) -> TerrainModel:
             print(f"train: resumed from {path} at step {step}", file=sys.stderr)
             # An older checkpoint resumed by hand: the later ones of the run it left would be
             # pruned in place of this run's and win the next resume by name. Set aside, kept.
-            aside = set_aside_checkpoints(run_dir, after_step=step)
+            best_path = best_checkpoint_path(run_dir)
+            try:
+                later_best = best_path.exists() and load_checkpoint(best_path)["step"] > step
+            except ValueError:  # unreadable: _best_on_resume below removes it
+                later_best = False
+            aside = set_aside_checkpoints(run_dir, after_step=step, also=[best_path] if later_best else [])
             if aside is not None:
                 print(f"train: the checkpoints after step {step} are set aside in {aside}", file=sys.stderr)
     best = _best_on_resume(run_dir, None if found is None else found[1], step, info.dataset_hash) if main_proc else None

@@ -226,8 +226,8 @@ class Board:
             blob = self._rtcm.add(msg.flags, data)
             if blob:
                 self.rtcm_for_gps.append(count_rtcm3_frames(blob))
-        elif t.startswith("PARAM_") and not (msg.target_system in (0, self.system_id)
-                                             and msg.target_component in (0, ids.BOARD_COMPONENT_ID)):
+        elif t in ("PARAM_REQUEST_LIST", "PARAM_REQUEST_READ", "PARAM_SET") \
+                and not (msg.target_system in (0, self.system_id) and msg.target_component in (0, ids.BOARD_COMPONENT_ID)):
             return  # another vehicle's parameters (a ground station on a shared radio)
         elif t == "PARAM_REQUEST_LIST":
             for k, name in enumerate(PARAM_IDS):
@@ -279,7 +279,11 @@ class Board:
 
     def _command(self, msg, peer: Peer, link: int) -> None:
         c = msg.command
-        if not all(math.isfinite(v) for v in (msg.param1, msg.param2)):
+        # A parameter a command reads that is not a number is denied (MAVLink's NaN in one it does
+        # not read is "unset": a disarm's force flag, say)
+        reads = {mav.MAV_CMD_COMPONENT_ARM_DISARM: (msg.param1,), mav.MAV_CMD_DO_SET_MODE: (msg.param1, msg.param2),
+                 mav.MAV_CMD_REQUEST_MESSAGE: (msg.param1,)}.get(c, ())
+        if not all(math.isfinite(v) for v in reads):
             self._event(mav.MAV_SEVERITY_WARNING, f"command {c} denied: parameters not numbers")
             self._ack(c, mav.MAV_RESULT_DENIED, peer, link)
         elif c == mav.MAV_CMD_COMPONENT_ARM_DISARM:
