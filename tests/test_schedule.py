@@ -273,7 +273,7 @@ def test_run_parts_keeps_the_order_and_the_first_failure_ends_every_part():
         assert seen == [1, 1]
         t0 = time.monotonic()
         with pytest.raises(ValueError, match="part 0 fails"):
-            children.run_parts(ctx, part, [(0, 0.0, q), (1, 60.0, q)], q, seen.append)
+            children.run_parts(ctx, part, [(1, 60.0, q), (0, 0.0, q)], q, seen.append)  # the second fails
         assert time.monotonic() - t0 < 30
     deadline = time.monotonic() + 10  # the other part's worker terminated, not left napping
     while [p for p in multiprocessing.active_children() if p.name.startswith("SpawnProcess")] and time.monotonic() < deadline:

@@ -62,10 +62,13 @@ def run_parts(ctx, fn: Callable, calls: Sequence[tuple], progress: queue.Queue, 
                 on_progress(progress.get(timeout=0.5))
             except queue.Empty:
                 pass
-        try:
-            results = [f.result() for f in parts]
-        except BrokenProcessPool as e:
-            raise WorkerDied(f"a worker process died ({e})") from None
+        # the first failure, not a wait on a part still running before it in the list
+        failed = next((f.exception() for f in parts if f.done() and f.exception() is not None), None)
+        if isinstance(failed, BrokenProcessPool):
+            raise WorkerDied(f"a worker process died ({failed})") from None
+        if failed is not None:
+            raise failed
+        results = [f.result() for f in parts]
     except BaseException:
         # The others stop now (a failed part, Ctrl-C, a progress queue gone): the executor has no
         # public way to end running workers, so its processes are terminated.
