@@ -209,7 +209,7 @@ def test_an_evaluation_worker_killed_outright_is_said_not_waited_for(tmp_path):
         while time.monotonic() < deadline and not killed:
             workers = [p for p in multiprocessing.active_children() if p.name.startswith("SpawnProcess")]
             if len(workers) == 2:
-                time.sleep(3.0)  # into its episodes
+                time.sleep(1.0)  # starting, or into its episodes: either way its part is lost
                 os.kill(workers[0].pid, signal.SIGKILL)
                 killed.append(workers[0].pid)
             time.sleep(0.1)
@@ -218,6 +218,8 @@ def test_an_evaluation_worker_killed_outright_is_said_not_waited_for(tmp_path):
     th.start()
     t0 = time.monotonic()
     with pytest.raises(EvalError, match="worker process died"):
-        evaluate(EvalConfig(policy="random", world="test", episodes=2, episode_s=120.0, workers=2), progress=False)
+        # (random episodes end at their first collision, a few seconds: enough of them that the
+        # kill comes long before the last)
+        evaluate(EvalConfig(policy="random", world="test", episodes=400, episode_s=120.0, workers=2), progress=False)
     th.join(5)
     assert killed and time.monotonic() - t0 < 60
