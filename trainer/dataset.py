@@ -305,16 +305,6 @@ def _labels_digest(folders: list[Path]) -> str:
     return h.hexdigest()
 
 
-def _folder_name(root: Path, folder: Path) -> str:
-    """A drive's folder as the index keeps it: relative to the dataset's root (find_drives finds
-    it there; through the links of a run made --data-from another, too)."""
-    return str(folder.relative_to(root))
-
-
-def drive_folder(root: Path, name: str) -> Path:
-    return root / name
-
-
 def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = True) -> dict:
     """Index the labelled drives under root (cached); returns the dataset description."""
     from tqdm import tqdm
@@ -362,7 +352,7 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
     # whose drives are gone)
     if isinstance(info, dict) and info.get("dataset_hash") == digest and (root / INDEX).exists() and "sampling" in info \
             and info.get("index_format", 1) == INDEX_FORMAT \
-            and all(drive_folder(root, d["folder"]).is_dir() for d in info.get("drives", [])):
+            and all((root / d["folder"]).is_dir() for d in info.get("drives", [])):
         return info
     drives, skipped = [], [{"drive": d, "reason": "not labelled"} for d in unlabelled]
     sampling: list[dict] = []  # of the drives kept, where known
@@ -406,8 +396,9 @@ def build(root: str | Path, cfg: DatasetConfig | None = None, progress: bool = T
         "aerial_patch": patch,
         "sampling": dataset_sampling(sampling),
         "config": asdict(cfg),
-        # under root: relative to it, so a dataset moved or copied whole reads its own drives
-        "drives": [{"name": d.name, "folder": _folder_name(root, d.folder), "validation": bool(d.validation),
+        # relative to root (find_drives finds them there, through the links of a run made
+        # --data-from another too), so a dataset moved or copied whole reads its own drives
+        "drives": [{"name": d.name, "folder": str(d.folder.relative_to(root)), "validation": bool(d.validation),
                     "windows": int(len(d.starts))} for d in drives],
         "train_windows": int(sum(len(d.starts) for d in drives if not d.validation)),
         "val_windows": int(sum(len(d.starts) for d in drives if d.validation)),
@@ -428,7 +419,7 @@ def open_dataset(path: str | Path, cfg: DatasetConfig | None = None, progress: b
         arrays = [idx[f"{k}_{i}"] for k in INDEX_ARRAYS[:-1]]
         # an index from before the hidden bits: its labels had no truth flags either
         hidden = idx[f"hidden_{i}"] if f"hidden_{i}" in idx.files else np.full(len(arrays[0]), -1, np.int8)
-        drives.append(DriveWindows(drive_folder(root, d["folder"]), d["name"], d["validation"], *arrays, hidden))
+        drives.append(DriveWindows(root / d["folder"], d["name"], d["validation"], *arrays, hidden))
     train = WindowSet([d for d in drives if not d.validation], cfg)
     val = WindowSet([d for d in drives if d.validation], cfg)
     dinfo = DatasetInfo(info["dataset_hash"], tuple(info["class_names"]), cfg.horizon, cfg.history, cfg.image_hw, cfg.views,

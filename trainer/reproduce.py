@@ -505,8 +505,8 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     # After a change to the evaluation: nothing of the old one lost (also where the evaluations'
     # marks went with a stage done again).
     # An evaluating again that was interrupted goes on with what it evaluated (state.json's
-    # "redo_eval_at" says it began) rather than set that aside too.
-    # (but not when the evaluations kept were planned with another sampler than this one's)
+    # "redo_eval_at" says it began) rather than set that aside too, unless that was planned
+    # with another sampler than this one's.
     if redo_eval and ("redo_eval_at" not in st.state or planned) and (any(st.done(n) for n in evals)
                                                                       or any((out / "eval").glob("*.json"))):
         kept = out / f"eval-before-{int(time.time())}"

@@ -443,11 +443,6 @@ def val_indices(n_windows: int, max_windows: int, rank: int = 0, world: int = 1)
     return chosen[rank::world]
 
 
-def _all_reduced(t: torch.Tensor) -> torch.Tensor:
-    dist.all_reduce(t)
-    return t
-
-
 @torch.no_grad()
 def evaluate(model: TerrainModel, val_ds, mc: ModelConfig, config: TrainConfig, rank: int, world: int) -> dict:
     """Per-horizon accuracy and loss over the validation set, sharded over the processes; the
@@ -491,7 +486,10 @@ def evaluate(model: TerrainModel, val_ds, mc: ModelConfig, config: TrainConfig, 
             sums[k_count, 0] += y.shape[0]
     if world > 1:  # on the model's device: NCCL reduces CUDA tensors only (gloo: the CPU, no copy)
         on = next(model.parameters()).device
-        sums, confusion = (_all_reduced(t.to(on)).cpu() for t in (sums, confusion))
+        sums, confusion = sums.to(on), confusion.to(on)
+        dist.all_reduce(sums)
+        dist.all_reduce(confusion)
+        sums, confusion = sums.cpu(), confusion.cpu()
     count = sums[k_count, 0].item()
     out = {"windows": int(count), "val_loss": sums[k_loss, 0].item() / max(count, 1),
            "horizon_accuracy": (sums[k_all] / max(count, 1)).tolist()}

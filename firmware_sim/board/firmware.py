@@ -240,25 +240,25 @@ class Board:
                 self.outbox.append(Outgoing(self._param_value(name, list(PARAM_IDS).index(name)), link))
         elif t == "PARAM_SET":
             name = FIELD_BY_ID.get(msg.param_id)
-            if name is not None and not math.isfinite(msg.param_value):
-                self._event(mav.MAV_SEVERITY_WARNING, f"param {msg.param_id} = {msg.param_value} refused: not a number")
-                self.outbox.append(Outgoing(self._param_value(name, list(PARAM_IDS).index(name)), link))
-            elif name is not None:
+            if name is not None:
                 value = held = float(msg.param_value)
                 top = self.vehicle.cruise_speed_mps
                 lo, hi = PARAM_RANGES.get(name, (-math.inf, math.inf))
-                # the speed controller cannot pass the motor's top speed: hold what it can drive (a
-                # float32 of the top speed itself, as a station writes back what it read, is no more)
-                if name == "cruise_speed_mps" and (value < 0.0 or value > top * (1 + 1e-6)):
-                    held = min(max(value, 0.0), top)
-                elif not lo <= value <= hi:
+                if not math.isfinite(value) or not (name == "cruise_speed_mps" or lo <= value <= hi):
                     held = float(getattr(self.params, name))  # refused: the parameter keeps its value
+                elif name == "cruise_speed_mps" and (value < 0.0 or value > top * (1 + 1e-6)):
+                    # the speed controller cannot pass the motor's top speed: hold what it can drive (a
+                    # float32 of the top speed itself, as a station writes back what it read, is no more)
+                    held = min(max(value, 0.0), top)
                 setattr(self.params, name, held)
                 if name == "mag_declination_deg":
                     self._use_declination(held)
+                # the PARAM_VALUE that answers says the value held, as the parameter protocol has it
                 if held == value:
                     self._event(mav.MAV_SEVERITY_INFO, f"param {msg.param_id} = {value:g}")
-                elif name == "cruise_speed_mps":  # the PARAM_VALUE that answers says the value held
+                elif not math.isfinite(value):
+                    self._event(mav.MAV_SEVERITY_WARNING, f"param {msg.param_id} = {value} refused: not a number")
+                elif name == "cruise_speed_mps":
                     self._event(mav.MAV_SEVERITY_WARNING, f"param {msg.param_id} = {value:g} out of range: held at {held:g}")
                 else:
                     self._event(mav.MAV_SEVERITY_WARNING, f"param {msg.param_id} = {value:g} refused: not in {lo:g}..{hi:g}")
@@ -289,7 +289,8 @@ class Board:
         elif c == mav.MAV_CMD_COMPONENT_ARM_DISARM:
             if msg.param1 not in (0.0, 1.0):  # junk is neither: it must not disarm a vehicle driving
                 self._ack(c, mav.MAV_RESULT_DENIED, peer, link)
-            elif msg.param1 == 1.0:
+                return
+            if msg.param1 == 1.0:
                 if not self.ekf.initialized:
                     self._event(mav.MAV_SEVERITY_WARNING, "arming denied: no position estimate yet")
                     self._ack(c, mav.MAV_RESULT_DENIED, peer, link)
@@ -297,12 +298,10 @@ class Board:
                 if not self.state.armed:
                     self.state.armed = True
                     self._event(mav.MAV_SEVERITY_INFO, f"armed by {peer.system_id}/{peer.component_id}")
-                self._ack(c, mav.MAV_RESULT_ACCEPTED, peer, link)
-            else:
-                if self.state.armed:
-                    self.state.armed = False
-                    self._event(mav.MAV_SEVERITY_INFO, f"disarmed by {peer.system_id}/{peer.component_id}")
-                self._ack(c, mav.MAV_RESULT_ACCEPTED, peer, link)
+            elif self.state.armed:
+                self.state.armed = False
+                self._event(mav.MAV_SEVERITY_INFO, f"disarmed by {peer.system_id}/{peer.component_id}")
+            self._ack(c, mav.MAV_RESULT_ACCEPTED, peer, link)
         elif c == mav.MAV_CMD_DO_SET_MODE:
             if not int(msg.param1) & mav.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED:
                 self._ack(c, mav.MAV_RESULT_DENIED, peer, link)
