@@ -16,7 +16,7 @@ from conftest import offroad_cmd
 
 from onboard.recorder.drivelog import find_drives
 from protocol.tlog import TlogWriter, read_tlog
-from trainer.dataset import open_dataset
+from trainer.dataset import INDEX_FORMAT, open_dataset
 from trainer.label import LabelConfig, LabelError, extract
 
 
@@ -350,7 +350,7 @@ def test_a_paths_end_bearing_is_half_its_turn_on_an_arc():
 
     def drive(yaw):
         z = np.zeros(len(yaw))
-        return DriveWindows(Path("."), "d", True, z, z, z, z, np.asarray(yaw, float), np.array([0]), z)
+        return DriveWindows(Path("."), "d", True, z, z, z, z, np.asarray(yaw, float), np.array([0]), z, z)
 
     assert path_end_bearing_deg(drive([0.3] * 13), 0, 12) == 0.0
     assert path_end_bearing_deg(drive(np.linspace(0, math.pi / 2, 13)), 0, 12) == pytest.approx(45.0)
@@ -413,6 +413,36 @@ def test_a_window_never_spans_a_lost_step(data, tmp_path):
     assert not spanning and len(after.starts) < len(before.starts), spanning
 
 
+def test_windows_that_start_standing_can_be_left_out(data, tmp_path):
+    """The index keeps each sample's speed from its labels; `moving` keeps the windows whose
+    vehicle moves at their own sample, and a training with --min-start-speed-mps trains and
+    validates on those alone."""
+    from trainer.label import read_labels
+    from trainer.train import TrainConfig, open_data
+
+    work = tmp_path / "col"
+    for d in find_drives(data):
+        shutil.copytree(d, work / "drives" / d.name)
+    assert label(work / "drives").returncode == 0
+    train, val, _ = open_dataset(work, progress=False)
+    for dw in train.drives:
+        speed = read_labels(dw.folder)["speed_mps"]
+        np.testing.assert_array_equal(dw.speed, speed[: len(dw.speed)].astype(np.float32))
+    speeds = train.start_speeds()
+    standing = int((speeds < 0.5).sum())
+    assert 0 < standing < len(train), "the exploration both stands (at an obstacle, or setting off) and drives"
+    moving = train.moving(0.5)
+    assert len(moving) == len(train) - standing and (moving.start_speeds() >= 0.5).all()
+    d, j = moving.index[0]
+    np.testing.assert_array_equal(moving[0]["labels"], train.drives[d].labels[j + 1 : j + 13])
+    tr, va, _ = open_data(str(work), TrainConfig(min_start_speed_mps=0.5))
+    assert len(tr) == len(moving) and len(va) == len(val.moving(0.5))
+    with pytest.raises(ValueError, match="no training or no validation window"):
+        open_data(str(work), TrainConfig(min_start_speed_mps=1e6))
+    with pytest.raises(ValueError, match="a speed in m/s"):
+        TrainConfig(min_start_speed_mps=-1)
+
+
 def test_a_dataset_moved_whole_reads_its_own_drives_and_a_torn_index_is_built_again(data, tmp_path):
     """The index names its drives relative to the collection's folder: moved whole, it reads the
     drives where they are now, not built again. A description torn mid-write, or one whose drives
@@ -425,7 +455,7 @@ def test_a_dataset_moved_whole_reads_its_own_drives_and_a_torn_index_is_built_ag
     assert label(work / "drives").returncode == 0
     train, val, info = open_dataset(work, progress=False)
     built = json.loads((work / "dataset.json").read_text())
-    assert built["index_format"] == 3 and not any(Path(d["folder"]).is_absolute() for d in built["drives"])
+    assert built["index_format"] == INDEX_FORMAT and not any(Path(d["folder"]).is_absolute() for d in built["drives"])
     first = train[0]
     moved = tmp_path / "moved"
     work.rename(moved)

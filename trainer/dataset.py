@@ -39,12 +39,13 @@ from trainer.files import atomic_write
 from trainer.label import LABELS, read_labels
 
 INDEX = "windows.npz"
-INDEX_ARRAYS = ("camera", "aerial", "actions", "labels", "yaw", "starts", "hidden")  # per drive, DriveWindows' fields
+INDEX_ARRAYS = ("camera", "aerial", "actions", "labels", "yaw", "starts", "hidden", "speed")  # per drive, DriveWindows' fields
 INFO = "dataset.json"
 # The index's rules and layout: an index of an older format is built again (2: a window spans
 # no lost step, its horizon included; 3: drive folders relative to the dataset's root, so a
-# dataset moved or copied whole reads its own drives). Same labels and configuration, same name.
-INDEX_FORMAT = 3
+# dataset moved or copied whole reads its own drives; 4: each sample's speed, for a training that
+# keeps to the windows whose vehicle moves). Same labels and configuration, same name.
+INDEX_FORMAT = 4
 
 
 @dataclass(frozen=True)
@@ -73,6 +74,7 @@ class DriveWindows:
     yaw: np.ndarray  # [S] on-board heading at the sample (nan: unknown)
     starts: np.ndarray  # sample indices j of the valid windows
     hidden: np.ndarray  # [S] int8 at the sample: bit 0 in tall grass, bit 1 under canopy (-1: no truth)
+    speed: np.ndarray  # [S] float32 m/s at the sample, from the labels (nan: unknown)
 
 
 def drive_patch(folder: Path) -> dict:
@@ -108,6 +110,7 @@ def _scan_drive(folder: Path, cfg: DatasetConfig, classes: tuple[str, ...]) -> D
     aerial = np.array([aer_by_seq.get(int(q), -1) if aer_ok.get(int(q), False) else -1 for q in seqs], dtype=np.int64)
     yaw = np.array([steps[int(q)]["pose"][2] if int(q) in steps and "pose" in steps[int(q)] else np.nan for q in seqs])
     hidden = sample_hidden(lab["truth_flags"][keep]) if "truth_flags" in lab else np.full(len(camera), -1, np.int8)
+    speed = lab["speed_mps"].astype(np.float32)[keep] if "speed_mps" in lab else np.full(len(camera), np.nan, np.float32)
     m, h = cfg.history, cfg.horizon
     s = len(camera)
     starts = []
@@ -134,7 +137,7 @@ def _scan_drive(folder: Path, cfg: DatasetConfig, classes: tuple[str, ...]) -> D
     log.close()
     name = folder.name
     return DriveWindows(folder, name, False, camera, aerial, actions, labels, yaw,
-                        np.array(starts, dtype=np.int64), hidden)
+                        np.array(starts, dtype=np.int64), hidden, speed)
 
 
 def sample_hidden(truth_flags: np.ndarray) -> np.ndarray:
@@ -205,6 +208,17 @@ class WindowSet:
         self.cfg = cfg
         self.index = np.array([(d, j) for d, dw in enumerate(drives) for j in dw.starts], dtype=np.int64).reshape(-1, 2)
         self._logs: dict[int, DriveLog] = {}
+
+    def start_speeds(self) -> np.ndarray:
+        """Per window, in index order: the vehicle's speed at the window's own sample (m/s; NaN unknown)."""
+        return np.array([self.drives[d].speed[j] for d, j in self.index], dtype=np.float32)
+
+    def moving(self, min_speed_mps: float) -> WindowSet:
+        """The windows whose vehicle moves at least this fast at their own sample (one of unknown
+        speed is left out): the same drives, fewer windows."""
+        out = WindowSet(self.drives, self.cfg)
+        out.index = self.index[self.start_speeds() >= min_speed_mps] if len(self.index) else self.index
+        return out
 
     def __len__(self) -> int:
         return len(self.index)
@@ -416,10 +430,8 @@ def open_dataset(path: str | Path, cfg: DatasetConfig | None = None, progress: b
     idx = np.load(root / INDEX)
     drives = []
     for i, d in enumerate(info["drives"]):
-        arrays = [idx[f"{k}_{i}"] for k in INDEX_ARRAYS[:-1]]
-        # an index from before the hidden bits: its labels had no truth flags either
-        hidden = idx[f"hidden_{i}"] if f"hidden_{i}" in idx.files else np.full(len(arrays[0]), -1, np.int8)
-        drives.append(DriveWindows(root / d["folder"], d["name"], d["validation"], *arrays, hidden))
+        arrays = [idx[f"{k}_{i}"] for k in INDEX_ARRAYS]
+        drives.append(DriveWindows(root / d["folder"], d["name"], d["validation"], *arrays))
     train = WindowSet([d for d in drives if not d.validation], cfg)
     val = WindowSet([d for d in drives if d.validation], cfg)
     dinfo = DatasetInfo(info["dataset_hash"], tuple(info["class_names"]), cfg.horizon, cfg.history, cfg.image_hw, cfg.views,

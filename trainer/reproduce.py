@@ -66,6 +66,8 @@ class Profile:
     class_weights: str | None = None  # trainer.train.TrainConfig.class_weights, for all three models ("1,1,1,4")
     mirror: float = 0.0  # trainer.train.TrainConfig.mirror, for all three models: a share of samples mirrored left-right
     ema_decay: float = 0.0  # trainer.train.TrainConfig.ema_decay, for all three models: 0, the weights as trained
+    # trainer.train.TrainConfig.min_start_speed_mps, for all three models: 0, every window (the paper's)
+    min_start_speed: float = 0.0
     collect_proximity_stop: bool = True  # trainer.collect.CollectConfig.proximity_stop: off, exploration drives end in collisions
     sampler: str = "uniform"  # the evaluations' planner (onboard.plan.PlannerConfig.sampler): uniform per step, the paper's
     # The aerial patch cut at collection (onboard.aerial.PATCHES): the SPEC's `field` (also what a
@@ -306,7 +308,8 @@ def train_args(out: Path, v: str, prof: Profile, seed: int, device: str = "cpu",
             + (["--path-readout", str(prof.path_readout)] if v != "ground" and prof.path_readout else [])
             + (["--class-weights", prof.class_weights] if prof.class_weights else [])
             + (["--mirror", str(prof.mirror)] if prof.mirror else [])
-            + (["--ema-decay", str(prof.ema_decay)] if prof.ema_decay else []))
+            + (["--ema-decay", str(prof.ema_decay)] if prof.ema_decay else [])
+            + (["--min-start-speed-mps", str(prof.min_start_speed)] if prof.min_start_speed else []))
 
 
 def _train_task(row: int, argv: list[str]) -> int:
@@ -364,11 +367,11 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
               data_from: Path | None = None, train_jobs: int | None = None, device: str = "cpu",
               torch_threads: int | None = None, redo_eval: bool = False, sampler: str | None = None,
               aerial_patch: str | None = None, fusion_state_fc: int | None = None, ema_decay: float | None = None,
-              path_readout: int | None = None) -> Path:
+              path_readout: int | None = None, min_start_speed: float | None = None) -> Path:
     from trainer.collect import CollectConfig, collect, ensure_map
     from trainer.dataset import open_dataset
     from trainer.model import check_view_dropout
-    from trainer.train import check_ema_decay, check_mirror, parse_class_weights, pick_device
+    from trainer.train import check_ema_decay, check_min_start_speed, check_mirror, parse_class_weights, pick_device
 
     prof = PROFILES[profile_name]
     if label_source is not None:
@@ -387,6 +390,9 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
     if ema_decay is not None:
         check_ema_decay(ema_decay)  # refused here, not after the collection
         prof = replace(prof, ema_decay=ema_decay)
+    if min_start_speed is not None:
+        check_min_start_speed(min_start_speed)  # refused here, not after the collection
+        prof = replace(prof, min_start_speed=min_start_speed)
     if path_readout is not None:
         if path_readout < 0:
             raise ValueError(f"--path-readout {path_readout}: a count of channels, 0 or more")
@@ -422,7 +428,8 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
                              f"for --class-weights {prof.class_weights or 'none'}")
         for field, what in (("mirror", "a run trained with"), ("view_dropout", "a run whose fusion model trains with"),
                             ("fusion_state_fc", "a run whose fusion model has"), ("ema_decay", "a run trained with"),
-                            ("path_readout", "a run whose fusion and air models have")):
+                            ("path_readout", "a run whose fusion and air models have"),
+                            ("min_start_speed", "a run trained with")):
             was, now = before[field], getattr(prof, field)
             if was != now:
                 flag = "--" + field.replace("_", "-")
@@ -604,6 +611,9 @@ def _label_baselines(out: Path) -> dict:
     from trainer.model import ModelConfig
 
     _, val, info = open_dataset(out / "data", progress=False)
+    least = saved_profile(out / "profile.json")["min_start_speed"] if (out / "profile.json").exists() else 0.0
+    if least:  # the windows the models were validated on
+        val = val.moving(least)
     h = info.horizon
     labels, now, turn_deg = val.horizon_labels()
     turn = turn_deg >= val.cfg.turn_deg  # NaN (no heading): not turning
@@ -728,6 +738,8 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
               + (f"; all three trained with a share {prof.mirror:g} of their samples mirrored left-right" if prof.mirror else "")
               + (f"; all three validated and exported as the moving average of their weights (decay {prof.ema_decay:g} per step)"
                  if prof.ema_decay else "")
+              + (f"; all three trained and validated on the windows moving at {prof.min_start_speed:g} m/s or more at their "
+                 "start" if prof.min_start_speed else "")
               + (f"; all three trained with class weights {prof.class_weights} ({', '.join(CLASS_NAMES)})" if prof.class_weights else "")
               + ("; collected without the board's proximity stop (exploration drives end in collisions)"
                  if not prof.collect_proximity_stop else "")
@@ -865,6 +877,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--ema-decay", type=float, default=None, metavar="D",
                     help="validate and export each model as the moving average of its weights, this decay per step "
                          "(offroad train --ema-decay) [the profile's: 0, the weights as trained]")
+    ap.add_argument("--min-start-speed", type=float, default=None, metavar="MPS",
+                    help="train and validate all three models on the windows whose vehicle moves at least this fast at "
+                         "their start (offroad train --min-start-speed-mps) [the profile's: 0, every window]")
     ap.add_argument("--proximity-stop", choices=("on", "off"), default=None,
                     help="the board's obstacle stop while collecting (offroad collect --proximity-stop) [the profile's: on]")
     ap.add_argument("--data-from", default=None, metavar="DIR",
@@ -902,7 +917,7 @@ def main(argv: list[str] | None = None) -> int:
         report = reproduce(out, args.profile, args.seed, args.labels, args.class_weights, stop, args.mirror, args.view_dropout,
                            args.data_from and Path(args.data_from), args.train_jobs, args.device, args.torch_threads,
                            args.redo_eval, args.sampler, args.aerial_patch, args.fusion_state_fc, args.ema_decay,
-                           args.path_readout)
+                           args.path_readout, args.min_start_speed)
     except (ValueError, RuntimeError, OSError) as e:  # OSError: a full disk, say; rerun to continue once mended
         print(f"offroad reproduce: {e}", file=sys.stderr)
         return 2

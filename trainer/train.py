@@ -66,6 +66,11 @@ class TrainConfig:
     # per-class weights of the training loss, comma-separated in class order ("1,1,1,4"); unset: the
     # paper's unweighted cross-entropy. The validation loss stays unweighted.
     class_weights: str | None = None
+    # 0: every window. Else only the windows whose vehicle moves at least this fast (m/s) at their
+    # own sample, in training and validation: the planner plans while driving, and the exploration
+    # stands at each obstacle it is stopped for until it is "stuck", so most obstacle labels start
+    # from a still history of frames, from which a model learns to read "obstacle" as "standing".
+    min_start_speed_mps: float = 0.0
     batch_size: int = 32  # per process; the global batch is batch_size x processes
     lr: float = 1e-4
     l2: float = 1e-6  # lambda of the L2 weight penalty (added to the loss)
@@ -103,6 +108,7 @@ class TrainConfig:
         check_view_dropout(self.view_dropout)
         check_mirror(self.mirror)
         check_ema_decay(self.ema_decay)
+        check_min_start_speed(self.min_start_speed_mps)
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
@@ -115,13 +121,24 @@ def open_data(data: str, config: TrainConfig | None = None):
     if data == "synthetic" or data.startswith("synthetic:"):
         from trainer.synthetic import open_synthetic
 
+        if config and config.min_start_speed_mps:
+            raise ValueError(f"--data {data}: synthetic windows have no speed for --min-start-speed-mps")
         _, _, n = data.partition(":")
         if n and (not n.isdigit() or int(n) < 4):
             raise ValueError(f"--data {data}: synthetic:N needs a whole number N of 4 or more windows")
         return open_synthetic(int(n) if n else 512, seed=config.seed if config else 0)
     from trainer.dataset import open_dataset  # the dataset module (data collection, labels, windows)
 
-    return open_dataset(data)
+    train_ds, val_ds, info = open_dataset(data)
+    least = config.min_start_speed_mps if config else 0.0
+    if least > 0:
+        n_train, n_val = len(train_ds), len(val_ds)
+        train_ds, val_ds = train_ds.moving(least), val_ds.moving(least)
+        print(f"train: the windows moving at {least:g} m/s or more at their start: {len(train_ds):,} of {n_train:,} "
+              f"training, {len(val_ds):,} of {n_val:,} validation", file=sys.stderr)
+        if not len(train_ds) or not len(val_ds):
+            raise ValueError(f"--min-start-speed-mps {least:g}: no training or no validation window left")
+    return train_ds, val_ds, info
 
 
 # ---------------------------------------------------------------- checkpoints
@@ -179,7 +196,7 @@ def _set_rng_state(s: dict, device: torch.device = torch.device("cpu")) -> None:
 # and how the run resumes) may change on resume. val_max_windows decides which checkpoint best.pt holds: the losses it
 # compares must be over the same windows.
 RESUME_FIXED = ("variant", "hidden_size", "state_fc_size", "dropout", "view_dropout", "path_readout", "lr", "batch_size", "l2", "seed",
-                "mirror", "class_weights", "val_max_windows", "ema_decay")
+                "mirror", "class_weights", "val_max_windows", "ema_decay", "min_start_speed_mps")
 
 
 def _setting(name: str, value: Any) -> Any:
@@ -384,6 +401,11 @@ def _images(batch: dict, mc: ModelConfig, device: torch.device = torch.device("c
 def check_ema_decay(decay: float) -> None:
     if not 0 <= decay < 1:
         raise ValueError(f"--ema-decay must be in [0, 1) (0: no average), not {decay}")
+
+
+def check_min_start_speed(speed_mps: float) -> None:
+    if not 0 <= speed_mps < math.inf:
+        raise ValueError(f"--min-start-speed-mps {speed_mps}: a speed in m/s, 0 or more")
 
 
 def check_mirror(share: float) -> None:
