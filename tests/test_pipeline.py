@@ -255,6 +255,8 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
                             (dict(class_weights="1,1,1,2", mirror=0.5, view_dropout=0.0), "trains with --view-dropout 0.3: pass it"),
                             (dict(class_weights="1,1,1,2", mirror=0.5, fusion_state_fc=256), "has --fusion-state-fc 512: pass it"),
                             (dict(class_weights="1,1,1,2", mirror=0.5), "trained with --ema-decay 0.9: pass it"),
+                            (dict(class_weights="1,1,1,2", mirror=0.5, ema_decay=0.9, min_start_speed=0.5),
+                             "trained with --min-start-speed 0: pass it"),
                             (dict(class_weights="1,1,1,2", mirror=0.5, ema_decay=0.9, collect_proximity_stop=False),
                              "collected with the proximity stop on: pass --proximity-stop on")):
         with pytest.raises(ValueError, match=message):
@@ -420,6 +422,21 @@ def test_reproduce_reports_an_os_error_and_stops(tmp_path, monkeypatch, capsys):
     monkeypatch.setattr(rp, "reproduce", full)
     assert rp.main(["--out", str(tmp_path / "run"), "--profile", "smoke"]) == 2
     assert "offroad reproduce: [Errno 28] No space left on device" in capsys.readouterr().err
+
+
+def test_min_start_speed_goes_to_every_training(tmp_path):
+    """--min-start-speed: all three models train on the windows moving at their start; a
+    speed below 0 is refused before any work."""
+    from trainer.reproduce import PROFILES, train_args
+
+    prof = dataclasses.replace(PROFILES["smoke"], min_start_speed=0.5)
+    for v in ("fusion", "ground", "air"):
+        args = train_args(tmp_path, v, prof, seed=1)
+        assert args[args.index("--min-start-speed-mps") + 1] == "0.5", (v, args)
+    assert "--min-start-speed-mps" not in train_args(tmp_path, "fusion", PROFILES["smoke"], seed=1)
+    with pytest.raises(ValueError, match="a speed in m/s, 0 or more"):
+        reproduce(tmp_path / "new", "smoke", min_start_speed=-0.5)
+    assert not (tmp_path / "new").exists()
 
 
 def test_path_readout_goes_to_the_models_that_see_the_aerial_view_and_binds_the_run(tmp_path):
