@@ -161,7 +161,7 @@ def test_a_failing_fsync_stops_the_recording(tmp_path, monkeypatch):
     assert w.failed == "Input/output error syncing the drive log to disk"  # the first cause is kept
     with pytest.raises(DriveLogError, match="the drive log failed: Input/output error syncing"):
         w.raise_if_failed()  # what collection and evaluation do after each episode
-    assert not (tmp_path / "d" / "meta.json.tmp").exists()
+    assert not [p for p in (tmp_path / "d").iterdir() if p.name.endswith(".tmp")]  # meta.json's temporary removed
     log = DriveLog(tmp_path / "d")
     assert log.steps() == [{"i": 0}] and not log.scan().closed_cleanly
     log.close()

@@ -3,36 +3,21 @@ checkpoints set aside for one that starts anew."""
 
 from __future__ import annotations
 
-import os
-import tempfile
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import BinaryIO
 
+from onboard.recorder.drivelog import atomic_write as write_whole
+
 
 def atomic_write(path: Path, write: Callable[[BinaryIO], object]) -> None:
-    """Write via a temporary file of its own in the same directory, fsync, rename: a kill at any
-    instant leaves the old file or the new one, never a partial one, and two processes writing
-    the same file at once (torchrun's ranks building one index) each rename a whole file."""
+    """onboard.recorder.drivelog.atomic_write, fsynced, into a folder made if missing: a kill at
+    any instant leaves the old file or the new one, and torchrun's ranks building one index at
+    once each rename a whole file."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix="." + path.name + ".", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            write(f)
-            f.flush()
-            os.fsync(f.fileno())
-        os.chmod(tmp, 0o644)  # mkstemp makes it private; these are ordinary outputs
-        os.replace(tmp, path)
-        dfd = os.open(path.parent, os.O_RDONLY)
-        try:
-            os.fsync(dfd)
-        finally:
-            os.close(dfd)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)  # a full disk leaves no half-written temporary behind
-        raise
+    write_whole(path, write, fsync=True)
 
 
 def set_aside_checkpoints(run_dir: str | Path, after_step: int | None = None, also: Sequence[Path] = ()) -> Path | None:

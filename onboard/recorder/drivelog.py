@@ -17,12 +17,14 @@ import errno
 import json
 import os
 import platform
+import tempfile
 import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
+from typing import BinaryIO
 
 import numpy as np
 
@@ -81,23 +83,32 @@ def fsync_dir(folder: Path) -> None:
         os.close(fd)
 
 
-def write_json_atomic(path: Path, data: dict, fsync: bool = False) -> None:
-    """Replace `path` whole or not at all (a temporary file renamed over it); with `fsync` the new
-    contents are on the disk when it returns, so a power cut leaves the old file or the new one."""
-    text = json.dumps(data, indent=2, default=str) + "\n"
-    tmp = path.with_suffix(path.suffix + ".tmp")
+def atomic_write(path: Path, write: Callable[[BinaryIO], object], fsync: bool = True) -> None:
+    """Replace `path` whole or not at all: `write` fills a temporary file of its own in the same
+    folder, which is renamed over it, so a kill at any instant leaves the old file or the new one,
+    and two processes writing the same file at once each rename a whole one. With `fsync` the new
+    contents and the rename are on the disk when it returns (a power cut leaves one or the other)."""
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix="." + path.name + ".", suffix=".tmp")
     try:
-        with open(tmp, "w") as f:
-            f.write(text)
+        with os.fdopen(fd, "wb") as f:
+            write(f)
             if fsync:
                 f.flush()
                 os.fsync(f.fileno())
+        os.chmod(tmp, 0o644)  # mkstemp makes it private; these are ordinary outputs
         os.replace(tmp, path)
-    except OSError:
-        tmp.unlink(missing_ok=True)  # a full disk leaves no half-written temporary behind
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)  # a full disk leaves no half-written temporary behind
         raise
     if fsync:
         fsync_dir(path.parent)
+
+
+def write_json_atomic(path: Path, data: dict, fsync: bool = False) -> None:
+    """`data` as indented JSON, through atomic_write."""
+    text = json.dumps(data, indent=2, default=str) + "\n"
+    atomic_write(path, lambda f: f.write(text.encode()), fsync)
 
 
 class DriveLogWriter:
