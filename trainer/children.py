@@ -70,8 +70,12 @@ def run_parts(ctx, fn: Callable, calls: Sequence[tuple], progress: queue.Queue, 
             raise failed
         results = [f.result() for f in parts]
     except BaseException:
-        # The others stop now (a failed part, Ctrl-C, a progress queue gone): the executor has no
-        # public way to end running workers, so its processes are terminated.
+        # The others stop now (a failed part, Ctrl-C, a progress queue gone). Python 3.14's
+        # executor ends its running workers itself; before it there is no public way, so its
+        # processes are terminated, found in its private table of them.
+        if hasattr(pool, "terminate_workers"):
+            pool.terminate_workers()
+            raise
         workers = list(getattr(pool, "_processes", {}).values())
         pool.shutdown(wait=False, cancel_futures=True)
         for w in workers:
