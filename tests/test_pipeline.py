@@ -16,6 +16,8 @@ import torch
 from conftest import offroad_cmd, offroad_in_process
 
 from tools.log.summary import episode_return
+from tools.obstacle_anticipation import main as anticipation_main
+from tools.obstacle_anticipation import select, still
 from tools.turn_accuracy import bin_masks, parse_bins
 from tools.turn_accuracy import main as turn_main
 from trainer.dataset import heading_change_deg, open_dataset
@@ -186,6 +188,15 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
         if ev["turn_windows"]:
             assert turns["accuracy"][v][1] == pytest.approx(np.mean(ev["turn_horizon_accuracy"]), abs=1e-4), v
     assert (out / "turns.png").read_bytes()[:4] == b"\x89PNG"
+    # obstacle probabilities on approach (tools/obstacle_anticipation): every validation window in one of its sets or neither
+    assert anticipation_main([str(out), "--json", str(out / "ahead.json"), "--png", str(out / "ahead.png")]) == 0
+    ahead = json.loads((out / "ahead.json").read_text())
+    labels_h, _, _ = val.horizon_labels()
+    speeds = val.start_speeds()
+    meets = (labels_h == 3).any(1)
+    assert ahead["approach_windows"] == int((meets & (speeds >= 0.5) & (labels_h[:, 0] != 3)).sum())
+    assert ahead["standing_windows"] == int((meets & (speeds < 0.5)).sum())
+    assert set(ahead["models"]) == {"fusion", "ground", "air"} and (out / "ahead.png").read_bytes()[:4] == b"\x89PNG"
     # ... with the share of each range whose path ends outside the ground camera's 90 degree view
     ends = val.path_end_bearings()
     assert np.nanmax(ends) <= 180.0
@@ -397,6 +408,18 @@ def test_demo_end_to_end(tmp_path):
     assert "no planned-path figure" not in r.stdout and "| fusion |" in (out / "report.md").read_text()
     ep = json.loads((out / "eval" / "fusion.json").read_text())["episodes"][0]
     assert episode_return(ep["log"], 4)["return"] == ep["return"]
+
+
+def test_obstacle_anticipation_takes_the_approaches_and_holds_the_newest_frame(tmp_path):
+    labels = np.array([[0, 0, 3, 3], [3, 3, 3, 3], [0, 0, 0, 0], [0, 3, 3, 3], [0, 0, 0, 3], [3, 3, 0, 0]])
+    speed = np.array([2.0, 0.0, 2.0, 0.2, np.nan, 2.0])
+    approach, first, standing = select(labels, speed, obstacle=3, moving_mps=0.5)
+    # moving and meeting the obstacle after the first step; standing with one; unknown speed in neither
+    assert approach.tolist() == [0] and first.tolist() == [2] and standing.tolist() == [1, 3]
+    frames = torch.arange(8, dtype=torch.uint8).reshape(2, 4, 1, 1, 1).expand(2, 4, 3, 2, 2)
+    held = still(frames)
+    assert held.shape == frames.shape and all(torch.equal(held[:, k], frames[:, -1]) for k in range(4))
+    assert anticipation_main([str(tmp_path)]) == 2  # not a reproduce folder: said, no traceback
 
 
 def test_turn_ranges_hold_each_window_once_the_last_edge_included(tmp_path):

@@ -1,0 +1,174 @@
+"""Does a model see an obstacle coming while it drives, or only once the vehicle stands at it?
+
+On policy an episode ends at the first collision, so what counts is the obstacle probability a
+model gives the steps ahead while the vehicle still moves. The exploration, though, stands at
+every obstacle the board's proximity stop halts it at until it is stuck, so many obstacle labels
+belong to windows whose history of frames is one still view. This scores each model of a
+reproduce run (its best.pt) on the run's validation windows:
+
+- `approach`: the windows that start moving (at `--moving` m/s or more at their own sample) and
+  meet the obstacle class later in their horizon (not at its first step): the obstacle
+  probability at the first obstacle step, and how often it is 0.5 or more;
+- the same windows with their history of frames replaced by the newest frame four times (a
+  vehicle standing still, the same view): a model that gives the obstacle more there reads
+  "obstacle" partly from "standing";
+- `standing`: obstacle recall (the obstacle class the most likely) on the obstacle steps of the
+  windows that start standing.
+
+    python -m tools.obstacle_anticipation runs/paper [--moving 0.5] [--json OUT] [--png OUT]
+
+Needs the train extra (torch). Every validation window of the dataset is scored, whatever
+windows a model was trained on (trainer.train.TrainConfig.min_start_speed_mps), so that two runs
+on the same data compare on the same windows.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from protocol.argtypes import check_output_file
+
+VARIANTS = ("fusion", "ground", "air")
+
+
+def select(labels: np.ndarray, speed: np.ndarray, obstacle: int, moving_mps: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """From each window's horizon labels [N, H] and start speed [N]: the approaching windows'
+    indices and the step of their first obstacle label, and the standing windows' indices (those
+    with an obstacle label). A window of unknown speed is in neither."""
+    has = (labels == obstacle).any(1)
+    first = np.argmax(labels == obstacle, axis=1)
+    approach = np.flatnonzero(has & (speed >= moving_mps) & (first > 0))
+    standing = np.flatnonzero(has & (speed < moving_mps))
+    return approach, first[approach], standing
+
+
+def still(frames):
+    """A history of frames [B, M, 3, H, W] as a vehicle standing still sees it: the newest, M times."""
+    return frames[:, -1:].expand_as(frames).contiguous()
+
+
+def score(run_dir: Path, windows, approach: np.ndarray, first: np.ndarray, standing: np.ndarray, progress: bool) -> dict:
+    import torch
+    from torch.utils.data import DataLoader, Subset
+    from tqdm import tqdm
+
+    from trainer.batch import collate
+    from trainer.train import _images, load_run
+
+    run = load_run(run_dir, "best")
+    obstacle = run.model_config.num_classes - 1
+
+    def probs(idx: np.ndarray, make_still: bool):
+        out = []
+        loader = DataLoader(Subset(windows, idx.tolist()), batch_size=128, collate_fn=collate)
+        with torch.no_grad():
+            for batch in tqdm(loader, desc=f"{run_dir.name}{' (still)' if make_still else ''}", unit="batch", disable=not progress):
+                if make_still:
+                    batch = {k: (still(v) if k in ("ground", "aerial") else v) for k, v in batch.items()}
+                g, a = _images(batch, run.model_config)
+                out.append(torch.softmax(run.model.rollout(run.model.encode(g, a), batch["actions"]), -1).numpy())
+        return np.concatenate(out) if out else np.zeros((0, run.model_config.horizon, obstacle + 1))
+
+    result: dict = {"checkpoint_step": run.step}
+    for name, make_still in (("approach", False), ("approach_still", True)):
+        p = probs(approach, make_still)[np.arange(len(approach)), first, obstacle] if len(approach) else np.zeros(0)
+        result[name] = {"mean_p": round(float(p.mean()), 4) if len(p) else None,
+                        "share_p_0.5": round(float((p >= 0.5).mean()), 4) if len(p) else None}
+    if len(standing):
+        p = probs(standing, False)
+        labels = np.stack([windows[int(i)]["labels"] for i in standing])
+        hit = (p.argmax(-1) == obstacle) & (labels == obstacle)
+        result["standing_recall"] = round(float(hit.sum() / (labels == obstacle).sum()), 4)
+    else:
+        result["standing_recall"] = None
+    return result
+
+
+def obstacle_anticipation(out: Path, moving_mps: float = 0.5, progress: bool = True) -> dict:
+    from trainer.dataset import open_dataset
+
+    if not any((out / "runs" / v).is_dir() for v in VARIANTS):
+        raise FileNotFoundError(f"{out / 'runs'}: no trained model ({', '.join(VARIANTS)}) to score")
+    _, val, info = open_dataset(out / "data", progress=progress)
+    labels, _, _ = val.horizon_labels()
+    approach, first, standing = select(labels, val.start_speeds(), len(info.class_names) - 1, moving_mps)
+    result = {"run": str(out), "moving_mps": moving_mps, "validation_windows": len(val),
+              "approach_windows": int(len(approach)), "standing_windows": int(len(standing)), "models": {}}
+    for v in VARIANTS:
+        if (out / "runs" / v).is_dir():
+            result["models"][v] = score(out / "runs" / v, val, approach, first, standing, progress)
+    return result
+
+
+def plot(result: dict, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    models = result["models"]
+    x = np.arange(len(models))
+    fig, ax = plt.subplots(figsize=(6, 4), dpi=110)
+    for k, (key, label) in enumerate((("approach", "frames as driven"), ("approach_still", "newest frame held (standing)"))):
+        ax.bar(x + (k - 0.5) * 0.4, [100 * (m[key]["share_p_0.5"] or 0) for m in models.values()], 0.4, label=label)
+    ax.set_xticks(x, list(models))
+    ax.set_ylabel("first obstacle step given p >= 0.5 (%)")
+    ax.set_title(f"{result['approach_windows']:,} validation windows that start moving and meet an obstacle", fontsize=9)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m tools.obstacle_anticipation", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("run", help="an offroad reproduce folder (its data/ and runs/)")
+    ap.add_argument("--moving", type=float, default=0.5, help="the least speed at a window's start that counts as moving, m/s [0.5]")
+    ap.add_argument("--json", default=None, help="write the result here")
+    ap.add_argument("--png", default=None, help="a bar chart here")
+    args = ap.parse_args(argv)
+    if not args.moving > 0:
+        ap.error(f"--moving {args.moving}: a speed in m/s above 0")
+    out = Path(args.run)
+    if not (out / "data").is_dir() or not (out / "runs").is_dir():
+        print(f"obstacle_anticipation: {out} is not a reproduce folder (no data/ and runs/)", file=sys.stderr)
+        return 2
+    try:
+        import torch  # noqa: F401
+    except ImportError:
+        print("obstacle_anticipation: needs torch (pip install -e '.[train]')", file=sys.stderr)
+        return 2
+    try:
+        for path, flag in ((args.json, "--json"), (args.png, "--png")):
+            if path:
+                check_output_file(path, flag)  # before minutes of scoring
+        result = obstacle_anticipation(out, args.moving)
+    except (FileNotFoundError, OSError, ValueError) as e:  # no checkpoints, no labelled drives
+        print(f"obstacle_anticipation: {e}", file=sys.stderr)
+        return 2
+    if args.json:
+        Path(args.json).write_text(json.dumps(result, indent=1) + "\n")
+    if args.png:
+        plot(result, Path(args.png))
+    print(f"{result['approach_windows']:,} windows start moving and meet an obstacle later in their horizon; "
+          f"{result['standing_windows']:,} start standing with one")
+    for v, m in result["models"].items():
+        a, s = m["approach"], m["approach_still"]
+        recall = "-" if m["standing_recall"] is None else f"{100 * m['standing_recall']:.1f}%"
+        if a["mean_p"] is None:
+            print(f"{v}: no approaching window")
+            continue
+        print(f"{v} (step {m['checkpoint_step']:,}): first obstacle step p >= 0.5 in {100 * a['share_p_0.5']:.1f}% "
+              f"(mean p {a['mean_p']:.3f}); newest frame held {100 * s['share_p_0.5']:.1f}% (mean p {s['mean_p']:.3f}); "
+              f"standing recall {recall}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
