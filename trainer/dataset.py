@@ -217,7 +217,7 @@ class WindowSet:
         """The windows whose vehicle moves at least this fast at their own sample (one of unknown
         speed is left out): the same drives, fewer windows."""
         out = WindowSet(self.drives, self.cfg)
-        out.index = self.index[self.start_speeds() >= min_speed_mps] if len(self.index) else self.index
+        out.index = self.index[self.start_speeds() >= min_speed_mps]
         return out
 
     def __len__(self) -> int:

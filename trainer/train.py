@@ -68,8 +68,9 @@ class TrainConfig:
     class_weights: str | None = None
     # 0: every window. Else only the windows whose vehicle moves at least this fast (m/s) at their
     # own sample, in training and validation: the planner plans while driving, and the exploration
-    # stands at each obstacle it is stopped for until it is "stuck", so most obstacle labels start
-    # from a still history of frames, from which a model learns to read "obstacle" as "standing".
+    # stands at each obstacle it is stopped for until it is "stuck", so about half the obstacle
+    # labels of the windows follow a still history of frames, from which a model learns to read
+    # "obstacle" as "standing" (tools/obstacle_anticipation).
     min_start_speed_mps: float = 0.0
     batch_size: int = 32  # per process; the global batch is batch_size x processes
     lr: float = 1e-4
