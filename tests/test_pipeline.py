@@ -420,6 +420,10 @@ def test_obstacle_anticipation_takes_the_approaches_and_holds_the_newest_frame(t
     held = still(frames)
     assert held.shape == frames.shape and all(torch.equal(held[:, k], frames[:, -1]) for k in range(4))
     assert anticipation_main([str(tmp_path)]) == 2  # not a reproduce folder: said, no traceback
+    for part in ("data", "runs"):
+        (tmp_path / "run" / part).mkdir(parents=True)
+    (tmp_path / "file").write_text("")
+    assert anticipation_main([str(tmp_path / "run"), "--json", str(tmp_path / "file" / "out.json")]) == 2  # before any scoring
 
 
 def test_turn_ranges_hold_each_window_once_the_last_edge_included(tmp_path):

@@ -31,7 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
-from protocol.argtypes import check_output_file
+from tools.run_models import run_problem
 
 VARIANTS = ("fusion", "ground", "air")
 
@@ -136,18 +136,11 @@ def main(argv: list[str] | None = None) -> int:
     if not args.moving > 0:
         ap.error(f"--moving {args.moving}: a speed in m/s above 0")
     out = Path(args.run)
-    if not (out / "data").is_dir() or not (out / "runs").is_dir():
-        print(f"obstacle_anticipation: {out} is not a reproduce folder (no data/ and runs/)", file=sys.stderr)
+    problem = run_problem(out, {"--json": args.json, "--png": args.png})
+    if problem:
+        print(f"obstacle_anticipation: {problem}", file=sys.stderr)
         return 2
     try:
-        import torch  # noqa: F401
-    except ImportError:
-        print("obstacle_anticipation: needs torch (pip install -e '.[train]')", file=sys.stderr)
-        return 2
-    try:
-        for path, flag in ((args.json, "--json"), (args.png, "--png")):
-            if path:
-                check_output_file(path, flag)  # before minutes of scoring
         result = obstacle_anticipation(out, args.moving)
     except (FileNotFoundError, OSError, ValueError) as e:  # no checkpoints, no labelled drives
         print(f"obstacle_anticipation: {e}", file=sys.stderr)

@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from protocol.argtypes import check_output_file
+from tools.run_models import run_problem
 
 VARIANTS = ("fusion", "ground", "air")
 
@@ -156,18 +156,11 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError as e:
         ap.error(str(e))
     out = Path(args.run)
-    if not (out / "data").is_dir() or not (out / "runs").is_dir():
-        print(f"turn_accuracy: {out} is not a reproduce folder (no data/ and runs/)", file=sys.stderr)
+    problem = run_problem(out, {"--json": args.json, "--png": args.png})
+    if problem:
+        print(f"turn_accuracy: {problem}", file=sys.stderr)
         return 2
     try:
-        import torch  # noqa: F401
-    except ImportError:
-        print("turn_accuracy: needs torch (pip install -e '.[train]')", file=sys.stderr)
-        return 2
-    try:
-        for path, flag in ((args.json, "--json"), (args.png, "--png")):
-            if path:
-                check_output_file(path, flag)  # before minutes of scoring
         result = turn_accuracy(out, bins)
     except (FileNotFoundError, OSError, ValueError) as e:  # no checkpoints, no labelled drives
         print(f"turn_accuracy: {e}", file=sys.stderr)
