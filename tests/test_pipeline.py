@@ -196,6 +196,7 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     meets = (labels_h == 3).any(1)
     assert ahead["approach_windows"] == int((meets & (speeds >= 0.5) & (labels_h[:, 0] != 3)).sum())
     assert ahead["standing_windows"] == int((meets & (speeds < 0.5)).sum())
+    assert ahead["clear_windows"] == min(1000, int((~meets & (speeds >= 0.5)).sum()))
     assert set(ahead["models"]) == {"fusion", "ground", "air"} and (out / "ahead.png").read_bytes()[:4] == b"\x89PNG"
     # ... with the share of each range whose path ends outside the ground camera's 90 degree view
     ends = val.path_end_bearings()
@@ -413,9 +414,9 @@ def test_demo_end_to_end(tmp_path):
 def test_obstacle_anticipation_takes_the_approaches_and_holds_the_newest_frame(tmp_path):
     labels = np.array([[0, 0, 3, 3], [3, 3, 3, 3], [0, 0, 0, 0], [0, 3, 3, 3], [0, 0, 0, 3], [3, 3, 0, 0]])
     speed = np.array([2.0, 0.0, 2.0, 0.2, np.nan, 2.0])
-    approach, first, standing = select(labels, speed, obstacle=3, moving_mps=0.5)
-    # moving and meeting the obstacle after the first step; standing with one; unknown speed in neither
-    assert approach.tolist() == [0] and first.tolist() == [2] and standing.tolist() == [1, 3]
+    approach, first, standing, clear = select(labels, speed, obstacle=3, moving_mps=0.5)
+    # moving and meeting the obstacle after the first step; standing with one; moving without; unknown speed in none
+    assert approach.tolist() == [0] and first.tolist() == [2] and standing.tolist() == [1, 3] and clear.tolist() == [2]
     frames = torch.arange(8, dtype=torch.uint8).reshape(2, 4, 1, 1, 1).expand(2, 4, 3, 2, 2)
     held = still(frames)
     assert held.shape == frames.shape and all(torch.equal(held[:, k], frames[:, -1]) for k in range(4))

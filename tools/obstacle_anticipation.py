@@ -36,15 +36,22 @@ from tools.run_models import run_problem
 VARIANTS = ("fusion", "ground", "air")
 
 
-def select(labels: np.ndarray, speed: np.ndarray, obstacle: int, moving_mps: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+CLEAR_WINDOWS = 1000  # of the moving windows without an obstacle, this many, evenly spread
+
+
+def select(labels: np.ndarray, speed: np.ndarray, obstacle: int, moving_mps: float) -> tuple[np.ndarray, ...]:
     """From each window's horizon labels [N, H] and start speed [N]: the approaching windows'
-    indices and the step of their first obstacle label, and the standing windows' indices (those
-    with an obstacle label). A window of unknown speed is in neither."""
+    indices and the step of their first obstacle label, the standing windows' indices (those
+    with an obstacle label), and up to CLEAR_WINDOWS of the moving windows whose horizon meets no
+    obstacle. A window of unknown speed is in none."""
     has = (labels == obstacle).any(1)
     first = np.argmax(labels == obstacle, axis=1)
-    approach = np.flatnonzero(has & (speed >= moving_mps) & (first > 0))
+    moving = speed >= moving_mps
+    approach = np.flatnonzero(has & moving & (first > 0))
     standing = np.flatnonzero(has & (speed < moving_mps))
-    return approach, first[approach], standing
+    clear = np.flatnonzero(~has & moving)
+    clear = clear[np.linspace(0, len(clear) - 1, min(CLEAR_WINDOWS, len(clear))).astype(int)] if len(clear) else clear
+    return approach, first[approach], standing, clear
 
 
 def still(frames):
@@ -52,7 +59,8 @@ def still(frames):
     return frames[:, -1:].expand_as(frames).contiguous()
 
 
-def score(run_dir: Path, windows, approach: np.ndarray, first: np.ndarray, standing: np.ndarray, progress: bool) -> dict:
+def score(run_dir: Path, windows, labels: np.ndarray, approach: np.ndarray, first: np.ndarray, standing: np.ndarray,
+          clear: np.ndarray, progress: bool) -> dict:
     import torch
     from torch.utils.data import DataLoader, Subset
     from tqdm import tqdm
@@ -74,16 +82,21 @@ def score(run_dir: Path, windows, approach: np.ndarray, first: np.ndarray, stand
                 out.append(torch.softmax(run.model.rollout(run.model.encode(g, a), batch["actions"]), -1).numpy())
         return np.concatenate(out) if out else np.zeros((0, run.model_config.horizon, obstacle + 1))
 
+    def mean(x: np.ndarray) -> float | None:
+        return round(float(x.mean()), 4) if len(x) else None
+
     result: dict = {"checkpoint_step": run.step}
     for name, make_still in (("approach", False), ("approach_still", True)):
-        p = probs(approach, make_still)[np.arange(len(approach)), first, obstacle] if len(approach) else np.zeros(0)
-        result[name] = {"mean_p": round(float(p.mean()), 4) if len(p) else None,
-                        "share_p_0.5": round(float((p >= 0.5).mean()), 4) if len(p) else None}
+        every = probs(approach, make_still)[:, :, obstacle]
+        p = every[np.arange(len(approach)), first]
+        # the planner's objective sums the obstacle probability over the horizon (SPEC: cost 3 each)
+        result[name] = {"mean_p": mean(p), "share_p_0.5": mean(p >= 0.5), "horizon_sum_p": mean(every.sum(1))}
+    every = probs(clear, False)[:, :, obstacle]
+    result["clear"] = {"horizon_sum_p": mean(every.sum(1)), "share_any_p_0.5": mean(every.max(1, initial=0.0) >= 0.5)}
     if len(standing):
-        p = probs(standing, False)
-        labels = np.stack([windows[int(i)]["labels"] for i in standing])
-        hit = (p.argmax(-1) == obstacle) & (labels == obstacle)
-        result["standing_recall"] = round(float(hit.sum() / (labels == obstacle).sum()), 4)
+        truth = labels[standing]
+        hit = (probs(standing, False).argmax(-1) == obstacle) & (truth == obstacle)
+        result["standing_recall"] = round(float(hit.sum() / (truth == obstacle).sum()), 4)
     else:
         result["standing_recall"] = None
     return result
@@ -96,12 +109,12 @@ def obstacle_anticipation(out: Path, moving_mps: float = 0.5, progress: bool = T
         raise FileNotFoundError(f"{out / 'runs'}: no trained model ({', '.join(VARIANTS)}) to score")
     _, val, info = open_dataset(out / "data", progress=progress)
     labels, _, _ = val.horizon_labels()
-    approach, first, standing = select(labels, val.start_speeds(), len(info.class_names) - 1, moving_mps)
-    result = {"run": str(out), "moving_mps": moving_mps, "validation_windows": len(val),
-              "approach_windows": int(len(approach)), "standing_windows": int(len(standing)), "models": {}}
+    approach, first, standing, clear = select(labels, val.start_speeds(), len(info.class_names) - 1, moving_mps)
+    result = {"run": str(out), "moving_mps": moving_mps, "validation_windows": len(val), "approach_windows": int(len(approach)),
+              "standing_windows": int(len(standing)), "clear_windows": int(len(clear)), "models": {}}
     for v in VARIANTS:
         if (out / "runs" / v).is_dir():
-            result["models"][v] = score(out / "runs" / v, val, approach, first, standing, progress)
+            result["models"][v] = score(out / "runs" / v, val, labels, approach, first, standing, clear, progress)
     return result
 
 
@@ -145,10 +158,15 @@ def main(argv: list[str] | None = None) -> int:
     except (FileNotFoundError, OSError, ValueError) as e:  # no checkpoints, no labelled drives
         print(f"obstacle_anticipation: {e}", file=sys.stderr)
         return 2
-    if args.json:
-        Path(args.json).write_text(json.dumps(result, indent=1) + "\n")
-    if args.png:
-        plot(result, Path(args.png))
+    written = True
+    try:
+        if args.json:
+            Path(args.json).write_text(json.dumps(result, indent=1) + "\n")
+        if args.png:
+            plot(result, Path(args.png))
+    except OSError as e:  # a disk filled while scoring: said, and the result printed below all the same
+        print(f"obstacle_anticipation: {e}", file=sys.stderr)
+        written = False
     print(f"{result['approach_windows']:,} windows start moving and meet an obstacle later in their horizon; "
           f"{result['standing_windows']:,} start standing with one")
     for v, m in result["models"].items():
@@ -159,8 +177,9 @@ def main(argv: list[str] | None = None) -> int:
             continue
         print(f"{v} (step {m['checkpoint_step']:,}): first obstacle step p >= 0.5 in {100 * a['share_p_0.5']:.1f}% "
               f"(mean p {a['mean_p']:.3f}); newest frame held {100 * s['share_p_0.5']:.1f}% (mean p {s['mean_p']:.3f}); "
-              f"standing recall {recall}")
-    return 0
+              f"standing recall {recall}; obstacle p summed over the horizon {a['horizon_sum_p']:.2f} on approach, "
+              f"{m['clear']['horizon_sum_p']:.2f} on {result['clear_windows']:,} clear windows")
+    return 0 if written else 2
 
 
 if __name__ == "__main__":

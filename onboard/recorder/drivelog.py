@@ -17,7 +17,7 @@ import errno
 import json
 import os
 import platform
-import tempfile
+import secrets
 import threading
 import time
 from collections.abc import Callable, Iterator
@@ -89,17 +89,22 @@ def atomic_write(path: Path, write: Callable[[BinaryIO], object], fsync: bool = 
     and two processes writing the same file at once each rename a whole one. With `fsync` the new
     contents and the rename are on the disk when it returns (a power cut leaves one or the other)."""
     path = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix="." + path.name + ".", suffix=".tmp")
+    while True:  # mkstemp's unique name, but the umask's permissions (mkstemp's are private), no chmod
+        tmp = path.parent / f".{path.name}.{secrets.token_hex(6)}.tmp"
+        try:
+            fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
+            break
+        except FileExistsError:
+            continue
     try:
         with os.fdopen(fd, "wb") as f:
             write(f)
             if fsync:
                 f.flush()
                 os.fsync(f.fileno())
-        os.chmod(tmp, 0o644)  # mkstemp makes it private; these are ordinary outputs
         os.replace(tmp, path)
     except BaseException:
-        Path(tmp).unlink(missing_ok=True)  # a full disk leaves no half-written temporary behind
+        tmp.unlink(missing_ok=True)  # a full disk leaves no half-written temporary behind
         raise
     if fsync:
         fsync_dir(path.parent)
