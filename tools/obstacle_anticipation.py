@@ -12,6 +12,9 @@ reproduce run (its best.pt) on the run's validation windows:
 - the same windows with their history of frames replaced by the newest frame four times (a
   vehicle standing still, the same view): a model that gives the obstacle more there reads
   "obstacle" partly from "standing";
+- the obstacle probability summed over the horizon (what the planner's objective weighs, at the
+  SPEC's cost of 3 a step), on the approaching windows and on up to 1,000 moving windows whose
+  horizon meets no obstacle (`clear`), with how often one of those gives a step p >= 0.5;
 - `standing`: obstacle recall (the obstacle class the most likely) on the obstacle steps of the
   windows that start standing.
 
