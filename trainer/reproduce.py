@@ -602,7 +602,7 @@ def reproduce(out: Path, profile_name: str, seed: int = 1, label_source: str | N
 # ------------------------------------------------------------------------------------------
 # The report
 # ------------------------------------------------------------------------------------------
-def _label_baselines(out: Path) -> dict:
+def _label_baselines(out: Path, min_start_speed: float = 0.0) -> dict:
     """Two predictors from the validation labels alone, per horizon step: the majority class,
     and the class at the window's own sample held over the horizon ("held": it needs the label
     of now, which the models are not given, so it is a yardstick of how much the terrain changes
@@ -611,9 +611,8 @@ def _label_baselines(out: Path) -> dict:
     from trainer.model import ModelConfig
 
     _, val, info = open_dataset(out / "data", progress=False)
-    least = saved_profile(out / "profile.json")["min_start_speed"] if (out / "profile.json").exists() else 0.0
-    if least:  # the windows the models were validated on
-        val = val.moving(least)
+    if min_start_speed:  # the windows the models were validated on
+        val = val.moving(min_start_speed)
     h = info.horizon
     labels, now, turn_deg = val.horizon_labels()
     turn = turn_deg >= val.cfg.turn_deg  # NaN (no heading): not turning
@@ -705,7 +704,7 @@ def write_report(out: Path, profile_name: str, prof: Profile) -> Path:
 
     results = {(p, w): json.loads((out / "eval" / f"{p}-{w}.json").read_text()) for p in POLICIES for w in WORLDS}
     acc = {v: exported_evaluation(out / "runs" / v) for v in VARIANTS}
-    base = _label_baselines(out)
+    base = _label_baselines(out, prof.min_start_speed)
     majority = base["majority"]
     st = json.loads((out / "state.json").read_text())["done"]
     # Per-horizon accuracy, the three variants in one figure (the paper's Fig. 6).
