@@ -34,7 +34,7 @@ from pathlib import Path
 
 import numpy as np
 
-from tools.run_models import run_problem
+from tools.run_models import score_run
 
 VARIANTS = ("fusion", "ground", "air")
 
@@ -152,14 +152,8 @@ def main(argv: list[str] | None = None) -> int:
     if not args.moving > 0:
         ap.error(f"--moving {args.moving}: a speed in m/s above 0")
     out = Path(args.run)
-    problem = run_problem(out, {"--json": args.json, "--png": args.png})
-    if problem:
-        print(f"obstacle_anticipation: {problem}", file=sys.stderr)
-        return 2
-    try:
-        result = obstacle_anticipation(out, args.moving)
-    except (FileNotFoundError, OSError, ValueError) as e:  # no checkpoints, no labelled drives
-        print(f"obstacle_anticipation: {e}", file=sys.stderr)
+    result = score_run("obstacle_anticipation", out, {"--json": args.json, "--png": args.png}, lambda: obstacle_anticipation(out, args.moving))
+    if result is None:
         return 2
     written = True
     try:

@@ -1,9 +1,12 @@
 """What a tool that scores a reproduce run's models (tools/turn_accuracy, tools/obstacle_anticipation)
-checks before minutes of scoring."""
+checks before minutes of scoring, and how it says a failure."""
 
 from __future__ import annotations
 
+import sys
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 from protocol.argtypes import check_output_file
 
@@ -24,3 +27,17 @@ def run_problem(out: Path, outputs: dict[str, str | None]) -> str | None:
     except ValueError as e:
         return str(e)
     return None
+
+
+def score_run(prog: str, out: Path, outputs: dict[str, str | None], score: Callable[[], Any]) -> Any | None:
+    """score() once run_problem finds nothing in the way; None, the reason said on stderr as
+    `prog: ...`, where something is (also a run without checkpoints or labelled drives)."""
+    problem = run_problem(out, outputs)
+    if problem:
+        print(f"{prog}: {problem}", file=sys.stderr)
+        return None
+    try:
+        return score()
+    except (FileNotFoundError, OSError, ValueError) as e:  # no checkpoints, no labelled drives
+        print(f"{prog}: {e}", file=sys.stderr)
+        return None

@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from tools.run_models import run_problem
+from tools.run_models import score_run
 
 VARIANTS = ("fusion", "ground", "air")
 
@@ -156,14 +156,8 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError as e:
         ap.error(str(e))
     out = Path(args.run)
-    problem = run_problem(out, {"--json": args.json, "--png": args.png})
-    if problem:
-        print(f"turn_accuracy: {problem}", file=sys.stderr)
-        return 2
-    try:
-        result = turn_accuracy(out, bins)
-    except (FileNotFoundError, OSError, ValueError) as e:  # no checkpoints, no labelled drives
-        print(f"turn_accuracy: {e}", file=sys.stderr)
+    result = score_run("turn_accuracy", out, {"--json": args.json, "--png": args.png}, lambda: turn_accuracy(out, bins))
+    if result is None:
         return 2
     text = json.dumps(result, indent=1)
     if args.json:
