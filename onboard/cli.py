@@ -39,6 +39,8 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--sampler", default="uniform", choices=("uniform", "held", "cem", "mppi"))
     ap.add_argument("--seed", type=int, default=0, help="the planner's random stream")
     ap.add_argument("--class-costs", help="the planner's cost per class, e.g. 0,1,2,9 [the SPEC's: the class index]")
+    ap.add_argument("--tail-steps", type=non_negative_float, default=0.0, metavar="N",
+                    help="the planner's value of a horizon that ends clear of obstacles, in steps on the smoothest class [0: the SPEC's]")
     ap.add_argument("--providers", default="cpu", help="ONNX Runtime providers in order of preference: tensorrt,cuda,cpu [cpu]")
     ap.add_argument("--threads", type=int, default=2, help="intra-op threads of the model [2]")
     ap.add_argument("--trt-cache", default="", help="TensorRT engine cache folder (engines take minutes to build on a Jetson)")
@@ -74,7 +76,8 @@ def load_model(args):
     trt = TensorRTOptions(fp16=not args.trt_fp32, engine_cache_dir=args.trt_cache, k_opt=args.k, k_max=max(args.k, 4096))
     session = ModelSession(InferConfig(args.model, expect=expect, providers=providers, intra_op_threads=args.threads,
                                        warmup_k=args.k, tensorrt=trt))
-    planner = Planner(session, PlannerConfig(k=args.k, sampler=args.sampler, seed=args.seed, class_costs=parse_class_costs(args.class_costs)))
+    planner = Planner(session, PlannerConfig(k=args.k, sampler=args.sampler, seed=args.seed, class_costs=parse_class_costs(args.class_costs),
+                                             tail_steps=args.tail_steps))
     return planner, session.info, session.describe()
 
 

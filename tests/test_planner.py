@@ -58,6 +58,23 @@ def test_class_costs_weigh_the_objective_and_must_fit_the_model(rig):
         PlannerConfig(class_costs=(0.0, 1.0, -2.0, 3.0))
 
 
+def test_tail_steps_value_a_horizon_that_ends_clear(rig):
+    p = np.zeros((2, 2, 4), np.float32)
+    p[0] = [[0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 1.0, 0.0]]  # rough all the way, never an obstacle: 4
+    p[1] = [[1.0, 0.0, 0.0, 0.0], [0.6, 0.0, 0.0, 0.4]]  # smooth, then maybe an obstacle at the end: 1.2
+    assert np.allclose(objective(p), [-4.0, -1.2]) and np.allclose(objective(p, tail_steps=0.0), objective(p))
+    # 4 steps more on smooth ground are worth 4 * 3 = 12 if the end is clear: 0.4 * 12 = 4.8 lost
+    assert np.allclose(objective(p, tail_steps=4.0), [-4.0, -6.0])
+    assert np.allclose(objective(p, np.array([0, 1, 2, 6]), tail_steps=4.0), [-4.0, -2.4 - 0.4 * 24])
+    cfg, model, sess, g, a = rig
+    res = Planner(sess, PlannerConfig(k=256, seed=11, tail_steps=30.0)).plan(g, a)
+    seqs = S.uniform(np.random.default_rng(11), 256, 12)
+    assert np.array_equal(res.sequence, seqs[int(np.argmax(objective(sess.run(g, a, seqs), tail_steps=30.0)))])
+    for bad in (-1.0, float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="tail_steps must be finite and >= 0"):
+            PlannerConfig(tail_steps=bad)
+
+
 def test_picks_the_argmax_of_a_brute_force_computation(rig):
     cfg, model, sess, g, a = rig
     k = 256

@@ -40,7 +40,7 @@ from onboard.pilot import Engage, Pilot, PilotConfig, model_speed_mps, speed_fit
 from onboard.plan import PlanResult
 from onboard.plan.config import SAMPLERS
 from onboard.recorder.drivelog import DriveLogWriter
-from protocol.argtypes import positive_float, positive_int
+from protocol.argtypes import non_negative_float, positive_float, positive_int
 from trainer import children
 from trainer.cores import usable_cores
 from trainer.rollout import Rollout
@@ -70,6 +70,7 @@ class EvalConfig:
     k: int = 1024
     sampler: str = "uniform"
     class_costs: tuple[float, ...] | None = None  # the planner's cost per class (onboard.plan.PlannerConfig); None: the SPEC's
+    tail_steps: float = 0.0  # the planner's value of a clear horizon end (onboard.plan.PlannerConfig); 0: the SPEC's
     horizon: int = 12  # the model must have this horizon
     map_dir: str | None = None
     logs_dir: str | None = None  # one drive log per episode here (None: no logs)
@@ -133,13 +134,15 @@ def check(cfg: EvalConfig) -> dict:
         from onboard.plan import PlannerConfig
 
         try:  # the planner's settings, checked as the episodes will build them
-            PlannerConfig(k=cfg.k, sampler=cfg.sampler, class_costs=cfg.class_costs)
+            PlannerConfig(k=cfg.k, sampler=cfg.sampler, class_costs=cfg.class_costs, tail_steps=cfg.tail_steps)
         except ValueError as e:
             raise EvalError(f"planner: {e}") from e
         if cfg.class_costs is not None:
             if len(cfg.class_costs) != len(CLASS_NAMES):
                 raise EvalError(f"--class-costs needs {len(CLASS_NAMES)} costs, one per class ({', '.join(CLASS_NAMES)})")
             info["class_costs"] = list(cfg.class_costs)
+        if cfg.tail_steps:
+            info["tail_steps"] = cfg.tail_steps
     for folder in filter(None, [cfg.logs_dir]):
         ensure_writable(Path(folder))
     return info
@@ -177,7 +180,8 @@ def _driver(cfg: EvalConfig, threads: int, seed: int) -> Driver:
     from onboard.plan import Planner, PlannerConfig
 
     s = ModelSession(InferConfig(cfg.model, intra_op_threads=threads, warmup_k=cfg.k))
-    planner = Planner(s, PlannerConfig(k=cfg.k, sampler=cfg.sampler, seed=seed, class_costs=cfg.class_costs))
+    planner = Planner(s, PlannerConfig(k=cfg.k, sampler=cfg.sampler, seed=seed, class_costs=cfg.class_costs,
+                                       tail_steps=cfg.tail_steps))
     return Driver(planner, s.info.image_inputs, s.info.aerial_patch or PatchSpec(),
                   model_speed_mps(s.info.step_m, 1.0 / SimConfig.control_rate_hz), s.describe())
 
@@ -493,6 +497,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--k", type=positive_int, default=1024, help="sequences per planning step [1024]")
     ap.add_argument("--sampler", default="uniform", choices=SAMPLERS)
     ap.add_argument("--class-costs", help="the planner's cost per class, e.g. 0,1,2,9 [the SPEC's 0,1,2,3]")
+    ap.add_argument("--tail-steps", type=non_negative_float, default=0.0, metavar="N",
+                    help="the planner's value of a horizon that ends clear of obstacles, in steps on the smoothest class "
+                         "(onboard.plan.PlannerConfig.tail_steps) [0: the SPEC's objective]")
     ap.add_argument("--horizon", type=positive_int, default=12, help="the horizon the model must have [12]")
     ap.add_argument("--map", help="the world's aligned aerial map (made if not given)")
     ap.add_argument("--cruise-speed", type=positive_float, default=2.0, metavar="MPS",
@@ -513,7 +520,7 @@ def main(argv: list[str] | None = None) -> int:
     logs = None if args.no_logs else (args.logs or str(out.with_suffix("")) + "-episodes")
     cfg = EvalConfig(model=args.model, policy="random" if args.policy else "model", world=args.world, episodes=args.episodes,
                      episode_s=args.episode_s, seed=args.seed, workers=args.workers, k=args.k, sampler=args.sampler,
-                     class_costs=costs, horizon=args.horizon, map_dir=args.map, logs_dir=logs, cruise_speed_mps=args.cruise_speed)
+                     class_costs=costs, tail_steps=args.tail_steps, horizon=args.horizon, map_dir=args.map, logs_dir=logs, cruise_speed_mps=args.cruise_speed)
     try:
         ensure_writable(out.parent)
         if out.is_dir():

@@ -71,6 +71,11 @@ class PlannerConfig:
     # (0, 1, ..., C-1), the paper's and the SPEC's objective; e.g. (0, 1, 2, 9) makes a predicted
     # obstacle three times as costly as there.
     class_costs: tuple[float, ...] | None = None
+    # What getting through the horizon without an obstacle is worth, in steps of the smoothest
+    # class's reward: the score gains tail_steps * (cost(obstacle) - cost(smoothest)) * (1 - p of
+    # the obstacle at the last step). A collision ends an episode, and the SPEC's objective, a sum
+    # over the horizon only, weighs one no more than a step on it. 0: the SPEC's objective.
+    tail_steps: float = 0.0
 
     def __post_init__(self) -> None:
         if self.sampler not in SAMPLERS:
@@ -79,6 +84,8 @@ class PlannerConfig:
             raise ValueError("k must be >= 1, top_n and alternatives >= 0")
         if self.class_costs is not None and not all(math.isfinite(c) and c >= 0 for c in self.class_costs):
             raise ValueError(f"class costs must be finite and >= 0, not {self.class_costs}")
+        if not (math.isfinite(self.tail_steps) and self.tail_steps >= 0):
+            raise ValueError(f"tail_steps must be finite and >= 0, not {self.tail_steps}")
 
 
 def parse_class_costs(text: str | None) -> tuple[float, ...] | None:

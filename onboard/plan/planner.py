@@ -2,7 +2,8 @@
 
 Per control step: draw K steering sequences [K, H], score all of them in ONE model call,
 score = -sum_i sum_c c * p(y_{t+i} = c) (0 is the smoothest class, so higher is smoother; the
-costs c per class can be set, PlannerConfig.class_costs),
+costs c per class can be set, PlannerConfig.class_costs, and the horizon's clear end given a
+value, PlannerConfig.tail_steps),
 apply the first action of the best. CEM and MPPI, when configured, repeat the call a few
 times with the sampling distribution refitted to the scores.
 """
@@ -31,13 +32,18 @@ class Scorer(Protocol):
     def run(self, ground: np.ndarray | None, aerial: np.ndarray | None, actions: np.ndarray) -> np.ndarray: ...
 
 
-def objective(probs: np.ndarray, costs: np.ndarray | None = None) -> np.ndarray:
+def objective(probs: np.ndarray, costs: np.ndarray | None = None, tail_steps: float = 0.0) -> np.ndarray:
     """probs [K, H, C] -> score [K] = -sum_i sum_c cost(c) * p(y_{t+i} = c), cost(c) = c unless
-    `costs` [C] says otherwise."""
+    `costs` [C] says otherwise; with `tail_steps` > 0, minus tail_steps * (cost(last class) -
+    cost(first)) * p(y_{t+H} = last class): the horizon's clear end worth that many more steps
+    on the smoothest class (PlannerConfig.tail_steps)."""
     k, h, c = probs.shape
     w = np.arange(c, dtype=probs.dtype) if costs is None else np.asarray(costs, dtype=probs.dtype)
     expected = probs.reshape(k * h, c) @ w  # expected cost per step
-    return -expected.reshape(k, h).sum(axis=1)
+    score = -expected.reshape(k, h).sum(axis=1)
+    if tail_steps:
+        score -= np.float32(tail_steps * (w[-1] - w[0])) * probs[:, -1, -1]
+    return score
 
 
 @dataclass
@@ -112,7 +118,7 @@ class Planner:
         t0 = time.perf_counter()
         probs = self.scorer.run(ground, aerial, actions)
         t1 = time.perf_counter()
-        scores = objective(probs, self.costs)
+        scores = objective(probs, self.costs, self.config.tail_steps)
         t2 = time.perf_counter()
         timings["infer_ms"] += (t1 - t0) * 1e3
         timings["score_ms"] += (t2 - t1) * 1e3
