@@ -18,6 +18,7 @@ from conftest import offroad_cmd, offroad_in_process
 from tools.log.summary import episode_return
 from tools.obstacle_anticipation import main as anticipation_main
 from tools.obstacle_anticipation import select, still
+from tools.path_regret import main as regret_main
 from tools.turn_accuracy import bin_masks, parse_bins
 from tools.turn_accuracy import main as turn_main
 from trainer.dataset import heading_change_deg, open_dataset
@@ -198,6 +199,13 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     assert ahead["standing_windows"] == int((meets & (speeds < 0.5)).sum())
     assert ahead["clear_windows"] == min(1000, int((~meets & (speeds >= 0.5)).sum()))
     assert set(ahead["models"]) == {"fusion", "ground", "air"} and (out / "ahead.png").read_bytes()[:4] == b"\x89PNG"
+    # the planner's choice among K paths against the world's truth (tools/path_regret)
+    assert regret_main([str(out), "--windows", "12", "--k", "16", "--json", str(out / "regret.json"), "--png", str(out / "regret.png")]) == 0
+    regret = json.loads((out / "regret.json").read_text())
+    assert regret["world"] == "train" and 0 < regret["all"]["windows"] <= 12 and regret["open"]["windows"] <= regret["all"]["windows"]
+    for v in ("fusion", "ground", "air"):
+        assert 0.0 <= regret["all"][v]["regret"] <= 3 * h and 0.0 <= regret["all"][v]["collision_share"] <= 1.0, v
+    assert regret["all"]["random_regret"] >= 0.0 and (out / "regret.png").read_bytes()[:4] == b"\x89PNG"
     # ... with the share of each range whose path ends outside the ground camera's 90 degree view
     ends = val.path_end_bearings()
     assert np.nanmax(ends) <= 180.0

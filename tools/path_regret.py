@@ -1,0 +1,231 @@
+"""How well does each model rank the paths the planner chooses between, against the emulator's truth?
+
+Validation accuracy scores a model along the one path the exploration drove; on policy the
+planner compares K paths, most of which turn away from it, and keeps the one the model likes
+best. This scores that choice. For each of `--windows` validation windows of a reproduce run
+that start moving (evenly spread), it draws K uniform steering sequences (the same ones for
+every model), drives each along the planner's kinematic path (the model's step length, its
+steering scale, the vehicle's wheelbase) from the window's on-board pose in the collection's
+world, and reads the true cost of every step: the class under the vehicle, the obstacle class
+where the vehicle's centre line at the rear axle or the bumper comes within its half width of an
+obstacle, and the obstacle class for every step after (a collision ends the drive). Then, per
+model (its exported .onnx, through ONNX Runtime as the planner calls it):
+
+- `regret`: the true cost of the path the model's score picks, minus the cheapest of the K;
+- `random_regret`: the same for a path picked at random (the mean over the K), the baseline;
+- `collision_share`: how often the picked path meets an obstacle, against `collision_best`
+  (how often every one of the K does) and `collision_random`;
+- `rank_correlation`: Spearman's correlation between the model's scores and minus the true
+  costs, averaged over the windows.
+
+Each is also given for the windows that start in the open (neither view blinded where the
+vehicle stands), with the count of windows.
+
+    python -m tools.path_regret runs/paper-moving [--windows 300] [--k 256] [--json OUT] [--png OUT]
+
+The kinematic path is the planner's model of where a sequence goes, not the emulator's
+dynamics; paths are scored on the world's ground truth, which no model sees.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from tools.run_models import score_run
+
+VARIANTS = ("fusion", "ground", "air")
+
+
+def path_points(actions: np.ndarray, north_m: float, east_m: float, yaw_rad: float, step_m: float,
+                steer_max_rad: float, wheelbase_m: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """actions [K, H] -> the north, east and heading of the reference point at the end of each
+    step [K, H], as trainer.model.TerrainModel.path_grid puts them on the patch."""
+    heading = np.cumsum(np.tan(actions * steer_max_rad) * (step_m / wheelbase_m), axis=1)  # + right
+    forward = np.cumsum(np.cos(heading), axis=1) * step_m
+    right = np.cumsum(np.sin(heading), axis=1) * step_m
+    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+    return north_m + forward * c - right * s, east_m + forward * s + right * c, yaw_rad + heading
+
+
+def true_classes(world, north: np.ndarray, east: np.ndarray, heading: np.ndarray, obstacle: int,
+                 bumper_m: float, half_width_m: float) -> np.ndarray:
+    """[K, H] points -> [K, H] the true class of each step: the class under the vehicle, the
+    obstacle class from the first step whose rear axle or bumper is within half_width_m of an
+    obstacle on."""
+    k, h = north.shape
+    cls = np.empty((k, h), np.int64)
+    for i in range(k):
+        for t in range(h):
+            n, e = float(north[i, t]), float(east[i, t])
+            nb, eb = n + bumper_m * math.cos(heading[i, t]), e + bumper_m * math.sin(heading[i, t])
+            hit = min(world.clearance_m(n, e), world.clearance_m(nb, eb)) < half_width_m
+            cls[i, t] = obstacle if hit else world.terrain_at(n, e)
+    return np.where(np.maximum.accumulate(cls == obstacle, axis=1), obstacle, cls)
+
+
+def spearman(a: np.ndarray, b: np.ndarray) -> float:
+    """Spearman's rank correlation (ties broken by order); NaN where one side is constant."""
+    if np.ptp(a) == 0 or np.ptp(b) == 0:
+        return float("nan")
+    return float(np.corrcoef(np.argsort(np.argsort(a)), np.argsort(np.argsort(b)))[0, 1])
+
+
+def window_poses(val, idx: np.ndarray) -> list[tuple[float, float, float] | None]:
+    """The on-board pose (north, east, yaw) at the sample of each window, None where unknown."""
+    from onboard.recorder.drivelog import DriveLog
+
+    by_drive: dict[int, list[int]] = {}
+    for n, i in enumerate(idx):
+        by_drive.setdefault(int(val.index[i][0]), []).append(n)
+    out: list[tuple[float, float, float] | None] = [None] * len(idx)
+    for d, ns in by_drive.items():
+        dw = val.drives[d]
+        log = DriveLog(dw.folder)
+        try:
+            entries = log.store.entries
+            steps = {s["seq"]: s for s in log.steps()}
+            for n in ns:
+                pose = steps.get(entries[int(dw.camera[int(val.index[idx[n]][1])])].seq, {}).get("pose")
+                if pose is not None and all(math.isfinite(float(v)) for v in pose[:3]):
+                    out[n] = (float(pose[0]), float(pose[1]), float(pose[2]))
+        finally:
+            log.close()
+    return out
+
+
+def _view(item: dict, name: str, inputs: tuple[str, ...]) -> np.ndarray | None:
+    """A window's frames [M, 3, H, W] uint8 -> the model's input [1, 3M, H, W] in [0, 1]."""
+    if name not in inputs:
+        return None
+    m, c, h, w = item[name].shape
+    return item[name].reshape(1, m * c, h, w).astype(np.float32) * np.float32(1 / 255.0)
+
+
+def path_regret(out: Path, windows: int = 300, k: int = 256, seed: int = 0, progress: bool = True) -> dict:
+    from firmware_sim.world import load_world
+    from onboard.infer import InferConfig, ModelSession
+    from onboard.obstacles import VehicleGeometry
+    from onboard.plan import objective, samplers
+    from trainer.dataset import open_dataset
+
+    _, val, info = open_dataset(out / "data", progress=progress)
+    worlds = {json.loads((dw.folder / "meta.json").read_text()).get("world") for dw in val.drives}
+    if len(worlds) != 1 or None in worlds:
+        raise ValueError(f"the validation drives come from worlds {sorted(map(str, worlds))}: one world is needed")
+    world_name = worlds.pop()
+    world = load_world(world_name)
+    moving = np.flatnonzero(val.start_speeds() >= 0.5)
+    idx = moving[np.linspace(0, len(moving) - 1, min(windows, len(moving))).astype(int)] if len(moving) else moving
+    poses = window_poses(val, idx)
+    keep = [n for n, p in enumerate(poses) if p is not None and world.contains(p[0], p[1])]
+    idx, poses = idx[keep], [poses[n] for n in keep]
+    sessions = {v: ModelSession(InferConfig(str(out / "models" / f"{v}.onnx"), intra_op_threads=2, warmup_k=k)) for v in VARIANTS}
+    meta = sessions["fusion"].info
+    # one prediction step: the model's step length, or a control step at the evaluation's cruise speed
+    step_m = meta.step_m or 2.0 * meta.control_period_s
+    geom = VehicleGeometry()
+    obstacle = len(meta.class_names) - 1
+    rng = np.random.default_rng(seed)
+    rows = []
+    it = range(len(idx))
+    if progress:
+        from tqdm import tqdm
+
+        it = tqdm(it, desc="path regret", unit="window", file=sys.stderr)
+    for n in it:
+        item = val[int(idx[n])]
+        north, east, yaw = poses[n]
+        actions = samplers.uniform(rng, k, meta.horizon)
+        cls = true_classes(world, *path_points(actions, north, east, yaw, step_m, meta.steer_max_rad, geom.wheelbase_m),
+                           obstacle, geom.front_reach_m, geom.half_width_m)
+        cost, collide = cls.sum(axis=1), (cls == obstacle).any(axis=1)
+        row = {"open": world.place(north, east) == "open", "random_regret": float(cost.mean() - cost.min()),
+               "collision_best": bool(collide.all()), "collision_random": float(collide.mean())}
+        for v, sess in sessions.items():
+            ins = sess.info.image_inputs
+            score = objective(sess.run(_view(item, "ground", ins), _view(item, "aerial", ins), actions))
+            pick = int(np.argmax(score))
+            row[v] = {"regret": float(cost[pick] - cost.min()), "collide": bool(collide[pick]),
+                      "rank": spearman(score, -cost.astype(np.float64))}
+        rows.append(row)
+    return {"run": str(out), "world": world_name, "k": k, "seed": seed, "step_m": step_m, "horizon": meta.horizon,
+            "dataset_hash": info.dataset_hash, "all": summarise(rows), "open": summarise([r for r in rows if r["open"]])}
+
+
+def summarise(rows: list[dict]) -> dict:
+    def mean(x) -> float | None:
+        x = [v for v in x if v is not None and math.isfinite(v)]
+        return round(float(np.mean(x)), 4) if x else None
+
+    out: dict = {"windows": len(rows), "random_regret": mean(r["random_regret"] for r in rows),
+                 "collision_best": mean(float(r["collision_best"]) for r in rows),
+                 "collision_random": mean(r["collision_random"] for r in rows)}
+    for v in VARIANTS:
+        out[v] = {"regret": mean(r[v]["regret"] for r in rows), "collision_share": mean(float(r[v]["collide"]) for r in rows),
+                  "rank_correlation": mean(r[v]["rank"] for r in rows)}
+    return out
+
+
+def plot(result: dict, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
+    names = [*VARIANTS, "random"]
+    for ax, part in zip(axes, ("all", "open")):
+        r = result[part]
+        vals = [r[v]["regret"] for v in VARIANTS] + [r["random_regret"]]
+        ax.bar(names, [0 if v is None else v for v in vals], color=["#1b9e77", "#d95f02", "#7570b3", "#999999"])
+        ax.set_title(f"{part} ({r['windows']} windows)")
+        ax.set_ylabel("true cost of the pick - the best of K")
+    fig.suptitle(f"path regret, K = {result['k']}: {result['run']}")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m tools.path_regret", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("run", type=Path, help="a reproduce folder (its data/ and models/)")
+    ap.add_argument("--windows", type=int, default=300)
+    ap.add_argument("--k", type=int, default=256, help="steering sequences per window [256]")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--json", help="write the result here")
+    ap.add_argument("--png", help="plot the regrets here")
+    args = ap.parse_args(argv)
+    if args.windows < 1 or args.k < 2:
+        print("python -m tools.path_regret: --windows must be 1 or more and --k 2 or more", file=sys.stderr)
+        return 2
+    missing = [v for v in VARIANTS if not (args.run / "models" / f"{v}.onnx").is_file()]
+    if missing:
+        print(f"python -m tools.path_regret: {args.run}/models has no {', '.join(missing)}.onnx (export first)", file=sys.stderr)
+        return 2
+    result = score_run("python -m tools.path_regret", args.run, {"--json": args.json, "--png": args.png},
+                       lambda: path_regret(args.run, args.windows, args.k, args.seed))
+    if result is None:
+        return 1
+    for part in ("all", "open"):
+        r = result[part]
+        print(f"{part}: {r['windows']} windows; random pick regret {r['random_regret']}, every path collides "
+              f"{r['collision_best']}, a random one {r['collision_random']}")
+        for v in VARIANTS:
+            m = r[v]
+            print(f"  {v}: regret {m['regret']}, picks a colliding path {m['collision_share']}, rank correlation {m['rank_correlation']}")
+    if args.json:
+        Path(args.json).write_text(json.dumps(result, indent=1) + "\n")
+    if args.png:
+        plot(result, Path(args.png))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
