@@ -37,6 +37,7 @@ from pathlib import Path
 
 import numpy as np
 
+from protocol.argtypes import positive_int
 from tools.run_models import score_run
 
 VARIANTS = ("fusion", "ground", "air")
@@ -196,14 +197,14 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m tools.path_regret", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run", type=Path, help="a reproduce folder (its data/ and models/)")
-    ap.add_argument("--windows", type=int, default=300)
-    ap.add_argument("--k", type=int, default=256, help="steering sequences per window [256]")
+    ap.add_argument("--windows", type=positive_int, default=300, help="moving validation windows, evenly spread [300]")
+    ap.add_argument("--k", type=positive_int, default=256, help="steering sequences per window [256]")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--json", help="write the result here")
     ap.add_argument("--png", help="plot the regrets here")
     args = ap.parse_args(argv)
-    if args.windows < 1 or args.k < 2:
-        print("python -m tools.path_regret: --windows must be 1 or more and --k 2 or more", file=sys.stderr)
+    if args.k < 2:
+        print("python -m tools.path_regret: --k must be 2 or more (a choice among paths)", file=sys.stderr)
         return 2
     missing = [v for v in VARIANTS if not (args.run / "models" / f"{v}.onnx").is_file()]
     if missing:
