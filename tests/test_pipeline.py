@@ -204,7 +204,8 @@ def test_reproduce_every_stage_then_continue_from_the_state_file(tmp_path, capfd
     regret = json.loads((out / "regret.json").read_text())
     assert regret["world"] == "train" and 0 < regret["all"]["windows"] <= 12 and regret["open"]["windows"] <= regret["all"]["windows"]
     for v in ("fusion", "ground", "air"):
-        assert 0.0 <= regret["all"][v]["regret"] <= 3 * h and 0.0 <= regret["all"][v]["collision_share"] <= 1.0, v
+        part = regret["all"][v]
+        assert 0.0 <= part["regret"] <= 3 * h and regret["all"]["collision_best"] <= part["collision_share"] <= 1.0, v
     assert regret["all"]["random_regret"] >= 0.0 and (out / "regret.png").read_bytes()[:4] == b"\x89PNG"
     # ... with the share of each range whose path ends outside the ground camera's 90 degree view
     ends = val.path_end_bearings()

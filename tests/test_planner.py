@@ -67,12 +67,17 @@ def test_tail_steps_value_a_horizon_that_ends_clear(rig):
     assert np.allclose(objective(p, tail_steps=4.0), [-4.0, -6.0])
     assert np.allclose(objective(p, np.array([0, 1, 2, 6]), tail_steps=4.0), [-4.0, -2.4 - 0.4 * 24])
     cfg, model, sess, g, a = rig
-    res = Planner(sess, PlannerConfig(k=256, seed=11, tail_steps=30.0)).plan(g, a)
     seqs = S.uniform(np.random.default_rng(11), 256, 12)
-    assert np.array_equal(res.sequence, seqs[int(np.argmax(objective(sess.run(g, a, seqs), tail_steps=30.0)))])
+    probs = sess.run(g, a, seqs)
+    pick = {t: int(np.argmax(objective(probs, tail_steps=t))) for t in (0.0, 1000.0)}
+    assert pick[0.0] != pick[1000.0]  # a tail this long changes this model's pick
+    for t, i in pick.items():
+        assert np.array_equal(Planner(sess, PlannerConfig(k=256, seed=11, tail_steps=t)).plan(g, a).sequence, seqs[i]), t
     for bad in (-1.0, float("nan"), float("inf")):
         with pytest.raises(ValueError, match="tail_steps must be finite and >= 0"):
             PlannerConfig(tail_steps=bad)
+    with pytest.raises(ValueError, match="the obstacle .* to cost no less than the smoothest"):
+        PlannerConfig(tail_steps=4.0, class_costs=(3.0, 2.0, 1.0, 0.0))
 
 
 def test_picks_the_argmax_of_a_brute_force_computation(rig):

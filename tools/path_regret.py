@@ -6,9 +6,9 @@ best. This scores that choice. For each of `--windows` validation windows of a r
 that start moving (evenly spread), it draws K uniform steering sequences (the same ones for
 every model), drives each along the planner's kinematic path (the model's step length, its
 steering scale, the vehicle's wheelbase) from the window's on-board pose in the collection's
-world, and reads the true cost of every step: the class under the vehicle, the obstacle class
-where the vehicle's centre line at the rear axle or the bumper comes within its half width of an
-obstacle, and the obstacle class for every step after (a collision ends the drive). Then, per
+world, and reads the true cost of every step as the emulator judges it: the class under the
+footprint's centre, the obstacle class where the footprint touches an obstacle, and the obstacle
+class for every step after (a collision ends the drive). Then, per
 model (its exported .onnx, through ONNX Runtime as the planner calls it):
 
 - `regret`: the true cost of the path the model's score picks, minus the cheapest of the K;
@@ -46,7 +46,8 @@ VARIANTS = ("fusion", "ground", "air")
 def path_points(actions: np.ndarray, north_m: float, east_m: float, yaw_rad: float, step_m: float,
                 steer_max_rad: float, wheelbase_m: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """actions [K, H] -> the north, east and heading of the reference point at the end of each
-    step [K, H], as trainer.model.TerrainModel.path_grid puts them on the patch."""
+    step [K, H]: trainer.model.TerrainModel.path_grid's path at its initial step length and turn
+    (the model may learn both)."""
     heading = np.cumsum(np.tan(actions * steer_max_rad) * (step_m / wheelbase_m), axis=1)  # + right
     forward = np.cumsum(np.cos(heading), axis=1) * step_m
     right = np.cumsum(np.sin(heading), axis=1) * step_m
@@ -54,27 +55,29 @@ def path_points(actions: np.ndarray, north_m: float, east_m: float, yaw_rad: flo
     return north_m + forward * c - right * s, east_m + forward * s + right * c, yaw_rad + heading
 
 
-def true_classes(world, north: np.ndarray, east: np.ndarray, heading: np.ndarray, obstacle: int,
-                 bumper_m: float, half_width_m: float) -> np.ndarray:
-    """[K, H] points -> [K, H] the true class of each step: the class under the vehicle, the
-    obstacle class from the first step whose rear axle or bumper is within half_width_m of an
-    obstacle on."""
+def true_classes(vehicle, north: np.ndarray, east: np.ndarray, heading: np.ndarray, obstacle: int) -> np.ndarray:
+    """[K, H] poses of the reference point -> [K, H] the true class of each step as the emulator
+    gives it (firmware_sim.vehicle.Vehicle: the class under the footprint's centre, the obstacle
+    class where the footprint touches an obstacle or the fence), the obstacle class from the
+    first contact on."""
     k, h = north.shape
+    c = vehicle.p.centre_offset_m
     cls = np.empty((k, h), np.int64)
     for i in range(k):
         for t in range(h):
-            n, e = float(north[i, t]), float(east[i, t])
-            nb, eb = n + bumper_m * math.cos(heading[i, t]), e + bumper_m * math.sin(heading[i, t])
-            hit = min(world.clearance_m(n, e), world.clearance_m(nb, eb)) < half_width_m
-            cls[i, t] = obstacle if hit else world.terrain_at(n, e)
+            n, e, y = float(north[i, t]), float(east[i, t]), float(heading[i, t])
+            hit = vehicle.collision(n, e, y) is not None
+            cls[i, t] = obstacle if hit else vehicle.world.terrain_at(n + c * math.cos(y), e + c * math.sin(y))
     return np.where(np.maximum.accumulate(cls == obstacle, axis=1), obstacle, cls)
 
 
 def spearman(a: np.ndarray, b: np.ndarray) -> float:
-    """Spearman's rank correlation (ties broken by order); NaN where one side is constant."""
+    """Spearman's rank correlation (tied values share their mean rank); NaN where one side is constant."""
+    from scipy.stats import spearmanr
+
     if np.ptp(a) == 0 or np.ptp(b) == 0:
         return float("nan")
-    return float(np.corrcoef(np.argsort(np.argsort(a)), np.argsort(np.argsort(b)))[0, 1])
+    return float(spearmanr(a, b).statistic)
 
 
 def window_poses(val, idx: np.ndarray) -> list[tuple[float, float, float] | None]:
@@ -109,12 +112,15 @@ def _view(item: dict, name: str, inputs: tuple[str, ...]) -> np.ndarray | None:
 
 
 def path_regret(out: Path, windows: int = 300, k: int = 256, seed: int = 0, progress: bool = True) -> dict:
+    from firmware_sim.vehicle import Vehicle
     from firmware_sim.world import load_world
-    from onboard.infer import InferConfig, ModelSession
-    from onboard.obstacles import VehicleGeometry
+    from onboard.infer import InferConfig, ModelError, ModelSession
     from onboard.plan import objective, samplers
     from trainer.dataset import open_dataset
 
+    missing = [v for v in VARIANTS if not (out / "models" / f"{v}.onnx").is_file()]
+    if missing:
+        raise ValueError(f"{out}/models has no {', '.join(missing)}.onnx (export first)")
     _, val, info = open_dataset(out / "data", progress=progress)
     worlds = {json.loads((dw.folder / "meta.json").read_text()).get("world") for dw in val.drives}
     if len(worlds) != 1 or None in worlds:
@@ -126,11 +132,18 @@ def path_regret(out: Path, windows: int = 300, k: int = 256, seed: int = 0, prog
     poses = window_poses(val, idx)
     keep = [n for n, p in enumerate(poses) if p is not None and world.contains(p[0], p[1])]
     idx, poses = idx[keep], [poses[n] for n in keep]
-    sessions = {v: ModelSession(InferConfig(str(out / "models" / f"{v}.onnx"), intra_op_threads=2, warmup_k=k)) for v in VARIANTS}
+    if not len(idx):
+        raise ValueError(f"{out}: no validation window that starts moving has a known pose in {world_name}")
+    try:
+        sessions = {v: ModelSession(InferConfig(str(out / "models" / f"{v}.onnx"), intra_op_threads=2, warmup_k=k)) for v in VARIANTS}
+    except ModelError as e:
+        raise ValueError(str(e)) from e
     meta = sessions["fusion"].info
+    if any((s.info.horizon, s.info.class_names) != (meta.horizon, meta.class_names) for s in sessions.values()):
+        raise ValueError(f"{out}/models: the three models differ in horizon or classes")
     # one prediction step: the model's step length, or a control step at the evaluation's cruise speed
     step_m = meta.step_m or 2.0 * meta.control_period_s
-    geom = VehicleGeometry()
+    vehicle = Vehicle(world)
     obstacle = len(meta.class_names) - 1
     rng = np.random.default_rng(seed)
     rows = []
@@ -143,8 +156,8 @@ def path_regret(out: Path, windows: int = 300, k: int = 256, seed: int = 0, prog
         item = val[int(idx[n])]
         north, east, yaw = poses[n]
         actions = samplers.uniform(rng, k, meta.horizon)
-        cls = true_classes(world, *path_points(actions, north, east, yaw, step_m, meta.steer_max_rad, geom.wheelbase_m),
-                           obstacle, geom.front_reach_m, geom.half_width_m)
+        cls = true_classes(vehicle, *path_points(actions, north, east, yaw, step_m, meta.steer_max_rad, vehicle.p.wheelbase_m),
+                           obstacle)
         cost, collide = cls.sum(axis=1), (cls == obstacle).any(axis=1)
         row = {"open": world.place(north, east) == "open", "random_regret": float(cost.mean() - cost.min()),
                "collision_best": bool(collide.all()), "collision_random": float(collide.mean())}
@@ -205,10 +218,6 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     if args.k < 2:
         print("python -m tools.path_regret: --k must be 2 or more (a choice among paths)", file=sys.stderr)
-        return 2
-    missing = [v for v in VARIANTS if not (args.run / "models" / f"{v}.onnx").is_file()]
-    if missing:
-        print(f"python -m tools.path_regret: {args.run}/models has no {', '.join(missing)}.onnx (export first)", file=sys.stderr)
         return 2
     result = score_run("python -m tools.path_regret", args.run, {"--json": args.json, "--png": args.png},
                        lambda: path_regret(args.run, args.windows, args.k, args.seed))

@@ -72,9 +72,9 @@ class PlannerConfig:
     # obstacle three times as costly as there.
     class_costs: tuple[float, ...] | None = None
     # What getting through the horizon without an obstacle is worth, in steps of the smoothest
-    # class's reward: the score gains tail_steps * (cost(obstacle) - cost(smoothest)) * (1 - p of
-    # the obstacle at the last step). A collision ends an episode, and the SPEC's objective, a sum
-    # over the horizon only, weighs one no more than a step on it. 0: the SPEC's objective.
+    # class's reward: the score loses tail_steps * (cost(obstacle) - cost(smoothest)) * p of the
+    # obstacle at the last step. A collision ends an episode, and the SPEC's objective, a sum over
+    # the horizon only, weighs one no more than a step on it. 0: the SPEC's objective.
     tail_steps: float = 0.0
 
     def __post_init__(self) -> None:
@@ -86,6 +86,8 @@ class PlannerConfig:
             raise ValueError(f"class costs must be finite and >= 0, not {self.class_costs}")
         if not (math.isfinite(self.tail_steps) and self.tail_steps >= 0):
             raise ValueError(f"tail_steps must be finite and >= 0, not {self.tail_steps}")
+        if self.tail_steps and self.class_costs is not None and self.class_costs[-1] < self.class_costs[0]:
+            raise ValueError("tail_steps needs the obstacle (the last class) to cost no less than the smoothest (the first)")
 
 
 def parse_class_costs(text: str | None) -> tuple[float, ...] | None:
