@@ -141,9 +141,9 @@ def path_regret(out: Path, windows: int = 300, k: int = 256, seed: int = 0, prog
     meta = sessions["fusion"].info
     if any((s.info.horizon, s.info.class_names) != (meta.horizon, meta.class_names) for s in sessions.values()):
         raise ValueError(f"{out}/models: the three models differ in horizon or classes")
-    # one prediction step: the model's step length, or a control step at the evaluation's cruise speed
-    step_m = meta.step_m or 2.0 * meta.control_period_s
     vehicle = Vehicle(world)
+    # one prediction step: the model's step length, or a control step at the vehicle's cruise speed
+    step_m = meta.step_m or vehicle.p.cruise_speed_mps * meta.control_period_s
     obstacle = len(meta.class_names) - 1
     rng = np.random.default_rng(seed)
     rows = []
