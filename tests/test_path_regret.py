@@ -6,7 +6,7 @@ import numpy as np
 
 from firmware_sim.vehicle import Vehicle
 from firmware_sim.world import OBSTACLE, load_world
-from tools.path_regret import path_points, spearman, true_classes
+from tools.path_regret import ends_in_view, path_points, spearman, true_classes
 
 
 def test_a_straight_path_runs_along_the_heading_and_a_right_turn_bends_right():
@@ -43,3 +43,10 @@ def test_spearman_is_one_for_the_same_order_shares_ranks_in_ties_and_is_nan_for_
     # tied costs share their mean rank: neither +1 nor -1 whichever order the ties come in
     assert spearman(np.array([3.0, 2.0, 1.0, 0.0]), np.array([0.0, 0.0, 0.0, 1.0])) == -spearman(np.arange(4.0), np.array([0.0, 0.0, 0.0, 1.0]))
     assert abs(spearman(np.arange(4.0), np.array([0.0, 0.0, 0.0, 1.0]))) < 0.8
+
+
+def test_a_straight_path_ends_in_the_cameras_view_and_a_hard_turn_leaves_it():
+    acts = np.stack([np.zeros(12), np.ones(12), -np.ones(12)]).astype(np.float32)
+    for yaw in (0.0, 2.0):  # whichever way the vehicle faces
+        n, e, _ = path_points(acts, 5.0, -3.0, yaw, 0.33, math.radians(30), 0.6)
+        assert ends_in_view(n, e, 5.0, -3.0, yaw, 0.7, 45.0).tolist() == [True, False, False], yaw

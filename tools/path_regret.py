@@ -19,7 +19,9 @@ model (its exported .onnx, through ONNX Runtime as the planner calls it):
   costs, averaged over the windows.
 
 Each is also given for the windows that start in the open (neither view blinded where the
-vehicle stands), with the count of windows.
+vehicle stands), with the count of windows; and `in_view`: the regret when the choice is only
+among the paths that end inside the ground camera's horizontal view (firmware_sim's
+CameraParams: its field of view and where it sits), against the cheapest of those.
 
     python -m tools.path_regret runs/paper-moving [--windows 300] [--k 256] [--json OUT] [--png OUT]
 
@@ -71,6 +73,15 @@ def true_classes(vehicle, north: np.ndarray, east: np.ndarray, heading: np.ndarr
     return np.where(np.maximum.accumulate(cls == obstacle, axis=1), obstacle, cls)
 
 
+def ends_in_view(north: np.ndarray, east: np.ndarray, north_m: float, east_m: float, yaw_rad: float,
+                 forward_m: float, half_fov_deg: float) -> np.ndarray:
+    """[K, H] path points -> [K] whether each path's last point lies within half_fov_deg of the
+    heading, seen from a camera forward_m ahead of the reference point at the start."""
+    cn, ce = north_m + forward_m * math.cos(yaw_rad), east_m + forward_m * math.sin(yaw_rad)
+    bearing = np.arctan2(east[:, -1] - ce, north[:, -1] - cn) - yaw_rad
+    return np.abs(np.degrees(np.remainder(bearing + math.pi, 2 * math.pi) - math.pi)) <= half_fov_deg
+
+
 def spearman(a: np.ndarray, b: np.ndarray) -> float:
     """Spearman's rank correlation (tied values share their mean rank); NaN where one side is constant."""
     from scipy.stats import spearmanr
@@ -112,6 +123,7 @@ def _view(item: dict, name: str, inputs: tuple[str, ...]) -> np.ndarray | None:
 
 
 def path_regret(out: Path, windows: int = 300, k: int = 256, seed: int = 0, progress: bool = True) -> dict:
+    from firmware_sim.sensors.camera import CameraParams
     from firmware_sim.vehicle import Vehicle
     from firmware_sim.world import load_world
     from onboard.infer import InferConfig, ModelError, ModelSession
@@ -145,6 +157,7 @@ def path_regret(out: Path, windows: int = 300, k: int = 256, seed: int = 0, prog
     # one prediction step: the model's step length, or a control step at the vehicle's cruise speed
     step_m = meta.step_m or vehicle.p.cruise_speed_mps * meta.control_period_s
     obstacle = len(meta.class_names) - 1
+    camera = CameraParams()
     rng = np.random.default_rng(seed)
     rows = []
     it = range(len(idx))
@@ -156,17 +169,24 @@ def path_regret(out: Path, windows: int = 300, k: int = 256, seed: int = 0, prog
         item = val[int(idx[n])]
         north, east, yaw = poses[n]
         actions = samplers.uniform(rng, k, meta.horizon)
-        cls = true_classes(vehicle, *path_points(actions, north, east, yaw, step_m, meta.steer_max_rad, vehicle.p.wheelbase_m),
-                           obstacle)
+        pn, pe, ph = path_points(actions, north, east, yaw, step_m, meta.steer_max_rad, vehicle.p.wheelbase_m)
+        cls = true_classes(vehicle, pn, pe, ph, obstacle)
         cost, collide = cls.sum(axis=1), (cls == obstacle).any(axis=1)
+        seen = ends_in_view(pn, pe, north, east, yaw, camera.forward_m, camera.hfov_deg / 2)
         row = {"open": world.place(north, east) == "open", "random_regret": float(cost.mean() - cost.min()),
-               "collision_best": bool(collide.all()), "collision_random": float(collide.mean())}
+               "collision_best": bool(collide.all()), "collision_random": float(collide.mean()),
+               "in_view_share": float(seen.mean()),
+               "random_regret_in_view": float(cost[seen].mean() - cost[seen].min()) if seen.sum() > 1 else None}
         for v, sess in sessions.items():
             ins = sess.info.image_inputs
             score = objective(sess.run(_view(item, "ground", ins), _view(item, "aerial", ins), actions))
             pick = int(np.argmax(score))
+            in_view = None
+            if seen.sum() > 1:
+                j = np.flatnonzero(seen)
+                in_view = float(cost[j[int(np.argmax(score[j]))]] - cost[j].min())
             row[v] = {"regret": float(cost[pick] - cost.min()), "collide": bool(collide[pick]),
-                      "rank": spearman(score, -cost.astype(np.float64))}
+                      "rank": spearman(score, -cost.astype(np.float64)), "regret_in_view": in_view}
         rows.append(row)
     return {"run": str(out), "world": world_name, "k": k, "seed": seed, "step_m": step_m, "horizon": meta.horizon,
             "dataset_hash": info.dataset_hash, "all": summarise(rows), "open": summarise([r for r in rows if r["open"]])}
@@ -179,10 +199,12 @@ def summarise(rows: list[dict]) -> dict:
 
     out: dict = {"windows": len(rows), "random_regret": mean(r["random_regret"] for r in rows),
                  "collision_best": mean(float(r["collision_best"]) for r in rows),
-                 "collision_random": mean(r["collision_random"] for r in rows)}
+                 "collision_random": mean(r["collision_random"] for r in rows),
+                 "in_view_share": mean(r["in_view_share"] for r in rows),
+                 "random_regret_in_view": mean(r["random_regret_in_view"] for r in rows)}
     for v in VARIANTS:
         out[v] = {"regret": mean(r[v]["regret"] for r in rows), "collision_share": mean(float(r[v]["collide"]) for r in rows),
-                  "rank_correlation": mean(r[v]["rank"] for r in rows)}
+                  "rank_correlation": mean(r[v]["rank"] for r in rows), "regret_in_view": mean(r[v]["regret_in_view"] for r in rows)}
     return out
 
 
@@ -225,11 +247,12 @@ def main(argv: list[str] | None = None) -> int:
         return 1
     for part in ("all", "open"):
         r = result[part]
-        print(f"{part}: {r['windows']} windows; random pick regret {r['random_regret']}, every path collides "
-              f"{r['collision_best']}, a random one {r['collision_random']}")
+        print(f"{part}: {r['windows']} windows; random pick regret {r['random_regret']} ({r['random_regret_in_view']} in view, "
+              f"{r['in_view_share']} of the paths), every path collides {r['collision_best']}, a random one {r['collision_random']}")
         for v in VARIANTS:
             m = r[v]
-            print(f"  {v}: regret {m['regret']}, picks a colliding path {m['collision_share']}, rank correlation {m['rank_correlation']}")
+            print(f"  {v}: regret {m['regret']} ({m['regret_in_view']} among the paths that end in the camera's view), "
+                  f"picks a colliding path {m['collision_share']}, rank correlation {m['rank_correlation']}")
     if args.json:
         Path(args.json).write_text(json.dumps(result, indent=1) + "\n")
     if args.png:
