@@ -28,13 +28,12 @@ on the same data compare on the same windows.
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 
 import numpy as np
 
-from tools.run_models import score_run
+from tools.run_models import score_run, write_outputs
 
 VARIANTS = ("fusion", "ground", "air")
 
@@ -157,10 +156,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     written = True
     try:
-        if args.json:
-            Path(args.json).write_text(json.dumps(result, indent=1) + "\n")
-        if args.png:
-            plot(result, Path(args.png))
+        write_outputs(result, args.json, args.png, plot)
     except OSError as e:  # a disk filled while scoring: said, and the result printed below all the same
         print(f"obstacle_anticipation: {e}", file=sys.stderr)
         written = False

@@ -40,7 +40,7 @@ from pathlib import Path
 import numpy as np
 
 from protocol.argtypes import positive_int
-from tools.run_models import score_run
+from tools.run_models import score_run, write_outputs
 
 VARIANTS = ("fusion", "ground", "air")
 
@@ -253,10 +253,7 @@ def main(argv: list[str] | None = None) -> int:
             m = r[v]
             print(f"  {v}: regret {m['regret']} ({m['regret_in_view']} among the paths that end in the camera's view), "
                   f"picks a colliding path {m['collision_share']}, rank correlation {m['rank_correlation']}")
-    if args.json:
-        Path(args.json).write_text(json.dumps(result, indent=1) + "\n")
-    if args.png:
-        plot(result, Path(args.png))
+    write_outputs(result, args.json, args.png, plot)
     return 0
 
 

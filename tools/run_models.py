@@ -1,8 +1,10 @@
-"""What a tool that scores a reproduce run's models (tools/turn_accuracy, tools/obstacle_anticipation)
-checks before minutes of scoring, and how it says a failure."""
+"""What a tool that scores a reproduce run's models (tools/turn_accuracy, tools/obstacle_anticipation,
+tools/path_regret) checks before minutes of scoring, how it says a failure, and how it writes its
+result."""
 
 from __future__ import annotations
 
+import json
 import sys
 from collections.abc import Callable
 from pathlib import Path
@@ -41,3 +43,11 @@ def score_run(prog: str, out: Path, outputs: dict[str, str | None], score: Calla
     except (FileNotFoundError, OSError, ValueError) as e:  # no checkpoints, no labelled drives
         print(f"{prog}: {e}", file=sys.stderr)
         return None
+
+
+def write_outputs(result: dict, json_path: str | None, png_path: str | None, plot: Callable[[dict, Path], None]) -> None:
+    """The result as JSON at json_path and plotted at png_path, each where given."""
+    if json_path:
+        Path(json_path).write_text(json.dumps(result, indent=1) + "\n")
+    if png_path:
+        plot(result, Path(png_path))

@@ -17,13 +17,12 @@ Needs the train extra (torch). Windows whose heading is not known count in no ra
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 
 import numpy as np
 
-from tools.run_models import score_run
+from tools.run_models import score_run, write_outputs
 
 VARIANTS = ("fusion", "ground", "air")
 
@@ -159,11 +158,7 @@ def main(argv: list[str] | None = None) -> int:
     result = score_run("turn_accuracy", out, {"--json": args.json, "--png": args.png}, lambda: turn_accuracy(out, bins))
     if result is None:
         return 2
-    text = json.dumps(result, indent=1)
-    if args.json:
-        Path(args.json).write_text(text + "\n")
-    if args.png:
-        plot(result, Path(args.png))
+    write_outputs(result, args.json, args.png, plot)
     for k, (lo, hi) in enumerate(zip(bins, bins[1:])):
         row = "  ".join(f"{v} {100 * ys[k]:.1f}%" for v, ys in result["accuracy"].items() if ys[k] is not None)
         if result["current_class_held"][k] is not None:
