@@ -193,9 +193,12 @@ def test_default_map_dir_is_named_after_the_world():
     assert default_map_dir("worlds/hills.json", None) == Path("runs/map-hills")
 
 
-def test_an_evaluation_worker_killed_outright_is_said_not_waited_for(tmp_path):
+@pytest.mark.parametrize("after_s", [0.0, 2.0])
+def test_an_evaluation_worker_killed_outright_is_said_not_waited_for(tmp_path, after_s):
     """A worker process killed outright (the OOM killer) mid-evaluation: the evaluation ends at
-    once with the reason instead of waiting for its lost episodes for ever."""
+    once with the reason instead of waiting for its lost episodes for ever. The worker started
+    last is killed, at once (still starting: the one Python's process pool lost sight of) or
+    once into its episodes."""
     import multiprocessing
     import signal
     import threading
@@ -209,10 +212,11 @@ def test_an_evaluation_worker_killed_outright_is_said_not_waited_for(tmp_path):
         while time.monotonic() < deadline and not killed:
             workers = [p for p in multiprocessing.active_children() if p.name.startswith("SpawnProcess")]
             if len(workers) == 2:
-                time.sleep(1.0)  # starting, or into its episodes: either way its part is lost
-                os.kill(workers[0].pid, signal.SIGKILL)
-                killed.append(workers[0].pid)
-            time.sleep(0.1)
+                time.sleep(after_s)
+                newest = max(workers, key=lambda p: int(p.name.rsplit("-", 1)[1]))
+                os.kill(newest.pid, signal.SIGKILL)
+                killed.append(newest.pid)
+            time.sleep(0.01)
 
     th = threading.Thread(target=kill_a_worker, daemon=True)
     th.start()

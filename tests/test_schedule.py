@@ -250,10 +250,13 @@ def test_workers_end_when_the_process_that_started_them_is_killed(tmp_path, kind
 
 
 def part(n: int, seconds: float, progress) -> int:
-    """One part of a run_parts call: says it began, then fails (n = 0) or naps."""
+    """One part of a run_parts call: says it began, then fails (n = 0), is killed outright
+    (n = -1) or naps."""
     progress.put(1)
     if n == 0:
         raise ValueError("part 0 fails")
+    if n == -1:
+        os.kill(os.getpid(), signal.SIGKILL)
     time.sleep(seconds)
     return n
 
@@ -274,6 +277,10 @@ def test_run_parts_keeps_the_order_and_the_first_failure_ends_every_part():
         t0 = time.monotonic()
         with pytest.raises(ValueError, match="part 0 fails"):
             children.run_parts(ctx, part, [(1, 60.0, q), (0, 0.0, q)], q, seen.append)  # the second fails
+        assert time.monotonic() - t0 < 30
+        t0 = time.monotonic()
+        with pytest.raises(children.WorkerDied, match="exit code -9"):
+            children.run_parts(ctx, part, [(1, 60.0, q), (-1, 0.0, q)], q, seen.append)  # the second is killed
         assert time.monotonic() - t0 < 30
     deadline = time.monotonic() + 10  # the other part's worker terminated, not left napping
     while [p for p in multiprocessing.active_children() if p.name.startswith("SpawnProcess")] and time.monotonic() < deadline:
