@@ -434,6 +434,8 @@ def generate_world(spec: dict) -> World:
             obstacles += _spread(rng, "boulder", _draw_count(rng, stand_rocks), n0, e0, 0.8 * rr)
 
     fo = spec.get("forests", {})
+    if fo.get("floor", "medium") not in ("medium", "open"):
+        raise WorldError(f"forests.floor must be \"medium\" or \"open\", not {fo.get('floor')!r}")
     undergrowth = _count_range(fo, "forests", "undergrowth")
     for _ in range(int(fo.get("count", 0))):
         rr = rng.uniform(*fo.get("radius_m", [8, 14]))
@@ -474,9 +476,12 @@ def generate_world(spec: dict) -> World:
             cv2.circle(canopy, (int(cj), int(ci)), int(o.crown_radius_m / res), 1, thickness=-1)
         # Ground under trunks, bushes and rocks is the obstacle class.
         cv2.circle(terrain, (int(cj), int(ci)), max(1, int(o.radius_m / res)), OBSTACLE, thickness=-1)
-    # Woodland floor is not a groomed trail: under canopy, smooth becomes medium (trails stay).
+    # Woodland floor is not a groomed trail: under canopy, smooth becomes medium (trails stay);
+    # a world whose woods' floor is "open" keeps its classes under the crowns (the paper's woods,
+    # where the aerial image's blindness under the crowns is met on ground as good as any).
     under = canopy.astype(bool)
-    terrain[under & ~trail & (terrain == SMOOTH) & (f_var > -0.5)] = MEDIUM
+    if fo.get("floor", "medium") == "medium":
+        terrain[under & ~trail & (terrain == SMOOTH) & (f_var > -0.5)] = MEDIUM
     roughness = base[terrain] * np.exp(sigma_log * f_var)
 
     mags = []

@@ -93,3 +93,19 @@ def test_named_worlds_are_divided_into_grass_and_woods():
         hidden_above = sum(1 for o in w.obstacles if o.kind != "tree" and w.under_canopy(o.north_m, o.east_m))
         assert w.grass.mean() > 0.15 and hidden_above >= 15
     assert train.canopy.mean() > 0.2 and 0.4 < test.canopy.mean() / train.canopy.mean() < 0.6
+
+
+def test_a_woods_floor_is_medium_unless_the_world_keeps_it_open():
+    """Under the crowns smooth ground becomes medium (woodland floor), off the trails; with
+    forests.floor "open" the crowns close over the ground's own classes."""
+    spec = {"name": "woods", "size_north_m": 60, "size_east_m": 60, "layout_seed": 3,
+            "terrain": {"smooth_fraction": 0.6, "rough_fraction": 0.1},
+            "forests": {"count": 2, "radius_m": [12, 15], "trees": [40, 50]}}
+    medium = world_from_spec(spec)
+    open_floor = world_from_spec({**spec, "forests": {**spec["forests"], "floor": "open"}})
+    assert (medium.canopy == open_floor.canopy).all()  # the same woods, only their floor differs
+    under = medium.canopy & (medium.terrain != OBSTACLE)
+    assert (medium.terrain[under] == 0).mean() < 0.2 < 0.5 < (open_floor.terrain[under] == 0).mean()
+    assert (medium.terrain[~medium.canopy] == open_floor.terrain[~medium.canopy]).all()
+    with pytest.raises(WorldError, match="forests.floor"):
+        world_from_spec({**spec, "forests": {**spec["forests"], "floor": "moss"}})
