@@ -434,8 +434,9 @@ def generate_world(spec: dict) -> World:
             obstacles += _spread(rng, "boulder", _draw_count(rng, stand_rocks), n0, e0, 0.8 * rr)
 
     fo = spec.get("forests", {})
-    if fo.get("floor", "medium") not in ("medium", "open"):
-        raise WorldError(f"forests.floor must be \"medium\" or \"open\", not {fo.get('floor')!r}")
+    floor = fo.get("floor", "medium")
+    if floor not in ("medium", "open"):
+        raise WorldError(f"forests.floor must be \"medium\" or \"open\", not {floor!r}")
     undergrowth = _count_range(fo, "forests", "undergrowth")
     for _ in range(int(fo.get("count", 0))):
         rr = rng.uniform(*fo.get("radius_m", [8, 14]))
@@ -480,7 +481,7 @@ def generate_world(spec: dict) -> World:
     # a world whose woods' floor is "open" keeps its classes under the crowns (the paper's woods,
     # where the aerial image's blindness under the crowns is met on ground as good as any).
     under = canopy.astype(bool)
-    if fo.get("floor", "medium") == "medium":
+    if floor == "medium":
         terrain[under & ~trail & (terrain == SMOOTH) & (f_var > -0.5)] = MEDIUM
     roughness = base[terrain] * np.exp(sigma_log * f_var)
 

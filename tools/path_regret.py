@@ -115,11 +115,11 @@ def window_poses(val, idx: np.ndarray) -> list[tuple[float, float, float] | None
 
 
 def _view(item: dict, name: str, inputs: tuple[str, ...]) -> np.ndarray | None:
-    """A window's frames [M, 3, H, W] uint8 -> the model's input [1, 3M, H, W] in [0, 1]."""
-    if name not in inputs:
-        return None
-    m, c, h, w = item[name].shape
-    return item[name].reshape(1, m * c, h, w).astype(np.float32) * np.float32(1 / 255.0)
+    """A window's frames [M, 3, H, W] uint8 -> the model's input, as the planner builds it; None
+    for a view the model does not take."""
+    from onboard.infer import stack_frames
+
+    return stack_frames(item[name], channels_last=False) if name in inputs else None
 
 
 def path_regret(out: Path, windows: int = 300, k: int = 256, seed: int = 0, progress: bool = True) -> dict:
